@@ -1,0 +1,32 @@
+// Blinks (GAZE_MODEL.md §4, §5): spontaneous blinks at conversation or rest rates, blinks
+// evoked by large gaze shifts, and the lid profile of one blink.
+#pragma once
+
+#include "mesen/gaze/preset.hpp"
+#include "mesen/gaze/random.hpp"
+
+namespace mesen::gaze {
+
+class BlinkProcess {
+ public:
+  explicit BlinkProcess(const Blinks& law) : law_(law) {}
+
+  // Advances to now_s. rate_per_min: the spontaneous rate for the current state.
+  // shift_amplitude_deg: a gaze shift that starts now (0 if none). Returns true when a blink
+  // starts. An evoked blink restarts the spontaneous interval, so the rate stays near the
+  // configured one.
+  bool update(double now_s, double rate_per_min, double shift_amplitude_deg, Rng& rng);
+
+  // Lid closure of the blink in progress: 0 open … 1 closed.
+  double closure(double now_s) const;
+
+ private:
+  void schedule_next(double now_s, double rate_per_min, Rng& rng);
+
+  Blinks law_;
+  bool started_ = false;
+  double next_blink_s_ = 0.0;
+  double blink_begin_s_ = -1e9;
+};
+
+}  // namespace mesen::gaze

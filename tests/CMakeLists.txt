@@ -1,0 +1,11 @@
+# Tests, one executable per layer; ctest labels: unit (fast, no devices), stats (long
+# simulations of virtual time), cli (the mesen executable as a user runs it).
+function(mesen_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock mesen_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(gaze)
+add_subdirectory(speech)
+add_subdirectory(app)
