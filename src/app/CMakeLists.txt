@@ -6,3 +6,18 @@ add_library(mesen_gazesim
 )
 target_include_directories(mesen_gazesim PUBLIC .)
 target_link_libraries(mesen_gazesim PUBLIC mesen_gaze mesen_speech PRIVATE fmt::fmt mesen_warnings)
+target_sources(mesen_gazesim PRIVATE
+  gazesim/report.cpp
+  gazesim/trace_csv.cpp
+  gazesim/plot.cpp
+  gazesim/figures.cpp
+)
+target_link_libraries(mesen_gazesim PRIVATE PkgConfig::CAIRO)
+
+add_executable(mesen
+  main.cpp
+  commands/gaze_split.cpp
+  commands/gaze_sim.cpp
+)
+target_link_libraries(mesen PRIVATE mesen_gazesim CLI11::CLI11 fmt::fmt mesen_warnings)
+set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

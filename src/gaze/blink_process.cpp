@@ -3,6 +3,8 @@
 
 #include "mesen/gaze/episodes.hpp"
 
+#include <algorithm>
+
 namespace mesen::gaze {
 
 void BlinkProcess::schedule_next(double now_s, double rate_per_min, Rng& rng) {
@@ -23,17 +25,26 @@ bool BlinkProcess::update(double now_s, double rate_per_min, double shift_amplit
                         ? now_s + draw_residual_ms(60000.0 / rate_per_min, interval, rng) / 1000.0
                         : 1e300;
   }
+  if (next_blink_s_ > 1e299 && rate_per_min > 0.0) schedule_next(now_s, rate_per_min, rng);  // rate was 0
   const double blink_length_s = (law_.closing_ms + law_.closed_ms + law_.opening_ms) / 1000.0;
   const bool blinking = now_s < blink_begin_s_ + blink_length_s;
   bool start = false;
   if (!blinking && shift_amplitude_deg > law_.evoked_threshold_deg &&
       rng.chance(law_.evoked_probability)) {
+    // An evoked blink takes the place of the next spontaneous one, so the rate stays the
+    // configured one and the blink moves to the shift.
     start = true;
-  } else if (now_s >= next_blink_s_) {
-    start = !blinking;  // a spontaneous blink due during an evoked one merges into it
+    pending_skips_ = std::min(pending_skips_ + 1, kMaxPendingSkips);
+  }
+  while (now_s >= next_blink_s_) {
+    if (pending_skips_ > 0) {
+      --pending_skips_;
+    } else if (!blinking && !start) {
+      start = true;
+    }
+    schedule_next(next_blink_s_, rate_per_min, rng);
   }
   if (start) blink_begin_s_ = now_s;
-  if (start || now_s >= next_blink_s_) schedule_next(now_s, rate_per_min, rng);
   return start;
 }
 

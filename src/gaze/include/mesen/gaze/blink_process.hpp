@@ -13,8 +13,8 @@ class BlinkProcess {
 
   // Advances to now_s. rate_per_min: the spontaneous rate for the current state.
   // shift_amplitude_deg: a gaze shift that starts now (0 if none). Returns true when a blink
-  // starts. An evoked blink restarts the spontaneous interval, so the rate stays near the
-  // configured one.
+  // starts. An evoked blink takes the place of the next spontaneous one (the rate stays the
+  // configured one as long as evoked blinks are the fewer).
   bool update(double now_s, double rate_per_min, double shift_amplitude_deg, Rng& rng);
 
   // Lid closure of the blink in progress: 0 open … 1 closed.
@@ -27,6 +27,8 @@ class BlinkProcess {
   bool started_ = false;
   double next_blink_s_ = 0.0;
   double blink_begin_s_ = -1e9;
+  int pending_skips_ = 0;  // spontaneous blinks already taken by evoked ones
+  static constexpr int kMaxPendingSkips = 2;
 };
 
 }  // namespace mesen::gaze

@@ -1,0 +1,11 @@
+// The subcommands of `mesen`, each registered on the CLI11 app by its own file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mesen::app {
+
+void add_gaze_split_command(CLI::App& app);
+void add_gaze_sim_command(CLI::App& app);
+
+}  // namespace mesen::app

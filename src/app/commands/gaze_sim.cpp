@@ -1,0 +1,171 @@
+// `mesen gaze-sim`: N seats over a conversation (RTTM or generated), or each state held in
+// turn; prints the per-state table (or JSON) and the §5 comparison; with --out writes the
+// per-frame trace and the figures.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "commands/commands.hpp"
+#include "gazesim/figures.hpp"
+#include "gazesim/report.hpp"
+#include "gazesim/simulation.hpp"
+#include "gazesim/trace_csv.hpp"
+#include "mesen/speech/conversation_generator.hpp"
+#include "mesen/speech/rttm.hpp"
+
+namespace mesen::app {
+namespace {
+
+struct GazeSimArgs {
+  std::string preset = "both";
+  int seats = 2;
+  double minutes = 20.0;
+  std::uint64_t seed = 1;
+  std::string rttm;
+  bool hold = false;
+  std::string out_dir;
+  bool json = false;
+  double alpha = 1.0, beta = 1.0, sigma = 0.0;
+  double fps = 90.0;
+  double plot_seconds = 40.0;
+};
+
+std::vector<gaze::GazePreset> presets_from(const std::string& name) {
+  if (name == "both") return {gaze::preset_paper(), gaze::preset_natural()};
+  if (auto p = gaze::preset_by_name(name)) return {*p};
+  throw std::runtime_error(fmt::format("--preset '{}': unknown (use paper, natural or both)", name));
+}
+
+std::vector<gaze::SpeechState> held_states(const gaze::GazePreset& preset) {
+  using gaze::SpeechState;
+  std::vector<SpeechState> states = {SpeechState::SpeechStart, SpeechState::SpeakingShort,
+                                     SpeechState::SpeakingLong, SpeechState::Listening, SpeechState::Idle};
+  if (preset.turn_yielding) states.push_back(SpeechState::Yielding);
+  return states;
+}
+
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::runtime_error(fmt::format("--out '{}': cannot create the directory ({})", dir,
+                                         ec ? ec.message() : "a file of that name is in the way"));
+}
+
+void run(const GazeSimArgs& a) {
+  const std::vector<gaze::GazePreset> presets = presets_from(a.preset);
+  std::optional<speech::VoiceActivity> activity;
+  if (!a.hold) {
+    if (!a.rttm.empty()) {
+      activity = speech::read_rttm(a.rttm);
+      if (activity->seats() < 2)
+        throw std::runtime_error(fmt::format("labels file '{}': only one speaker; a conversation needs two or more", a.rttm));
+    } else {
+      speech::ConversationShape shape;
+      shape.seats = a.seats;
+      shape.length_s = a.minutes * 60.0;
+      shape.seed = a.seed;
+      activity = speech::generate_conversation(shape);
+    }
+  }
+  if (!a.out_dir.empty()) prepare_out_dir(a.out_dir);
+
+  gaze::Personality who{a.alpha, a.beta, a.sigma, a.sigma, false};
+  gaze::Personality host = who;
+  host.is_host = true;  // seat 0 hosts: camera awareness applies to it
+  FigureRecorder figures(a.plot_seconds, who);
+  std::vector<ReportRow> all_rows;
+  std::string text;
+
+  if (!a.json) {
+    if (a.hold)
+      text += fmt::format("gaze-sim: each state held {:.1f} min in turn, seed {}, {:.0f} Hz\n\n", a.minutes, a.seed, a.fps);
+    else
+      text += fmt::format("gaze-sim: {} seats, {:.1f} min of {}, seed {}, {:.0f} Hz\n\n", activity->seats(),
+                          activity->length_s / 60.0,
+                          a.rttm.empty() ? std::string("generated conversation") : "'" + a.rttm + "'", a.seed, a.fps);
+  }
+  std::string figures_text;
+  for (const gaze::GazePreset& preset : presets) {
+    SimulationSetup setup;
+    setup.preset = preset;
+    setup.personalities = {host, who};
+    setup.layout = circle_layout(a.hold ? a.seats : activity->seats());
+    setup.fps = a.fps;
+    setup.seed = a.seed;
+    std::unique_ptr<TraceCsv> trace;
+    if (!a.out_dir.empty())
+      trace = std::make_unique<TraceCsv>(fmt::format("{}/trace_{}.csv", a.out_dir, preset.name), preset.name);
+    figures.begin_preset(preset.name);
+    double time_offset_s = 0.0;
+    const FrameSink sink = [&](const FrameRecord& frame) {
+      FrameRecord shifted = frame;
+      shifted.t_s += time_offset_s;
+      figures.add(shifted);
+      if (trace) trace->add(shifted);
+    };
+
+    std::vector<std::pair<gaze::SpeechState, StateStats>> per_state;
+    if (a.hold) {
+      for (gaze::SpeechState state : held_states(preset)) {
+        const SimulationStats stats = simulate_hold(setup, state, a.minutes * 60.0, sink);
+        per_state.emplace_back(state, stats.per_seat[0][static_cast<int>(state)]);
+        time_offset_s += stats.length_s;
+      }
+    } else {
+      const SimulationStats stats = simulate_timeline(setup, *activity, sink);
+      for (int s = 0; s < gaze::kSpeechStateCount; ++s)
+        per_state.emplace_back(static_cast<gaze::SpeechState>(s), stats.state_total(static_cast<gaze::SpeechState>(s)));
+      figures_text += format_human_figures(preset.name, human_figures(stats)) + "\n";
+    }
+    if (trace) trace->close();
+    const auto rows = make_rows(preset, a.hold ? RunMode::Hold : RunMode::Timeline, per_state);
+    all_rows.insert(all_rows.end(), rows.begin(), rows.end());
+  }
+
+  if (a.json) {
+    fmt::print("{}", format_json(all_rows));
+  } else {
+    text += format_table(all_rows, a.hold ? RunMode::Hold : RunMode::Timeline) + "\n" + figures_text;
+    fmt::print("{}", text);
+  }
+  if (!a.out_dir.empty()) {
+    const std::string plot = a.out_dir + "/gaze_sim.png";
+    write_plot_png(plot, figures.panels());
+    if (!a.json)
+      fmt::print("wrote {} and {}/trace_<preset>.csv\n", plot, a.out_dir);
+  }
+}
+
+}  // namespace
+
+void add_gaze_sim_command(CLI::App& app) {
+  auto a = std::make_shared<GazeSimArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "gaze-sim",
+      "Simulate the gaze model over a conversation and measure it against the paper's Table 1\n"
+      "and the human figures of GAZE_MODEL.md §5");
+  cmd->add_option("--preset", a->preset, "paper, natural or both")->capture_default_str();
+  cmd->add_option("--seats", a->seats, "number of seats for a generated conversation or --hold")
+      ->check(CLI::Range(1, 16))->capture_default_str();
+  cmd->add_option("--minutes", a->minutes, "length of the generated conversation, or of each held state")
+      ->check(CLI::Range(0.05, 10000.0))->capture_default_str();
+  cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->capture_default_str();
+  cmd->add_option("--rttm", a->rttm, "per-seat voice activity (RTTM; speakers seat0, seat1, … or any names)")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--hold", a->hold, "hold each speech state for --minutes in turn (share → R, mean look → L)");
+  cmd->add_option("--out", a->out_dir, "write trace_<preset>.csv and gaze_sim.png into this directory");
+  cmd->add_flag("--json", a->json, "print the table as JSON (a list of rows)");
+  cmd->add_option("--alpha", a->alpha, "eye share α of every seat")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--beta", a->beta, "head gain β of every seat")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--sigma", a->sigma, "σ of α and β per shift")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--fps", a->fps, "simulation rate [Hz]")->check(CLI::Range(10.0, 1000.0))->capture_default_str();
+  cmd->add_option("--plot-seconds", a->plot_seconds, "seconds of yaw drawn in the plot")
+      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,29 @@
+// `mesen gaze-split`: the paper's head-eye split for one target direction, nothing else.
+#include <fmt/format.h>
+
+#include "commands/commands.hpp"
+#include "mesen/gaze/head_eye_split.hpp"
+
+namespace mesen::app {
+
+void add_gaze_split_command(CLI::App& app) {
+  struct Args {
+    double alpha = 1.0, beta = 1.0, yaw_deg = 0.0, pitch_deg = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "gaze-split", "Print the paper's head-eye split (GAZE_MODEL.md §1, σ = 0) for one target direction");
+  cmd->add_option("--alpha", args->alpha, "eye share α")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--beta", args->beta, "head gain β")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--yaw", args->yaw_deg, "V_x: target yaw in the torso frame [deg]")
+      ->check(CLI::Range(-180.0, 180.0))->required();
+  cmd->add_option("--pitch", args->pitch_deg, "V_y: target pitch in the torso frame [deg]")
+      ->check(CLI::Range(-90.0, 90.0))->capture_default_str();
+  cmd->callback([args] {
+    const gaze::HeadEyeSplit s = gaze::split_gaze(args->yaw_deg, args->pitch_deg, args->alpha, args->beta);
+    fmt::print("Ex={:.6g} Hx={:.6g} Ey={:.6g} Hy={:.6g}\n", s.eye_yaw_deg, s.head_yaw_deg, s.eye_pitch_deg,
+               s.head_pitch_deg);
+  });
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,138 @@
+// Tables for people and JSON for programs, from gaze-sim's statistics.
+#include "gazesim/report.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace mesen::app {
+
+using gaze::SpeechState;
+
+namespace {
+
+constexpr double kHoldShareTolerance = 0.02;  // GAZE_MODEL.md §6
+constexpr double kHoldLookTolerance = 0.05;
+
+bool within_relative(double measured, double target, double tolerance) {
+  return std::fabs(measured - target) <= tolerance * std::fabs(target);
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  return fmt::format("{:.6g}", v);
+}
+
+}  // namespace
+
+std::vector<ReportRow> make_rows(const gaze::GazePreset& preset, RunMode mode,
+                                 const std::vector<std::pair<SpeechState, StateStats>>& per_state) {
+  std::vector<ReportRow> rows;
+  for (const auto& [state, stats] : per_state) {
+    if (stats.time_s <= 0.0) continue;
+    ReportRow row;
+    row.preset = preset.name;
+    row.state = state;
+    row.share_R = preset.gaze_for(state).share_R;
+    row.mean_look_target_ms = preset.gaze_for(state).mean_look_ms;
+    row.stats = stats;
+    row.share_tolerance = mode == RunMode::Hold ? kHoldShareTolerance : stats.share_tolerance();
+    row.share_ok = std::fabs(stats.share() - row.share_R) <= row.share_tolerance;
+    row.look_ok = mode == RunMode::Hold &&
+                  within_relative(stats.mean_look_ms(), row.mean_look_target_ms, kHoldLookTolerance);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<HumanFigure> human_figures(const SimulationStats& stats) {
+  std::vector<HumanFigure> figures;
+  const StateStats listening = stats.state_total(SpeechState::Listening);
+  StateStats speaking;
+  for (SpeechState s : {SpeechState::SpeechStart, SpeechState::SpeakingShort, SpeechState::SpeakingLong})
+    speaking.add(stats.state_total(s));
+  StateStats conversing;  // every state but idle
+  for (int s = 0; s < gaze::kSpeechStateCount; ++s)
+    if (static_cast<SpeechState>(s) != SpeechState::Idle)
+      conversing.add(stats.state_total(static_cast<SpeechState>(s)));
+
+  auto share_figure = [](std::string name, std::string source, double target, const StateStats& s) {
+    HumanFigure f{std::move(name), std::move(source), fmt::format("≈ {:.0f}%", 100 * target), s.share(),
+                  fmt::format("{:.1f}%", 100 * s.share()), false};
+    f.ok = s.time_s > 0.0 && within_relative(s.share(), target, 0.10);
+    return f;
+  };
+  figures.push_back(share_figure("listener looks at speaker", "Argyle & Cook 1976", 0.75, listening));
+  figures.push_back(share_figure("speaker looks at listener", "Argyle & Cook 1976", 0.41, speaking));
+
+  const UtteranceStats& u = stats.utterances;
+  const double began = u.long_utterances > 0 ? static_cast<double>(u.began_averted) / u.long_utterances : 0.0;
+  const double ended = u.long_utterances > 0 ? static_cast<double>(u.ended_at_partner) / u.long_utterances : 0.0;
+  figures.push_back({"long utterance begins looking away", "Kendon 1967", "> 70%", began,
+                     fmt::format("{:.1f}% of {}", 100 * began, u.long_utterances),
+                     u.long_utterances > 0 && began > 0.70});
+  figures.push_back({"long utterance ends looking at listener", "Kendon 1967", "> 70%", ended,
+                     fmt::format("{:.1f}% of {}", 100 * ended, u.long_utterances),
+                     u.long_utterances > 0 && ended > 0.70});
+  const double blink_rate = conversing.per_min(conversing.blinks);
+  constexpr double kHumanBlinksPerMin = 26.0;
+  figures.push_back({"blinks in conversation", "Bentivoglio et al. 1997",
+                     fmt::format("≈ {:.0f}/min", kHumanBlinksPerMin), blink_rate,
+                     fmt::format("{:.1f}/min", blink_rate),
+                     within_relative(blink_rate, kHumanBlinksPerMin, 0.10)});
+  return figures;
+}
+
+std::string format_table(const std::vector<ReportRow>& rows, RunMode mode) {
+  std::string out;
+  out += fmt::format("{:<8} {:<13} {:>7} {:>5} {:>15} {:>7} {:>13} {:>6} {:>9} {:>9} {:>7} {:>8}  {}\n",
+                     "preset", "state", "time", "R", "share at partner", "L ms", "mean look ms",
+                     "looks", "censored", "averted", "sacc/min", "blink/min", "check");
+  out += fmt::format("{:<8} {:<13} {:>7} {:>5} {:>15} {:>7} {:>13} {:>6} {:>9} {:>9} {:>7} {:>8}\n",
+                     "", "", "min", "", "(± tolerance)", "", "", "", "", "ms", "(mean °)", "");
+  for (const ReportRow& r : rows) {
+    const StateStats& s = r.stats;
+    std::string check = r.share_ok ? "share ok" : "SHARE OFF";
+    if (mode == RunMode::Hold) check += r.look_ok ? ", look ok" : ", LOOK OFF";
+    out += fmt::format("{:<8} {:<13} {:>7.1f} {:>5.2f} {:>7.3f} ± {:<5.3f} {:>7.0f} {:>13.0f} {:>6} {:>9} {:>9.0f} "
+                       "{:>4.1f} ({:>4.1f}) {:>6.1f}  {}\n",
+                       r.preset, gaze::speech_state_name(r.state), s.time_s / 60.0, r.share_R, s.share(),
+                       r.share_tolerance, r.mean_look_target_ms, s.mean_look_ms(), s.looks,
+                       s.censored_looks, s.mean_averted_ms(), s.per_min(s.shifts), s.mean_shift_deg(),
+                       s.per_min(s.blinks), check);
+  }
+  if (mode == RunMode::Timeline)
+    out += "mean look: complete looks only; looks cut by a state change are counted as censored.\n";
+  return out;
+}
+
+std::string format_human_figures(const std::string& preset, const std::vector<HumanFigure>& figures) {
+  std::string out = fmt::format("preset {} against human figures (GAZE_MODEL.md §5, within 10%):\n", preset);
+  for (const HumanFigure& f : figures)
+    out += fmt::format("  {:<42} {:>10}  measured {:<14} {:<4} ({})\n", f.name, f.target_text,
+                       f.measured_text, f.ok ? "ok" : "OFF", f.source);
+  return out;
+}
+
+std::string format_json(const std::vector<ReportRow>& rows) {
+  std::string out = "[\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ReportRow& r = rows[i];
+    const StateStats& s = r.stats;
+    out += fmt::format(
+        "  {{\"preset\": \"{}\", \"state\": \"{}\", \"R\": {}, \"L_ms\": {}, \"share_at_partner\": {}, "
+        "\"share_tolerance\": {}, \"mean_look_ms\": {}, \"looks\": {}, \"censored_looks\": {}, "
+        "\"mean_averted_ms\": {}, \"saccades_per_min\": {}, \"mean_saccade_deg\": {}, "
+        "\"blinks_per_min\": {}, \"time_s\": {}}}{}\n",
+        r.preset, gaze::speech_state_name(r.state), json_number(r.share_R), json_number(r.mean_look_target_ms),
+        json_number(s.share()), json_number(r.share_tolerance),
+        s.looks > 0 ? json_number(s.mean_look_ms()) : "null", s.looks, s.censored_looks,
+        s.averts > 0 ? json_number(s.mean_averted_ms()) : "null", json_number(s.per_min(s.shifts)),
+        json_number(s.mean_shift_deg()), json_number(s.per_min(s.blinks)), json_number(s.time_s),
+        i + 1 < rows.size() ? "," : "");
+  }
+  out += "]\n";
+  return out;
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,30 @@
+// The per-frame trace of gaze-sim as CSV: one row per seat and frame.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "gazesim/simulation.hpp"
+
+namespace mesen::app {
+
+class TraceCsv {
+ public:
+  // Throws std::runtime_error naming the file when it cannot be created.
+  TraceCsv(const std::string& path, std::string preset);
+  ~TraceCsv();
+  TraceCsv(const TraceCsv&) = delete;
+  TraceCsv& operator=(const TraceCsv&) = delete;
+
+  void add(const FrameRecord& frame);
+  // Flushes and closes; throws when the disk refused part of it.
+  void close();
+
+ private:
+  std::string path_;
+  std::string preset_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+};
+
+}  // namespace mesen::app
