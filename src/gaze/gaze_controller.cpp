@@ -159,6 +159,11 @@ GazeOutput GazeController::update(double dt_s, const GazeInputs& in) {
     started_ = true;
   }
   advance_episodes(in, state);
+  // §3: the floor moved without this seat's state changing (another person took the turn);
+  // the episode goes on, at the right person. With two seats the partner never goes stale.
+  if (target_.kind != TargetKind::Camera && target_.seat >= 0 &&
+      !is_eligible_partner(in.seats, in.self_seat, state, target_.seat))
+    take_target(in, state, looking_);
   if (target_changed_) draw_personality();
   if (target_.at_partner() && target_.seat >= 0 && target_.seat < n)
     last_looked_s_[target_.seat] = now_s_;

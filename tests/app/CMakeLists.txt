@@ -1,0 +1,51 @@
+mesen_test(gazesim_unit_tests unit
+  seat_recorder_test.cpp
+  report_test.cpp
+)
+target_link_libraries(gazesim_unit_tests PRIVATE mesen_gazesim)
+
+mesen_test(gazesim_stats_tests stats
+  conversation_stats_test.cpp
+  many_seats_test.cpp
+  natural_figures_test.cpp
+)
+target_link_libraries(gazesim_stats_tests PRIVATE mesen_gazesim)
+
+# The executable as a user runs it: exit status (OK or FAILS) and, optionally, a regular
+# expression that stdout+stderr must match.
+set(MESEN $<TARGET_FILE:mesen>)
+function(mesen_cli_test name expect)
+  cmake_parse_arguments(T "" "MATCH" "" ${ARGN})
+  list(JOIN T_UNPARSED_ARGUMENTS "|" command)  # run_cli.cmake splits it again
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" -DEXPECT=${expect} "-DMATCH=${T_MATCH}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# Worked values of GAZE_MODEL.md §1 (α = β = 1).
+mesen_cli_test(gaze_split_20 OK ${MESEN} gaze-split --yaw 20 MATCH "^Ex=13.3333 Hx=6.66667 Ey=0 Hy=0\n$")
+mesen_cli_test(gaze_split_90 OK ${MESEN} gaze-split --alpha 1 --beta 1 --yaw -90 --pitch 15
+               MATCH "^Ex=0 Hx=-67.5 Ey=7.5 Hy=7.5\n$")
+mesen_cli_test(gaze_split_bad_alpha FAILS ${MESEN} gaze-split --alpha 2 --yaw 10 MATCH "--alpha")
+mesen_cli_test(gaze_split_needs_yaw FAILS ${MESEN} gaze-split MATCH "--yaw is required")
+mesen_cli_test(help OK ${MESEN} --help MATCH "gaze-sim")
+mesen_cli_test(gaze_sim_help OK ${MESEN} gaze-sim --help MATCH "--hold")
+mesen_cli_test(no_subcommand FAILS ${MESEN})
+mesen_cli_test(gaze_sim_missing_rttm FAILS ${MESEN} gaze-sim --rttm /nonexistent.rttm MATCH "nonexistent.rttm")
+mesen_cli_test(gaze_sim_bad_preset FAILS ${MESEN} gaze-sim --preset nope MATCH "--preset 'nope': unknown")
+mesen_cli_test(gaze_sim_bad_rttm FAILS ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/bad_fields.rttm
+               MATCH "labels file '.*bad_fields.rttm', line 3: start 'x1.5'")
+mesen_cli_test(gaze_sim_rttm OK ${MESEN} gaze-sim --preset paper --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm
+               MATCH "paper +listening")
+mesen_cli_test(gaze_sim_json OK ${MESEN} gaze-sim --minutes 2 --json
+               MATCH "^\\[\n  {\"preset\": \"paper\", \"state\": \"speech-start\", \"R\": 0.75, \"L_ms\": 1500, \"share_at_partner\": ")
+mesen_cli_test(gaze_sim_natural_figures OK ${MESEN} gaze-sim --minutes 3 --preset natural
+               MATCH "speaker looks at listener")
+mesen_cli_test(gaze_sim_out_blocked FAILS ${MESEN} gaze-sim --minutes 1 --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt MATCH "--out .*cannot create")
+
+# --out writes a trace and a plot that a script can read back.
+add_test(NAME cli.gaze_sim_out
+         COMMAND ${CMAKE_COMMAND} -DMESEN=${MESEN} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gaze_sim_out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gaze_sim_out.cmake)
+set_tests_properties(cli.gaze_sim_out PROPERTIES LABELS cli)

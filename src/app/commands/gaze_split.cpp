@@ -21,8 +21,9 @@ void add_gaze_split_command(CLI::App& app) {
       ->check(CLI::Range(-90.0, 90.0))->capture_default_str();
   cmd->callback([args] {
     const gaze::HeadEyeSplit s = gaze::split_gaze(args->yaw_deg, args->pitch_deg, args->alpha, args->beta);
-    fmt::print("Ex={:.6g} Hx={:.6g} Ey={:.6g} Hy={:.6g}\n", s.eye_yaw_deg, s.head_yaw_deg, s.eye_pitch_deg,
-               s.head_pitch_deg);
+    // + 0.0 turns −0 (0 · a negative angle) into 0 for printing.
+    fmt::print("Ex={:.6g} Hx={:.6g} Ey={:.6g} Hy={:.6g}\n", s.eye_yaw_deg + 0.0, s.head_yaw_deg + 0.0,
+               s.eye_pitch_deg + 0.0, s.head_pitch_deg + 0.0);
   });
 }
 
