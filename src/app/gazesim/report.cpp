@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kHoldShareTolerance = 0.02;  // GAZE_MODEL.md §6
 constexpr double kHoldLookTolerance = 0.05;
+constexpr double kMinJudgedTimeS = 30.0;
 
 bool within_relative(double measured, double target, double tolerance) {
   return std::fabs(measured - target) <= tolerance * std::fabs(target);
@@ -93,6 +94,7 @@ std::string format_table(const std::vector<ReportRow>& rows, RunMode mode) {
   for (const ReportRow& r : rows) {
     const StateStats& s = r.stats;
     std::string check = r.share_ok ? "share ok" : "SHARE OFF";
+    if (mode == RunMode::Timeline && s.time_s < kMinJudgedTimeS) check = "too little time to judge";
     if (mode == RunMode::Hold) check += r.look_ok ? ", look ok" : ", LOOK OFF";
     out += fmt::format("{:<8} {:<13} {:>7.1f} {:>5.2f} {:>7.3f} ± {:<5.3f} {:>7.0f} {:>13.0f} {:>6} {:>9} {:>9.0f} "
                        "{:>4.1f} ({:>4.1f}) {:>6.1f}  {}\n",
