@@ -1,6 +1,7 @@
 // Collects what the figures need while a simulation runs, then lays out the panels.
 #include "gazesim/figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesen/gaze/head_eye_split.hpp"
@@ -71,8 +72,15 @@ std::vector<Panel> FigureRecorder::panels() const {
     p.y_label = "yaw relative to torso [deg]";
     p.x_min = 0.0;
     p.x_max = window_s_;
-    p.y_min = -40.0;
-    p.y_max = 60.0;
+    // Round the data's range out to tens of degrees.
+    double low = -10.0, high = 30.0;
+    for (const auto* v : {&tl.target, &tl.head, &tl.eye, &tl.gaze})
+      for (double y : *v) {
+        low = std::min(low, y);
+        high = std::max(high, y);
+      }
+    p.y_min = 10.0 * std::floor(low / 10.0);
+    p.y_max = 10.0 * std::ceil(high / 10.0);
     p.bands = tl.bands;
     p.series = {{"target V_x", kTarget, tl.t, tl.target, false, 1.2},
                 {"head H_x", kHead, tl.t, tl.head, false, 2.0},
