@@ -150,7 +150,7 @@ void add_gaze_sim_command(CLI::App& app) {
       "and the human figures of GAZE_MODEL.md §5");
   cmd->add_option("--preset", a->preset, "paper, natural or both")->capture_default_str();
   cmd->add_option("--seats", a->seats, "number of seats for a generated conversation or --hold")
-      ->check(CLI::Range(1, 16))->capture_default_str();
+      ->check(CLI::Range(2, 16))->capture_default_str();
   cmd->add_option("--minutes", a->minutes, "length of the generated conversation, or of each held state")
       ->check(CLI::Range(0.05, 10000.0))->capture_default_str();
   cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->capture_default_str();

@@ -19,14 +19,14 @@ struct Cast {
   std::vector<gaze::SeatPoints> points;
 };
 
-Cast make_cast(const SimulationSetup& setup, double dt_s) {
+Cast make_cast(const SimulationSetup& setup, double dt_s, std::uint64_t seed) {
   Cast cast;
   const int n = setup.layout.seats();
   for (int k = 0; k < n; ++k) {
     gaze::Personality who = setup.personalities.empty()
                                 ? gaze::Personality{}
                                 : setup.personalities[std::min<std::size_t>(k, setup.personalities.size() - 1)];
-    cast.controllers.emplace_back(setup.preset, who, gaze::derive_seed(setup.seed, 100 + k));
+    cast.controllers.emplace_back(setup.preset, who, gaze::derive_seed(seed, 100 + k));
     cast.recorders.emplace_back(setup.preset, dt_s);
     gaze::SeatPoints p;
     p.face_world_m = world_point(setup.layout.world_from_torso[k], setup.layout.torso_eyes_m);
@@ -74,7 +74,7 @@ long frame_count(double length_s, double fps) {
 SimulationStats simulate_timeline(const SimulationSetup& setup, const speech::VoiceActivity& activity,
                                   const FrameSink& sink) {
   const double dt_s = 1.0 / setup.fps;
-  Cast cast = make_cast(setup, dt_s);
+  Cast cast = make_cast(setup, dt_s, setup.seed);
   const int n = setup.layout.seats();
   gaze::SpeechStateRules rules;
   rules.turn_yielding = setup.preset.turn_yielding;
@@ -106,7 +106,8 @@ SpeechState counterpart_state(SpeechState state) {
 SimulationStats simulate_hold(const SimulationSetup& setup, SpeechState state, double length_s,
                               const FrameSink& sink) {
   const double dt_s = 1.0 / setup.fps;
-  Cast cast = make_cast(setup, dt_s);
+  // Each held state gets its own random stream, so the rows of a --hold table are independent.
+  Cast cast = make_cast(setup, dt_s, gaze::derive_seed(setup.seed, 1000 + static_cast<int>(state)));
   for (int k = 0; k < setup.layout.seats(); ++k)
     cast.points[k].state = k == 0 ? state : counterpart_state(state);
   const long frames = frame_count(length_s, setup.fps);
