@@ -1,9 +1,14 @@
-# mesen_speech: who speaks when. For now: voice-activity timelines (RTTM, generated
-# conversations); audio capture, VAD and lip sync come with issue 3.
+# mesen_speech: who speaks when, from voice-activity timelines (RTTM, generated conversations)
+# and from audio (files, capture): VAD, crosstalk gate, speech states, lip sync.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+
 add_library(mesen_speech
   voice_activity.cpp
   rttm.cpp
   conversation_generator.cpp
+  audio_file.cpp
 )
 target_include_directories(mesen_speech PUBLIC include)
-target_link_libraries(mesen_speech PUBLIC mesen_gaze PRIVATE fmt::fmt mesen_warnings)
+target_link_libraries(mesen_speech PUBLIC mesen_gaze
+                      PRIVATE fmt::fmt PkgConfig::SNDFILE PkgConfig::SAMPLERATE mesen_warnings)
