@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "mesen 0.1.0");
   mesen::app::add_gaze_split_command(app);
   mesen::app::add_gaze_sim_command(app);
+  mesen::app::add_vad_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,62 @@
+// Who is speaking, every 10 ms, from one mic per seat: frame power → noise floor → crosstalk
+// gate → VAD per seat, and lip-sync weights from each seat's own mic. Time comes in with the
+// samples (frame index × 10 ms); nothing here reads a clock.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "mesen/speech/crosstalk_gate.hpp"
+#include "mesen/speech/frame_power.hpp"
+#include "mesen/speech/lip_sync.hpp"
+#include "mesen/speech/noise_floor.hpp"
+#include "mesen/speech/vad.hpp"
+#include "mesen/speech/voice_activity.hpp"
+#include "mesen/speech/voice_frame.hpp"
+#include "mesen/speech/audio_clip.hpp"
+
+namespace mesen::speech {
+
+struct DetectorConfig {
+  CrosstalkGateConfig gate;
+  VadConfig vad;
+  double noise_window_s = 3.0;
+  double min_floor_dbfs = -100.0;  // digital silence does not make every sound speech
+  bool gate_enabled = true;        // off: each channel on its own (for comparison)
+  bool lip_sync = true;
+};
+
+class SpeakerDetector {
+ public:
+  SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig config = {});
+
+  int hop_samples() const { return hop_; }
+  // hops[k]: exactly hop_samples() new samples of seat k's mic. Returns one frame per seat.
+  std::span<const VoiceFrame> push(std::span<const std::span<const float>> hops);
+
+ private:
+  int seats_;
+  int hop_;
+  DetectorConfig config_;
+  long frame_ = 0;
+  std::vector<FramePower> power_;
+  std::vector<NoiseFloor> floor_;
+  CrosstalkGate gate_;
+  std::vector<Vad> vad_;
+  std::vector<LipSync> lips_;
+  std::vector<double> power_now_, floor_now_, own_now_;
+  std::vector<VoiceFrame> frames_;
+};
+
+// Runs the detector over a whole clip (one channel per seat): every frame, and the speech
+// intervals per seat.
+struct Detection {
+  std::vector<std::vector<VoiceFrame>> frames;  // [seat][frame]
+  VoiceActivity activity;
+};
+Detection detect(const AudioClip& clip, const DetectorConfig& config = {});
+
+// Speech intervals from per-frame flags (frame i covers [i, i + 1) × 10 ms).
+VoiceActivity activity_from_flags(const std::vector<std::vector<bool>>& flags, double frame_s);
+
+}  // namespace mesen::speech

@@ -1,0 +1,97 @@
+// The detection pipeline, live (push) and over a file (detect).
+#include "mesen/speech/speaker_detector.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace mesen::speech {
+
+SpeakerDetector::SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig config)
+    : seats_(seats),
+      hop_(sample_rate_hz / 100),
+      config_(config),
+      gate_(seats, config.gate),
+      power_now_(seats),
+      floor_now_(seats),
+      own_now_(seats),
+      frames_(seats) {
+  for (int k = 0; k < seats; ++k) {
+    power_.emplace_back(sample_rate_hz);
+    floor_.emplace_back(config.noise_window_s);
+    vad_.emplace_back(config.vad);
+    lips_.emplace_back(sample_rate_hz);
+  }
+}
+
+std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<const float>> hops) {
+  const double min_floor = db_to_power(config_.min_floor_dbfs);
+  for (int k = 0; k < seats_; ++k) {
+    power_now_[k] = k < static_cast<int>(hops.size()) ? power_[k].push(hops[k]) : 0.0;
+    floor_now_[k] = std::max(floor_[k].push(power_now_[k]), min_floor);
+  }
+  if (config_.gate_enabled) {
+    gate_.push(power_now_, floor_now_, own_now_);
+  } else {
+    for (int k = 0; k < seats_; ++k) own_now_[k] = std::max(0.0, power_now_[k] - floor_now_[k]);
+  }
+  for (int k = 0; k < seats_; ++k) {
+    VoiceFrame& f = frames_[k];
+    f.t_s = static_cast<double>(frame_) * kFrameS;
+    f.level_dbfs = power_to_db(power_now_[k]);
+    f.noise_floor_dbfs = power_to_db(floor_now_[k]);
+    f.own_snr_db = power_to_db(own_now_[k] / floor_now_[k]);
+    f.speaking = vad_[k].push(f.own_snr_db);
+    if (config_.lip_sync && k < static_cast<int>(hops.size()))
+      f.visemes = lips_[k].push(hops[k], f.speaking, f.own_snr_db);
+  }
+  ++frame_;
+  return frames_;
+}
+
+VoiceActivity activity_from_flags(const std::vector<std::vector<bool>>& flags, double frame_s) {
+  VoiceActivity activity;
+  for (std::size_t k = 0; k < flags.size(); ++k) {
+    activity.seat_names.push_back(fmt::format("seat{}", k));
+    std::vector<Interval> intervals;
+    long start = -1;
+    const long n = static_cast<long>(flags[k].size());
+    for (long i = 0; i <= n; ++i) {
+      const bool on = i < n && flags[k][i];
+      if (on && start < 0) start = i;
+      if (!on && start >= 0) {
+        intervals.push_back({static_cast<double>(start) * frame_s, static_cast<double>(i) * frame_s});
+        start = -1;
+      }
+    }
+    activity.per_seat.push_back(std::move(intervals));
+    activity.length_s = std::max(activity.length_s, static_cast<double>(n) * frame_s);
+  }
+  return activity;
+}
+
+Detection detect(const AudioClip& clip, const DetectorConfig& config) {
+  SpeakerDetector detector(clip.channels, clip.sample_rate_hz, config);
+  const int hop = detector.hop_samples();
+  const std::size_t frames = clip.frames() / hop;
+  Detection out;
+  out.frames.assign(clip.channels, {});
+  std::vector<std::vector<float>> hop_samples(clip.channels, std::vector<float>(hop));
+  std::vector<std::span<const float>> hops(clip.channels);
+  std::vector<std::vector<bool>> flags(clip.channels);
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (int k = 0; k < clip.channels; ++k) {
+      for (int i = 0; i < hop; ++i) hop_samples[k][i] = clip.at(f * hop + i, k);
+      hops[k] = hop_samples[k];
+    }
+    const auto result = detector.push(hops);
+    for (int k = 0; k < clip.channels; ++k) {
+      out.frames[k].push_back(result[k]);
+      flags[k].push_back(result[k].speaking);
+    }
+  }
+  out.activity = activity_from_flags(flags, kFrameS);
+  return out;
+}
+
+}  // namespace mesen::speech
