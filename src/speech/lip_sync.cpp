@@ -12,6 +12,8 @@ namespace {
 
 constexpr int kLpcOrder = 12;
 constexpr int kAnalysisRateHz = 16000;
+// Milder than the usual 0.97: a strong tilt pushes the envelope's low peaks (F1 of i, u) up.
+constexpr double kPreEmphasis = 0.5;
 
 struct VowelTemplate {
   double f1_hz, f2_hz;
@@ -52,7 +54,7 @@ Formants estimate_formants(std::span<const float> frame, int sample_rate_hz) {
   // Pre-emphasis and a Hamming window.
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double emphasised = frame[i] - (i > 0 ? 0.97 * frame[i - 1] : 0.0);
+    const double emphasised = frame[i] - (i > 0 ? kPreEmphasis * frame[i - 1] : 0.0);
     x[i] = emphasised * (0.54 - 0.46 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n - 1)));
   }
   std::array<double, kLpcOrder + 1> r{};

@@ -15,6 +15,8 @@ SpeakerDetector::SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig c
       power_now_(seats),
       floor_now_(seats),
       own_now_(seats),
+      others_(seats, OthersSpeech::Silent),
+      onset_frame_(seats, 0),
       frames_(seats) {
   for (int k = 0; k < seats; ++k) {
     power_.emplace_back(sample_rate_hz);
@@ -36,12 +38,25 @@ std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<cons
     for (int k = 0; k < seats_; ++k) own_now_[k] = std::max(0.0, power_now_[k] - floor_now_[k]);
   }
   for (int k = 0; k < seats_; ++k) {
+    // From the previous frame's decisions: did someone begin speaking after k went quiet?
+    const long quiet_since = frame_ - 1 - vad_[k].quiet_frames();
+    OthersSpeech others = OthersSpeech::Silent;
+    for (int j = 0; j < seats_; ++j) {
+      if (j == k || !frames_[j].speaking) continue;
+      if (onset_frame_[j] > quiet_since) others = OthersSpeech::TookFloor;
+      else if (others == OthersSpeech::Silent) others = OthersSpeech::Speaking;
+    }
+    others_[k] = others;
+  }
+  for (int k = 0; k < seats_; ++k) {
     VoiceFrame& f = frames_[k];
     f.t_s = static_cast<double>(frame_) * kFrameS;
     f.level_dbfs = power_to_db(power_now_[k]);
     f.noise_floor_dbfs = power_to_db(floor_now_[k]);
     f.own_snr_db = power_to_db(own_now_[k] / floor_now_[k]);
-    f.speaking = vad_[k].push(f.own_snr_db);
+    const bool was_speaking = f.speaking;
+    f.speaking = vad_[k].push(f.own_snr_db, others_[k]);
+    if (f.speaking && !was_speaking) onset_frame_[k] = frame_;
     if (config_.lip_sync && k < static_cast<int>(hops.size()))
       f.visemes = lips_[k].push(hops[k], f.speaking, f.own_snr_db);
   }

@@ -6,8 +6,11 @@
 
 namespace mesen::speech {
 
-bool Vad::push(double own_snr_db) {
-  const int hangover_frames = static_cast<int>(std::lround(config_.hangover_s / 0.010));
+bool Vad::push(double own_snr_db, OthersSpeech others) {
+  const double hangover_s = others == OthersSpeech::Silent ? config_.hangover_s
+                            : others == OthersSpeech::Speaking ? config_.overlap_hangover_s
+                                                               : 0.010 * config_.yield_after_frames;
+  const int hangover_frames = static_cast<int>(std::lround(hangover_s / 0.010));
   if (!speaking_) {
     if (own_snr_db >= config_.on_snr_db) {
       speaking_ = true;

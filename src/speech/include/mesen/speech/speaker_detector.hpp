@@ -45,6 +45,8 @@ class SpeakerDetector {
   std::vector<Vad> vad_;
   std::vector<LipSync> lips_;
   std::vector<double> power_now_, floor_now_, own_now_;
+  std::vector<OthersSpeech> others_;
+  std::vector<long> onset_frame_;
   std::vector<VoiceFrame> frames_;
 };
 
