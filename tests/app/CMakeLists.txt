@@ -49,3 +49,13 @@ add_test(NAME cli.gaze_sim_out
          COMMAND ${CMAKE_COMMAND} -DMESEN=${MESEN} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gaze_sim_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gaze_sim_out.cmake)
 set_tests_properties(cli.gaze_sim_out PROPERTIES LABELS cli)
+
+# vad and vad-eval on bad input: a clear message naming the file, never a crash.
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
+mesen_cli_test(vad_mono FAILS ${MESEN} vad --audio ${DATA}/mono.wav MATCH "mono.wav': 1 channel.*one channel per seat")
+mesen_cli_test(vad_empty FAILS ${MESEN} vad --audio ${DATA}/empty.wav MATCH "empty.wav': (it holds no samples|cannot read)")
+mesen_cli_test(vad_nan FAILS ${MESEN} vad --audio ${DATA}/nan.wav MATCH "nan.wav': sample 1234 of channel 1 is not a number")
+mesen_cli_test(vad_truncated FAILS ${MESEN} vad --audio ${DATA}/truncated.flac MATCH "truncated.flac': cannot read it")
+mesen_cli_test(vad_missing FAILS ${MESEN} vad --audio /nonexistent.flac MATCH "nonexistent.flac")
+mesen_cli_test(vad_eval_needs_labels FAILS ${MESEN} vad-eval --audio ${DATA}/nan.wav MATCH "--labels is required")
+mesen_cli_test(vad_help OK ${MESEN} vad --help MATCH "--audio")
