@@ -13,7 +13,9 @@
 #include "gazesim/report.hpp"
 #include "gazesim/simulation.hpp"
 #include "gazesim/trace_csv.hpp"
+#include "mesen/speech/audio_file.hpp"
 #include "mesen/speech/conversation_generator.hpp"
+#include "mesen/speech/speaker_detector.hpp"
 #include "mesen/speech/rttm.hpp"
 
 namespace mesen::app {
@@ -25,6 +27,7 @@ struct GazeSimArgs {
   double minutes = 20.0;
   std::uint64_t seed = 1;
   std::string rttm;
+  std::string audio;
   bool hold = false;
   std::string out_dir;
   bool json = false;
@@ -59,7 +62,13 @@ void run(const GazeSimArgs& a) {
   const std::vector<gaze::GazePreset> presets = presets_from(a.preset);
   std::optional<speech::VoiceActivity> activity;
   if (!a.hold) {
-    if (!a.rttm.empty()) {
+    if (!a.audio.empty()) {
+      const speech::AudioClip clip = speech::read_audio_file(a.audio);
+      if (clip.channels < 2)
+        throw std::runtime_error(fmt::format("audio file '{}': {} channel; gaze-sim needs one mic per seat (two or more)",
+                                             a.audio, clip.channels));
+      activity = speech::detect(clip).activity;  // who speaks, as mesen hears it
+    } else if (!a.rttm.empty()) {
       activity = speech::read_rttm(a.rttm);
       if (activity->seats() < 2)
         throw std::runtime_error(fmt::format("labels file '{}': only one speaker; a conversation needs two or more", a.rttm));
@@ -86,7 +95,8 @@ void run(const GazeSimArgs& a) {
     else
       text += fmt::format("gaze-sim: {} seats, {:.1f} min of {}, seed {}, {:.0f} Hz\n\n", activity->seats(),
                           activity->length_s / 60.0,
-                          a.rttm.empty() ? std::string("generated conversation") : "'" + a.rttm + "'", a.seed, a.fps);
+                          !a.audio.empty() ? "speech detected in '" + a.audio + "'"
+                          : a.rttm.empty() ? std::string("generated conversation") : "'" + a.rttm + "'", a.seed, a.fps);
   }
   std::string figures_text;
   for (const gaze::GazePreset& preset : presets) {
@@ -156,6 +166,9 @@ void add_gaze_sim_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->capture_default_str();
   cmd->add_option("--rttm", a->rttm, "per-seat voice activity (RTTM; speakers seat0, seat1, … or any names)")
       ->check(CLI::ExistingFile);
+  auto* audio = cmd->add_option("--audio", a->audio, "a recording with one mic per seat: who speaks is detected from it")
+                    ->check(CLI::ExistingFile);
+  audio->excludes(cmd->get_option("--rttm"));
   cmd->add_flag("--hold", a->hold, "hold each speech state for --minutes in turn (share → R, mean look → L)");
   cmd->add_option("--out", a->out_dir, "write trace_<preset>.csv and gaze_sim.png into this directory");
   cmd->add_flag("--json", a->json, "print the table as JSON (a list of rows)");
