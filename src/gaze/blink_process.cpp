@@ -26,6 +26,7 @@ bool BlinkProcess::update(double now_s, double rate_per_min, double shift_amplit
                         : 1e300;
   }
   if (next_blink_s_ > 1e299 && rate_per_min > 0.0) schedule_next(now_s, rate_per_min, rng);  // rate was 0
+  if (now_s - next_blink_s_ > 30.0) schedule_next(now_s, rate_per_min, rng);  // after a stall: no replay
   const double blink_length_s = (law_.closing_ms + law_.closed_ms + law_.opening_ms) / 1000.0;
   const bool blinking = now_s < blink_begin_s_ + blink_length_s;
   bool start = false;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "mesen/gaze/episodes.hpp"
 #include "mesen/gaze/head_eye_split.hpp"
@@ -16,6 +17,10 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMinEpisodeS = 1e-3;  // keeps a degenerate preset (L = 0) from spinning
+constexpr double kMaxDtS = 1.0;        // a longer stall is taken as one second
+constexpr double kCatchUpS = 30.0;     // further behind than this, the process starts afresh
+constexpr double kMinVergenceDistanceM = 0.1;
+constexpr double kHeadGoalJumpDeg = 5.0;  // a goal that jumps this far in a frame starts a new move
 
 Angles2 direction_of(const glm::dvec3& v) {
   return {std::atan2(v.x, v.z) * kDegPerRad, std::atan2(v.y, std::hypot(v.x, v.z)) * kDegPerRad};
@@ -104,7 +109,7 @@ void GazeController::advance_episodes(const GazeInputs& in, SpeechState state) {
   }
 }
 
-glm::dvec3 GazeController::torso_from_eyes(const GazeInputs& in, const glm::dvec3& world_m) const {
+glm::dvec3 GazeController::eyes_from_world(const GazeInputs& in, const glm::dvec3& world_m) const {
   const glm::dvec3 torso_m = glm::conjugate(in.world_from_torso.orientation) *
                              (world_m - in.world_from_torso.position_m);
   return torso_m - in.torso_eyes_m;
@@ -114,39 +119,45 @@ GazeController::Resolved GazeController::resolve(const GazeInputs& in, const Gaz
   const int n = static_cast<int>(in.seats.size());
   const bool seat_ok = target.seat >= 0 && target.seat < n;
   if (target.kind == TargetKind::Camera && in.camera_world_m) {
-    const glm::dvec3 v = torso_from_eyes(in, *in.camera_world_m);
+    const glm::dvec3 v = eyes_from_world(in, *in.camera_world_m);
     return {v, direction_of(v)};
   }
   if (seat_ok && target.kind == TargetKind::Face) {
-    const glm::dvec3 v = torso_from_eyes(in, in.seats[target.seat].face_world_m);
+    const glm::dvec3 v = eyes_from_world(in, in.seats[target.seat].face_world_m);
     return {v, direction_of(v)};
   }
   if (seat_ok && target.kind == TargetKind::UpperBody) {
-    const glm::dvec3 v = torso_from_eyes(in, in.seats[target.seat].chest_world_m);
+    const glm::dvec3 v = eyes_from_world(in, in.seats[target.seat].chest_world_m);
     return {v, direction_of(v)};
   }
   // Averted (or a partner who left): offset from the partner's face, or from straight ahead.
   glm::dvec3 base{0.0, 0.0, 2.0};
-  if (seat_ok) base = torso_from_eyes(in, in.seats[target.seat].face_world_m);
-  const Angles2 direction =
-      direction_of(base) + Angles2{target.avert_yaw_deg, target.avert_pitch_deg};
+  if (seat_ok) base = eyes_from_world(in, in.seats[target.seat].face_world_m);
+  Angles2 direction = direction_of(base) + Angles2{target.avert_yaw_deg, target.avert_pitch_deg};
+  direction.yaw_deg = wrap_deg(direction.yaw_deg);
+  direction.pitch_deg = std::clamp(direction.pitch_deg, -89.0, 89.0);
   return {unit_from(direction) * glm::length(base), direction};
 }
 
 void GazeController::add_vergence(const Resolved& target, GazeOutput& out) const {
   // §4 vergence: each eye aims at the point itself. The head pivot is taken at the eyes'
   // midpoint, close enough for the few tenths of a degree this changes.
-  const glm::dvec3 in_head = head_from_torso(head_, target.torso_from_eyes_m);
+  const glm::dvec3 in_head = head_from_torso(head_, target.in_eyes_m);
+  if (glm::length(in_head) < kMinVergenceDistanceM) return;  // no point to converge on
   const Angles2 cyclopean = direction_of(in_head);
   const glm::dvec3 half_ipd{preset_.interpupillary_m / 2.0, 0.0, 0.0};  // left eye at +X
-  const Angles2 left = direction_of(in_head - half_ipd) - cyclopean;
-  const Angles2 right = direction_of(in_head + half_ipd) - cyclopean;
-  out.left_eye = {out.left_eye.yaw_deg + left.yaw_deg, out.left_eye.pitch_deg + left.pitch_deg};
-  out.right_eye = {out.right_eye.yaw_deg + right.yaw_deg, out.right_eye.pitch_deg + right.pitch_deg};
+  const Angles2 left = wrapped_difference(direction_of(in_head - half_ipd), cyclopean);
+  const Angles2 right = wrapped_difference(direction_of(in_head + half_ipd), cyclopean);
+  const Angles2 left_eye = clamp_to_eye_range(Angles2{out.left_eye.yaw_deg, out.left_eye.pitch_deg} + left, preset_.dyn);
+  const Angles2 right_eye = clamp_to_eye_range(Angles2{out.right_eye.yaw_deg, out.right_eye.pitch_deg} + right, preset_.dyn);
+  out.left_eye = {left_eye.yaw_deg, left_eye.pitch_deg};
+  out.right_eye = {right_eye.yaw_deg, right_eye.pitch_deg};
 }
 
 GazeOutput GazeController::update(double dt_s, const GazeInputs& in) {
-  now_s_ += std::max(dt_s, 0.0);
+  // Time only moves forward, by a sane step (NaN, negative or a stall of minutes are not steps).
+  if (!(dt_s > 0.0)) dt_s = 0.0;
+  now_s_ += std::min(dt_s, kMaxDtS);
   const int n = static_cast<int>(in.seats.size());
   if (static_cast<int>(last_looked_s_.size()) != n) last_looked_s_.assign(n, -1e9);
   const SpeechState state =
@@ -158,12 +169,16 @@ GazeOutput GazeController::update(double dt_s, const GazeInputs& in) {
     redecide_episode(in, state);
     started_ = true;
   }
+  // Nobody watched the process for a long while (a stall): a fresh stationary draw is its
+  // exact law, and cheaper than replaying every episode missed.
+  if (now_s_ - episode_end_s_ > kCatchUpS) redecide_episode(in, state);
   advance_episodes(in, state);
   // §3: the floor moved without this seat's state changing (another person took the turn);
   // the episode goes on, at the right person. With two seats the partner never goes stale.
-  if (target_.kind != TargetKind::Camera && target_.seat >= 0 &&
-      !is_eligible_partner(in.seats, in.self_seat, state, target_.seat))
-    take_target(in, state, looking_);
+  const bool camera_gone = target_.kind == TargetKind::Camera && !in.camera_world_m;
+  const bool partner_stale = target_.kind != TargetKind::Camera && target_.seat >= 0 &&
+                             !is_eligible_partner(in.seats, in.self_seat, state, target_.seat);
+  if (camera_gone || partner_stale) take_target(in, state, looking_);
   if (target_changed_) draw_personality();
   if (target_.at_partner() && target_.seat >= 0 && target_.seat < n)
     last_looked_s_[target_.seat] = now_s_;
@@ -180,7 +195,7 @@ GazeOutput GazeController::update(double dt_s, const GazeInputs& in) {
   out.target_pitch_deg = aim.direction.pitch_deg;
   if (target_changed_) {
     out.shift_started = true;
-    out.shift_amplitude_deg = magnitude_deg(gaze_goal - (head_ + eye_));
+    out.shift_amplitude_deg = magnitude_deg(wrapped_difference(gaze_goal, head_ + eye_));
   }
 
   if (!preset_.dynamics) {
@@ -190,15 +205,24 @@ GazeOutput GazeController::update(double dt_s, const GazeInputs& in) {
     const Dynamics& dyn = preset_.dyn;
     if (target_changed_) {
       const Angles2 gaze_now = head_ + eye_;
-      gaze_move_ = {gaze_now, now_s_, saccade_duration_ms(magnitude_deg(gaze_goal - gaze_now), dyn) / 1000.0};
-      eye_move_ = {eye_, now_s_, gaze_move_.duration_s};
+      gaze_move_ = {gaze_now, now_s_,
+                    saccade_duration_ms(magnitude_deg(wrapped_difference(gaze_goal, gaze_now)), dyn) / 1000.0,
+                    Profile::HalfCosine};
+      eye_move_ = {eye_, now_s_, gaze_move_.duration_s, Profile::HalfCosine};
       head_move_ = {head_, now_s_ + dyn.head_latency_ms / 1000.0,
-                    head_duration_ms(magnitude_deg(head_goal - head_), dyn) / 1000.0};
+                    head_duration_ms(magnitude_deg(wrapped_difference(head_goal, head_)), dyn) / 1000.0};
+    } else if (head_move_.done(now_s_) &&
+               magnitude_deg(wrapped_difference(head_goal, last_head_goal_)) > kHeadGoalJumpDeg) {
+      // The goal jumped without a new target (the split's step at 130°, the torso turning):
+      // move there smoothly instead of snapping.
+      head_move_ = {head_, now_s_, head_duration_ms(magnitude_deg(wrapped_difference(head_goal, head_)), dyn) / 1000.0};
     }
+    last_head_goal_ = head_goal;
     head_ = head_move_.at(now_s_, head_goal);
     // With VOR the eyes hold the gaze direction against the moving head; without it they
     // make their own move relative to the head and the gaze drifts while the head turns.
-    const Angles2 eye = dyn.vor ? gaze_move_.at(now_s_, gaze_goal) - head_ : eye_move_.at(now_s_, eye_goal);
+    const Angles2 eye = dyn.vor ? wrapped_difference(gaze_move_.at(now_s_, gaze_goal), head_)
+                                : eye_move_.at(now_s_, eye_goal);
     eye_ = clamp_to_eye_range(eye, dyn);
   }
 
@@ -219,8 +243,8 @@ GazeOutput GazeController::update(double dt_s, const GazeInputs& in) {
     out.blink_started = blinks_.update(now_s_, rate, out.shift_amplitude_deg, rng_);
     const double blink = blinks_.closure(now_s_);
     const double eye_pitch = 0.5 * (out.left_eye.pitch_deg + out.right_eye.pitch_deg);
-    const double droop = law.lid_follows_pitch *
-                         std::clamp(-eye_pitch / preset_.dyn.eye_pitch_down_limit_deg, 0.0, 1.0);
+    const double down_range_deg = std::max(preset_.dyn.eye_pitch_down_limit_deg, 1.0);
+    const double droop = law.lid_follows_pitch * std::clamp(-eye_pitch / down_range_deg, 0.0, 1.0);
     out.eyelid_closure = blink + (1.0 - blink) * droop;
   }
   return out;

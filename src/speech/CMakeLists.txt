@@ -21,3 +21,25 @@ add_library(mesen_speech
 target_include_directories(mesen_speech PUBLIC include)
 target_link_libraries(mesen_speech PUBLIC mesen_gaze
                       PRIVATE fmt::fmt PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::WEBRTC_APM mesen_warnings)
+
+# Live capture (PortAudio; ALSA and JACK only to quiet their stderr chatter while PortAudio probes).
+pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
+pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
+pkg_check_modules(JACK REQUIRED IMPORTED_TARGET jack)
+target_sources(mesen_speech PRIVATE
+  capture_ring.cpp
+  capture_framer.cpp
+  capture_devices.cpp
+  capture_portaudio.cpp
+  capture.cpp
+)
+target_link_libraries(mesen_speech PRIVATE PkgConfig::PORTAUDIO PkgConfig::ALSA PkgConfig::JACK)
+
+# Test speech (libespeak-ng) and the labelled two-mic conversations made from it.
+pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
+target_sources(mesen_speech PRIVATE
+  synth.cpp
+  conversation_lines.cpp
+  conversation_audio.cpp
+)
+target_link_libraries(mesen_speech PRIVATE PkgConfig::ESPEAK)

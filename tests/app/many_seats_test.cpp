@@ -66,7 +66,9 @@ TEST(ManySeats, ThreeSeatsFollowSectionThree) {
     ASSERT_GT(total, 1000) << "seat " << k;
     EXPECT_EQ(speaker_frames[k][k], 0);
     for (int j = 0; j < 3; ++j) {
-      if (j != k) EXPECT_GT(static_cast<double>(speaker_frames[k][j]) / static_cast<double>(total), 0.3) << k << " → " << j;
+      if (j != k) {
+        EXPECT_GT(static_cast<double>(speaker_frames[k][j]) / static_cast<double>(total), 0.3) << k << " → " << j;
+      }
     }
   }
   // Favouring the least recently looked-at listener: the next look goes to the other

@@ -21,19 +21,21 @@ std::vector<HumanFigure> figures_for(const mesen::gaze::GazePreset& preset, doub
   mesen::gaze::Personality host;
   host.is_host = true;
   setup.personalities = {host, mesen::gaze::Personality{}};
-  return human_figures(simulate_timeline(setup, mesen::speech::generate_conversation(shape)));
+  return human_figures(preset, simulate_timeline(setup, mesen::speech::generate_conversation(shape)));
 }
 
 }  // namespace
 
 TEST(NaturalFigures, LandWithinTenPercentOfHumanFigures) {
   const auto figures = figures_for(mesen::gaze::preset_natural(), 120.0, 21);
-  ASSERT_EQ(figures.size(), 5u);
+  ASSERT_EQ(figures.size(), 7u);  // five of §5 + evoked blinks + saccade peak velocity
   EXPECT_NEAR(figures[0].measured, 0.75, 0.075) << figures[0].name;
   EXPECT_NEAR(figures[1].measured, 0.41, 0.041) << figures[1].name;
   EXPECT_GT(figures[2].measured, 0.70) << figures[2].name;
   EXPECT_GT(figures[3].measured, 0.70) << figures[3].name;
   EXPECT_NEAR(figures[4].measured, 26.0, 2.6) << figures[4].name;
+  EXPECT_NEAR(figures[5].measured, 0.97, 0.097) << figures[5].name;  // blinks with shifts over 33°
+  EXPECT_TRUE(figures[6].ok) << figures[6].name;                     // saccade peak velocity
   for (const auto& f : figures) EXPECT_TRUE(f.ok) << f.name;
 }
 

@@ -7,3 +7,14 @@ mesen_test(speech_unit_tests unit
   vad_evaluation_test.cpp
 )
 target_link_libraries(speech_unit_tests PRIVATE mesen_speech)
+
+# Capture: the ring, framing and device matching, and the real PortAudio path on ALSA devices
+# that play files (virtual_alsa.hpp): no hardware, no sound server.
+mesen_test(speech_capture_tests unit
+  capture_ring_test.cpp
+  capture_framer_test.cpp
+  capture_devices_test.cpp
+  capture_alsa_test.cpp
+  virtual_alsa.cpp
+)
+target_link_libraries(speech_capture_tests PRIVATE mesen_speech fmt::fmt)

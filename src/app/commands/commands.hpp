@@ -8,5 +8,6 @@ namespace mesen::app {
 void add_gaze_split_command(CLI::App& app);
 void add_gaze_sim_command(CLI::App& app);
 void add_vad_commands(CLI::App& app);  // vad, vad-eval
+void add_audio_devices_command(CLI::App& app);
 
 }  // namespace mesen::app

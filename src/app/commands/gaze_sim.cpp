@@ -129,7 +129,7 @@ void run(const GazeSimArgs& a) {
       const SimulationStats stats = simulate_timeline(setup, *activity, sink);
       for (int s = 0; s < gaze::kSpeechStateCount; ++s)
         per_state.emplace_back(static_cast<gaze::SpeechState>(s), stats.state_total(static_cast<gaze::SpeechState>(s)));
-      figures_text += format_human_figures(preset.name, human_figures(stats)) + "\n";
+      figures_text += format_human_figures(preset.name, human_figures(preset, stats)) + "\n";
     }
     if (trace) trace->close();
     const auto rows = make_rows(preset, a.hold ? RunMode::Hold : RunMode::Timeline, per_state);
@@ -161,7 +161,7 @@ void add_gaze_sim_command(CLI::App& app) {
   cmd->add_option("--preset", a->preset, "paper, natural or both")->capture_default_str();
   cmd->add_option("--seats", a->seats, "number of seats for a generated conversation or --hold")
       ->check(CLI::Range(2, 16))->capture_default_str();
-  cmd->add_option("--minutes", a->minutes, "length of the generated conversation, or of each held state")
+  cmd->add_option("--minutes", a->minutes, "length of the generated conversation (default 20), or of each held state (default 120)")
       ->check(CLI::Range(0.05, 10000.0))->capture_default_str();
   cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->capture_default_str();
   cmd->add_option("--rttm", a->rttm, "per-seat voice activity (RTTM; speakers seat0, seat1, … or any names)")
@@ -178,7 +178,11 @@ void add_gaze_sim_command(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "simulation rate [Hz]")->check(CLI::Range(10.0, 1000.0))->capture_default_str();
   cmd->add_option("--plot-seconds", a->plot_seconds, "seconds of yaw drawn in the plot")
       ->check(CLI::Range(1.0, 600.0))->capture_default_str();
-  cmd->callback([a] { run(*a); });
+  cmd->callback([a, cmd] {
+    // §6: each state is held for hours; 20 minutes would leave ±5% on L only ~2.7σ wide.
+    if (a->hold && cmd->count("--minutes") == 0) a->minutes = 120.0;
+    run(*a);
+  });
 }
 
 }  // namespace mesen::app

@@ -1,6 +1,7 @@
 // Seat placement for simulations.
 #include "gazesim/layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 

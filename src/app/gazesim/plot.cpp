@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 #include <cairo.h>
@@ -75,7 +76,7 @@ void draw_panel(cairo_t* cr, const Panel& p, double top, double width, double he
   text(cr, (x0 + x1) / 2, y1 + 40, p.x_label, 13, 0.5);
   cairo_save(cr);
   cairo_translate(cr, 22, (y0 + y1) / 2);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -std::numbers::pi / 2);
   text(cr, 0, 0, p.y_label, 13, 0.5);
   cairo_restore(cr);
 
@@ -88,7 +89,7 @@ void draw_panel(cairo_t* cr, const Panel& p, double top, double width, double he
     const std::size_t n = std::min(s.x.size(), s.y.size());
     if (s.points) {
       for (std::size_t i = 0; i < n; ++i) {
-        cairo_arc(cr, px(s.x[i]), py(s.y[i]), 2.2, 0, 2 * M_PI);
+        cairo_arc(cr, px(s.x[i]), py(s.y[i]), 2.2, 0, 2 * std::numbers::pi);
         cairo_fill(cr);
       }
       continue;
@@ -107,7 +108,7 @@ void draw_panel(cairo_t* cr, const Panel& p, double top, double width, double he
   for (const Series& s : p.series) {
     set_color(cr, s.color);
     if (s.points) {
-      cairo_arc(cr, x1 + 27, ly - 4, 3, 0, 2 * M_PI);
+      cairo_arc(cr, x1 + 27, ly - 4, 3, 0, 2 * std::numbers::pi);
       cairo_fill(cr);
     } else {
       cairo_set_line_width(cr, 3);

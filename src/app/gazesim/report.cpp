@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "mesen/gaze/motion.hpp"
+
 namespace mesen::app {
 
 using gaze::SpeechState;
@@ -46,7 +48,7 @@ std::vector<ReportRow> make_rows(const gaze::GazePreset& preset, RunMode mode,
   return rows;
 }
 
-std::vector<HumanFigure> human_figures(const SimulationStats& stats) {
+std::vector<HumanFigure> human_figures(const gaze::GazePreset& preset, const SimulationStats& stats) {
   std::vector<HumanFigure> figures;
   const StateStats listening = stats.state_total(SpeechState::Listening);
   StateStats speaking;
@@ -81,6 +83,20 @@ std::vector<HumanFigure> human_figures(const SimulationStats& stats) {
                      fmt::format("≈ {:.0f}/min", kHumanBlinksPerMin), blink_rate,
                      fmt::format("{:.1f}/min", blink_rate),
                      within_relative(blink_rate, kHumanBlinksPerMin, 0.10)});
+  const double evoked = conversing.large_shifts > 0
+                            ? static_cast<double>(conversing.large_shifts_with_blink) / conversing.large_shifts
+                            : 0.0;
+  figures.push_back({"blink with gaze shifts over 33°", "Evinger et al. 1994", "≈ 97%", evoked,
+                     fmt::format("{:.1f}% of {}", 100 * evoked, conversing.large_shifts),
+                     conversing.large_shifts > 0 && within_relative(evoked, 0.97, 0.10)});
+  // The saccade profile's peak velocity at the run's mean amplitude, against the main sequence.
+  const double amplitude = conversing.mean_shift_deg();
+  const double peak = gaze::half_cosine_peak_velocity_deg_s(amplitude, gaze::saccade_duration_ms(amplitude, preset.dyn));
+  const double main_sequence = gaze::main_sequence_peak_velocity_deg_s(amplitude);
+  if (preset.dynamics)
+    figures.push_back({fmt::format("saccade peak velocity at {:.0f}° (model)", amplitude), "main sequence (REM)",
+                       fmt::format("≈ {:.0f}°/s", main_sequence), peak, fmt::format("{:.0f}°/s", peak),
+                       within_relative(peak, main_sequence, 0.10)});
   return figures;
 }
 
@@ -125,13 +141,13 @@ std::string format_json(const std::vector<ReportRow>& rows) {
         "  {{\"preset\": \"{}\", \"state\": \"{}\", \"R\": {}, \"L_ms\": {}, \"share_at_partner\": {}, "
         "\"share_tolerance\": {}, \"mean_look_ms\": {}, \"looks\": {}, \"censored_looks\": {}, "
         "\"mean_averted_ms\": {}, \"saccades_per_min\": {}, \"mean_saccade_deg\": {}, "
-        "\"blinks_per_min\": {}, \"time_s\": {}}}{}\n",
+        "\"blinks_per_min\": {}, \"time_s\": {}, \"share_ok\": {}, \"look_ok\": {}}}{}\n",
         r.preset, gaze::speech_state_name(r.state), json_number(r.share_R), json_number(r.mean_look_target_ms),
         json_number(s.share()), json_number(r.share_tolerance),
         s.looks > 0 ? json_number(s.mean_look_ms()) : "null", s.looks, s.censored_looks,
         s.averts > 0 ? json_number(s.mean_averted_ms()) : "null", json_number(s.per_min(s.shifts)),
         json_number(s.mean_shift_deg()), json_number(s.per_min(s.blinks)), json_number(s.time_s),
-        i + 1 < rows.size() ? "," : "");
+        r.share_ok, r.look_ok, i + 1 < rows.size() ? "," : "");
   }
   out += "]\n";
   return out;

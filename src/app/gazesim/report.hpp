@@ -19,7 +19,7 @@ struct ReportRow {
   double mean_look_target_ms = 0.0;
   StateStats stats;
   bool share_ok = false;  // within tolerance of R
-  bool look_ok = false;   // hold mode: mean look within ±5% of L (timeline: not judged)
+  bool look_ok = false;   // hold mode: mean look within ±5% of L (timeline: always false, not judged)
   double share_tolerance = 0.0;
 };
 
@@ -37,7 +37,7 @@ struct HumanFigure {
 };
 
 // The §5 comparison from a timeline run.
-std::vector<HumanFigure> human_figures(const SimulationStats& stats);
+std::vector<HumanFigure> human_figures(const gaze::GazePreset& preset, const SimulationStats& stats);
 
 std::string format_table(const std::vector<ReportRow>& rows, RunMode mode);
 std::string format_human_figures(const std::string& preset, const std::vector<HumanFigure>& figures);

@@ -27,6 +27,8 @@ void StateStats::add(const StateStats& o) {
   shifts += o.shifts;
   shift_amplitude_deg += o.shift_amplitude_deg;
   blinks += o.blinks;
+  large_shifts += o.large_shifts;
+  large_shifts_with_blink += o.large_shifts_with_blink;
 }
 
 StateStats SimulationStats::state_total(SpeechState state) const {
@@ -87,15 +89,16 @@ void SeatRecorder::add(SpeechState state, const gaze::GazeOutput& out) {
     if (!was_speaking && gaze::is_speaking(state)) {
       utterance_start_ = frame_;
       utterance_began_averted_ = !at;
+      utterance_was_long_ = false;
     } else if (was_speaking && !gaze::is_speaking(state) && utterance_start_ >= 0) {
-      const double length_s = static_cast<double>(frame_ - utterance_start_) * dt_s_;
-      if (length_s >= 5.0) {
+      if (utterance_was_long_) {
         ++utterances_.long_utterances;
         utterances_.began_averted += utterance_began_averted_ ? 1 : 0;
         utterances_.ended_at_partner += at ? 1 : 0;
       }
       utterance_start_ = -1;
     }
+    if (state == SpeechState::SpeakingLong) utterance_was_long_ = true;
     state_ = state;
     segment_start_ = frame_;
     ++stats_[static_cast<int>(state)].segments;
@@ -116,6 +119,11 @@ void SeatRecorder::add(SpeechState state, const gaze::GazeOutput& out) {
     s.shift_amplitude_deg += out.shift_amplitude_deg;
   }
   if (out.blink_started) ++s.blinks;
+  if (out.shift_started && out.shift_amplitude_deg > 33.0) {
+    ++s.large_shifts;
+    // A shift made while a blink is already under way is made behind closed lids too.
+    s.large_shifts_with_blink += out.blink_started || out.eyelid_closure > 0.5 ? 1 : 0;
+  }
   ++frame_;
   have_previous_ = true;
 }

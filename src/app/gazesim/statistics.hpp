@@ -24,6 +24,8 @@ struct StateStats {
   int shifts = 0;
   double shift_amplitude_deg = 0.0;  // summed
   int blinks = 0;
+  int large_shifts = 0;             // over 33° (Evinger et al. 1994)
+  int large_shifts_with_blink = 0;  // ... with a blink starting, or the lids already closed
 
   double share() const { return time_s > 0.0 ? at_partner_s / time_s : 0.0; }
   double mean_look_ms() const { return looks > 0 ? 1000.0 * look_s / looks : 0.0; }
@@ -82,6 +84,7 @@ class SeatRecorder {
   bool run_censored_start_ = true;
   long utterance_start_ = -1;
   bool utterance_began_averted_ = false;
+  bool utterance_was_long_ = false;  // reached SpeakingLong
 };
 
 }  // namespace mesen::app

@@ -26,7 +26,7 @@ class GazeController {
 
  private:
   struct Resolved {
-    glm::dvec3 torso_from_eyes_m;  // target relative to the eyes, torso axes
+    glm::dvec3 in_eyes_m;  // the target point relative to the eyes, in torso axes
     Angles2 direction;             // V_x, V_y
   };
 
@@ -34,7 +34,8 @@ class GazeController {
   void advance_episodes(const GazeInputs& in, SpeechState state);
   void take_target(const GazeInputs& in, SpeechState state, bool look);
   Resolved resolve(const GazeInputs& in, const GazeTarget& target) const;
-  glm::dvec3 torso_from_eyes(const GazeInputs& in, const glm::dvec3& world_m) const;
+  // A world point relative to the eyes (neutral head), in torso axes.
+  glm::dvec3 eyes_from_world(const GazeInputs& in, const glm::dvec3& world_m) const;
   void draw_personality();
   void add_vergence(const Resolved& target, GazeOutput& out) const;
 
@@ -61,6 +62,7 @@ class GazeController {
   Movement gaze_move_;
   Movement head_move_;
   Movement eye_move_;  // used when VOR is off
+  Angles2 last_head_goal_;
 };
 
 }  // namespace mesen::gaze

@@ -1,0 +1,13 @@
+// What the generated talkers say: English sentences and backchannels written for this project,
+// varied in length (a few words to a long clause) so turns of 1–20 s can be filled.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace mesen::speech::lines {
+
+std::span<const std::string_view> sentences();
+std::span<const std::string_view> backchannels();
+
+}  // namespace mesen::speech::lines
