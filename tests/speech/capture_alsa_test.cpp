@@ -40,10 +40,11 @@ bool eventually(const std::function<bool()>& done) {
   return true;
 }
 
-// Appends every frame waiting for `seat` to `out`.
+// Appends the frames waiting for `seat` to `out`, at most 50 (0.5 s): the file devices refill as
+// fast as they are read, so "all that waits" need not end.
 void drain(AudioCapture& capture, int seat, std::vector<float>& out) {
   std::vector<float> frame(static_cast<std::size_t>(capture.frame_samples()));
-  while (capture.read(seat, frame)) out.insert(out.end(), frame.begin(), frame.end());
+  for (int n = 0; n < 50 && capture.read(seat, frame); ++n) out.insert(out.end(), frame.begin(), frame.end());
 }
 
 // The int16 → float scaling PortAudio and the capture promise: x / 32768, exact for every x.
