@@ -59,3 +59,11 @@ mesen_cli_test(vad_truncated FAILS ${MESEN} vad --audio ${DATA}/truncated.flac M
 mesen_cli_test(vad_missing FAILS ${MESEN} vad --audio /nonexistent.flac MATCH "nonexistent.flac")
 mesen_cli_test(vad_eval_needs_labels FAILS ${MESEN} vad-eval --audio ${DATA}/nan.wav MATCH "--labels is required")
 mesen_cli_test(vad_help OK ${MESEN} vad --help MATCH "--audio")
+
+# audio-devices lists what PortAudio sees; with no sound card (CI) that is nothing, and it says so.
+mesen_cli_test(audio_devices OK ${MESEN} audio-devices
+               MATCH "(index +channels +default rate +host API +name\n|No audio input devices found)")
+# With a file-fed ALSA device (no hardware needed) it lists that device, its rate and host API.
+mesen_cli_test(audio_devices_virtual OK ${MESEN} audio-devices MATCH "\n +[0-9]+ +[0-9]+ +48000 Hz +ALSA +mesen_cli_mic\n")
+set_tests_properties(cli.audio_devices_virtual PROPERTIES ENVIRONMENT
+  "ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${CMAKE_CURRENT_SOURCE_DIR}/../data/capture.asoundrc;HOME=${CMAKE_CURRENT_BINARY_DIR}")
