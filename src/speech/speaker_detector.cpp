@@ -56,6 +56,7 @@ std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<cons
     f.own_snr_db = power_to_db(own_now_[k] / floor_now_[k]);
     const bool was_speaking = f.speaking;
     f.speaking = vad_[k].push(f.own_snr_db, others_[k]);
+    if (f.speaking && f.own_snr_db >= config_.vad.off_snr_db) f.voiced_until_s = f.t_s + kFrameS;
     if (f.speaking && !was_speaking) onset_frame_[k] = frame_;
     if (config_.lip_sync && k < static_cast<int>(hops.size()))
       f.visemes = lips_[k].push(hops[k], f.speaking, f.own_snr_db);
@@ -91,9 +92,12 @@ Detection detect(const AudioClip& clip, const DetectorConfig& config) {
   const std::size_t frames = clip.frames() / hop;
   Detection out;
   out.frames.assign(clip.channels, {});
+  out.activity.length_s = static_cast<double>(frames) * kFrameS;
+  out.activity.per_seat.assign(clip.channels, {});
+  for (int k = 0; k < clip.channels; ++k) out.activity.seat_names.push_back(fmt::format("seat{}", k));
   std::vector<std::vector<float>> hop_samples(clip.channels, std::vector<float>(hop));
   std::vector<std::span<const float>> hops(clip.channels);
-  std::vector<std::vector<bool>> flags(clip.channels);
+  std::vector<double> onset_s(clip.channels, -1.0);
   for (std::size_t f = 0; f < frames; ++f) {
     for (int k = 0; k < clip.channels; ++k) {
       for (int i = 0; i < hop; ++i) hop_samples[k][i] = clip.at(f * hop + i, k);
@@ -101,11 +105,19 @@ Detection detect(const AudioClip& clip, const DetectorConfig& config) {
     }
     const auto result = detector.push(hops);
     for (int k = 0; k < clip.channels; ++k) {
-      out.frames[k].push_back(result[k]);
-      flags[k].push_back(result[k].speaking);
+      const VoiceFrame& v = result[k];
+      out.frames[k].push_back(v);
+      // An utterance runs from its onset to where its voice ended, plus a short tail.
+      if (v.speaking && onset_s[k] < 0.0) onset_s[k] = v.t_s;
+      const bool last_frame = f + 1 == frames;
+      if (onset_s[k] >= 0.0 && (!v.speaking || last_frame)) {
+        const double end_s = last_frame && v.speaking ? v.t_s + kFrameS
+                                                      : std::min(v.voiced_until_s + config.end_pad_s, v.t_s);
+        out.activity.per_seat[k].push_back({onset_s[k], std::max(end_s, onset_s[k] + kFrameS)});
+        onset_s[k] = -1.0;
+      }
     }
   }
-  out.activity = activity_from_flags(flags, kFrameS);
   return out;
 }
 

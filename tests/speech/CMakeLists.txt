@@ -18,3 +18,9 @@ mesen_test(speech_capture_tests unit
   virtual_alsa.cpp
 )
 target_link_libraries(speech_capture_tests PRIVATE mesen_speech fmt::fmt)
+
+# Detection targets on generated conversations with held-out voices (prints every figure).
+mesen_test(speech_stats_tests stats
+  vad_targets_test.cpp
+)
+target_link_libraries(speech_stats_tests PRIVATE mesen_speech)

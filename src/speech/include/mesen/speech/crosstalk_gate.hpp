@@ -10,11 +10,11 @@
 namespace mesen::speech {
 
 struct CrosstalkGateConfig {
-  double learn_min_snr_db = 15.0;  // learn k←j only while mic j is this far over its floor
-  double learn_window_db = 6.0;    // frames more than this over the estimate are k's own voice
-  double learn_step_db = 0.2;      // per frame, toward the cluster's median
+  double learn_min_snr_db = 15.0;  // learn a pair only while one of its mics is this far over its floor
+  double learn_rate = 0.02;        // per frame, of the way to the frame's level difference (after 1/rate frames;
+                                   // before, a plain running mean, so the first turn is learnt at once)
   double safety_margin_db = 4.0;   // leakage is predicted this much louder than learned
-  double initial_leakage_db = 0.0;
+  double initial_separation_db = 10.0;  // the two clusters start at ±this
 };
 
 class CrosstalkGate {
@@ -26,12 +26,22 @@ class CrosstalkGate {
   void push(std::span<const double> power, std::span<const double> floor_power, std::span<double> own_power);
 
   // Learned leakage of mic j into mic k, in dB (mic k's power over mic j's while only j speaks).
-  double leakage_db(int k, int j) const { return leakage_db_[k * channels_ + j]; }
+  double leakage_db(int k, int j) const;
 
  private:
+  // Per pair j < k, the two clusters of dB(P_k) − dB(P_j): low = j talking, high = k talking.
+  struct PairClusters {
+    double low_db;
+    double high_db;
+    int low_count = 0;   // frames assigned so far: the first ones average, then a slow EMA
+    int high_count = 0;
+  };
+  PairClusters& pair(int a, int b) { return pairs_[a * channels_ + b]; }
+  const PairClusters& pair(int a, int b) const { return pairs_[a * channels_ + b]; }
+
   int channels_;
   CrosstalkGateConfig config_;
-  std::vector<double> leakage_db_;
+  std::vector<PairClusters> pairs_;  // used for a < b
   std::vector<double> previous_power_;
 };
 

@@ -24,6 +24,7 @@ struct DetectorConfig {
   double min_floor_dbfs = -100.0;  // digital silence does not make every sound speech
   bool gate_enabled = true;        // off: each channel on its own (for comparison)
   bool lip_sync = true;
+  double end_pad_s = 0.03;  // detect(): an utterance ends this long after its last voiced frame
 };
 
 class SpeakerDetector {
@@ -51,7 +52,8 @@ class SpeakerDetector {
 };
 
 // Runs the detector over a whole clip (one channel per seat): every frame, and the speech
-// intervals per seat.
+// intervals per seat: each from its live onset to its last voiced frame (+ end_pad_s), the
+// offset's exact time, known once the hangover has run out.
 struct Detection {
   std::vector<std::vector<VoiceFrame>> frames;  // [seat][frame]
   VoiceActivity activity;

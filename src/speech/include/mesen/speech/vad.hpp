@@ -5,8 +5,8 @@
 namespace mesen::speech {
 
 struct VadConfig {
-  double on_snr_db = 8.0;       // a frame this far over the floor starts speech
-  double off_snr_db = 4.0;      // speech goes on while frames stay over this
+  double on_snr_db = 7.0;       // a frame this far over the floor starts speech
+  double off_snr_db = 3.0;      // speech goes on while frames stay over this
   int confirm_frames = 3;       // frames over off_snr_db before the hangover applies
   double hangover_s = 0.25;     // speech holds this long after the last frame over off_snr_db
   // The hangover ends early when another seat began speaking after this mic went quiet, and it
