@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -27,6 +28,7 @@ constexpr std::uint64_t kNoisePart = 0x4015e;  // + mic
 constexpr double kBackchannelMax_s = 1.0;  // the generator's turns are ≥ 1 s, its backchannels < 1 s
 constexpr double kSilence = 1e-3;          // −60 dBFS: where an utterance starts and ends
 constexpr double kFade_s = 0.02;           // fade-out where a sentence is cut at a word
+constexpr int kFitTries = 8;               // sentences tried for the rest of a turn
 
 double db_to_gain(double db) { return std::pow(10.0, db / 20.0); }
 double power_db(double power) { return power > 1e-20 ? 10.0 * std::log10(power) : -200.0; }
@@ -108,6 +110,15 @@ class Voices {
   int rate_hz_ = 0;
 };
 
+// About how long espeak-ng takes to say a sentence: its rate is in words per minute, and its
+// words come out a little shorter than that on average; commas and full stops add pauses.
+double guess_length_s(std::size_t id, const VoiceSpec& voice) {
+  const std::string_view text = lines::sentences()[id];
+  const auto words = 1 + std::count(text.begin(), text.end(), ' ');
+  const auto pauses = std::count_if(text.begin(), text.end(), [](char c) { return c == ',' || c == '.'; });
+  return 0.8 * 60.0 * static_cast<double>(words) / voice.rate_wpm + 0.15 * static_cast<double>(pauses);
+}
+
 // Sentences in a shuffled order, reshuffled when used up, so a seat rarely repeats itself.
 class Deck {
  public:
@@ -146,8 +157,9 @@ struct SeatRender {
 };
 
 // Fills one seat's planned intervals with speech: a backchannel at the start of a short
-// interval; sentences one after another in a turn while they fit, the last one cut at a word
-// when more than 0.8 s is left (or when nothing fits at all), so turns end by their planned end.
+// interval; sentences one after another in a turn while one of the next few from the deck fits,
+// then one cut at a word when more than 0.8 s is left (or when nothing fits at all), so turns
+// end by their planned end; a turn the other seat breaks into is cut at its planned end.
 SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceActivity& plan, Voices& voices) {
   const int rate = voices.rate_hz();
   SeatRender out;
@@ -169,30 +181,45 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
       out.turns.push_back(turn);
       continue;
     }
+    // A turn the other seat breaks into keeps talking to its planned end, so the planned
+    // overlap is heard; the rest end at a sentence or a word.
+    const auto& others = plan.per_seat[1 - seat];
+    const bool interrupted = std::any_of(others.begin(), others.end(), [&](const Interval& o) {
+      return o.length_s() >= kBackchannelMax_s && o.start_s > planned.start_s && o.start_s < planned.end_s;
+    });
     double cursor_s = planned.start_s;
     bool placed_any = false;
     for (;;) {
       const double room_s = planned.end_s - cursor_s;
-      if (placed_any && room_s < 0.3) break;
-      const Line& line = voices.get(seat, deck.next());
-      const double length_s = static_cast<double>(line.samples.size()) / rate;
+      if (placed_any && room_s < (interrupted ? 0.05 : 0.3)) break;
+      // The first of a few sentences from the deck that should fit, else the first of them
+      // (guessed from the text, so that only the sentence used is synthesized).
+      std::size_t id = deck.next();
+      for (int tries = 1; tries < kFitTries && guess_length_s(id, p.voices[seat]) > room_s; ++tries) {
+        const std::size_t other = deck.next();
+        if (guess_length_s(other, p.voices[seat]) <= room_s) id = other;
+      }
+      const Line* line = &voices.get(seat, id);
+      const double length_s = static_cast<double>(line->samples.size()) / rate;
       const std::string sep = placed_any ? " " : "";
       if (length_s <= room_s) {
-        place(out.track, sample_at(cursor_s), line.samples, line.samples.size(), 0);
+        place(out.track, sample_at(cursor_s), line->samples, line->samples.size(), 0);
         turn.end_s = cursor_s + length_s;
-        turn.text += sep + line.text;
+        turn.text += sep + line->text;
         placed_any = true;
         cursor_s = turn.end_s + rng.uniform(p.sentence_pause_min_s, p.sentence_pause_max_s);
         continue;
       }
-      if (placed_any && room_s < 0.8) break;
-      // Cut at the last word that starts in the room (at least 0.25 s in), else at the room.
+      if (!interrupted && placed_any && room_s < 0.8) break;
+      // Cut at the last word that starts in the room (at least 0.25 s in), else at the room;
+      // an interrupted turn mid-word, at its planned end.
       std::size_t cut = sample_at(std::max(room_s, 0.0));
-      const auto before = std::upper_bound(line.word_starts.begin(), line.word_starts.end(), cut);
-      if (before != line.word_starts.begin() && *(before - 1) >= sample_at(0.25)) cut = *(before - 1);
-      place(out.track, sample_at(cursor_s), line.samples, cut, fade);
+      const auto before = std::upper_bound(line->word_starts.begin(), line->word_starts.end(), cut);
+      if (!interrupted && before != line->word_starts.begin() && *(before - 1) >= sample_at(0.25))
+        cut = *(before - 1);
+      place(out.track, sample_at(cursor_s), line->samples, cut, fade);
       turn.end_s = cursor_s + static_cast<double>(cut) / rate;
-      turn.text += sep + line.text + " [cut]";
+      turn.text += sep + line->text + " [cut]";
       break;
     }
     out.turns.push_back(turn);
@@ -200,29 +227,35 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
   return out;
 }
 
-// Pink-ish noise: white noise through Paul Kellet's "economy" three-pole filter (music-dsp
-// mailing list, 1999; within ±0.5 dB of −3 dB/octave above ~10 Hz at 44.1 kHz).
-std::vector<float> make_noise(std::size_t count, NoiseColour colour, double rms, std::uint64_t seed) {
+// Noise in the voices' band: drawn at espeak's rate and resampled like the dry tracks, so the
+// SNR is the SNR where the speech is (white noise up to 24 kHz would put half its power where
+// espeak-ng has none, above 11 kHz). Pink-ish: white noise through Paul Kellet's "economy"
+// three-pole filter (music-dsp mailing list, 1999; about −3 dB/octave over the speech band).
+std::vector<float> make_noise(std::size_t frames, int band_rate_hz, int rate_hz, NoiseColour colour, double rms,
+                              std::uint64_t seed) {
   gaze::Rng rng(seed);
-  std::vector<double> noise(count);
+  AudioClip band{band_rate_hz, 1, {}};
+  band.samples.resize(static_cast<std::size_t>(
+      std::ceil(static_cast<double>(frames) * band_rate_hz / rate_hz)) + 64);
   double b0 = 0.0, b1 = 0.0, b2 = 0.0;
-  for (double& x : noise) {
+  for (float& x : band.samples) {
     const double white = rng.normal(0.0, 1.0);
     if (colour == NoiseColour::White) {
-      x = white;
+      x = static_cast<float>(white);
       continue;
     }
     b0 = 0.99765 * b0 + white * 0.0990460;
     b1 = 0.96300 * b1 + white * 0.2965164;
     b2 = 0.57000 * b2 + white * 1.0526913;
-    x = b0 + b1 + b2 + white * 0.1848;
+    x = static_cast<float>(b0 + b1 + b2 + white * 0.1848);
   }
+  std::vector<float> noise = resample(band, rate_hz).samples;
+  noise.resize(frames, 0.0f);
   double power = 0.0;
-  for (const double x : noise) power += x * x;
-  const double scale = count > 0 && power > 0.0 ? rms / std::sqrt(power / static_cast<double>(count)) : 0.0;
-  std::vector<float> out(count);
-  for (std::size_t i = 0; i < count; ++i) out[i] = static_cast<float>(noise[i] * scale);
-  return out;
+  for (const float x : noise) power += static_cast<double>(x) * x;
+  const double scale = frames > 0 && power > 0.0 ? rms / std::sqrt(power / static_cast<double>(frames)) : 0.0;
+  for (float& x : noise) x = static_cast<float>(x * scale);
+  return noise;
 }
 
 double labelled_time_s(const std::vector<Interval>& intervals) {
@@ -333,8 +366,9 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
     const std::vector<float>& own = out.dry[k].samples;
     const std::vector<float>& other = out.dry[1 - k].samples;
     const double gain = db_to_gain(out.mic_gain_db[k]);
-    const std::vector<float> noise = make_noise(frames, p.noise, db_to_gain(out.noise_dbfs[k]),
-                                                gaze::derive_seed(p.shape.seed, kNoisePart + static_cast<std::uint64_t>(k)));
+    const std::vector<float> noise =
+        make_noise(frames, voices.rate_hz(), p.sample_rate_hz, p.noise, db_to_gain(out.noise_dbfs[k]),
+                   gaze::derive_seed(p.shape.seed, kNoisePart + static_cast<std::uint64_t>(k)));
     for (std::size_t f = 0; f < frames; ++f) {
       const double leak = f >= delay[k] ? g * other[f - delay[k]] : 0.0;
       out.mix.at(f, k) = static_cast<float>(gain * (own[f] + leak) + noise[f]);

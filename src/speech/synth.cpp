@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #include <espeak-ng/espeak_ng.h>
 #include <espeak-ng/speak_lib.h>
@@ -153,6 +154,15 @@ Utterance synthesize(const VoiceSpec& voice, const std::string& text, const std:
                                  voice.rate_wpm, espeakRATE_MINIMUM, espeakRATE_MAXIMUM));
   if (text.find_first_not_of(" \t\n") == std::string::npos)
     throw SynthError(fmt::format("espeak-ng voice '{}': nothing to say (empty text)", voice.name));
+
+  // espeak-ng falls back to its installed data when the folder it is given lacks it; a caller
+  // who names a folder means that one.
+  namespace fs = std::filesystem;
+  if (!data_path.empty() && !fs::exists(fs::path(data_path) / "phontab") &&
+      !fs::exists(fs::path(data_path) / "espeak-ng-data" / "phontab"))
+    throw SynthError(fmt::format("espeak-ng data in '{}': no phontab there or in its espeak-ng-data folder; "
+                                 "name the espeak-ng-data folder or the folder holding it",
+                                 data_path));
 
   int fds[2];
   if (::pipe(fds) != 0)

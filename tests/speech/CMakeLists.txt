@@ -24,3 +24,10 @@ mesen_test(speech_stats_tests stats
   vad_targets_test.cpp
 )
 target_link_libraries(speech_stats_tests PRIVATE mesen_speech)
+
+# Test speech (espeak-ng) and the labelled two-mic conversations made from it.
+mesen_test(conversation_audio_tests unit
+  synth_test.cpp
+  conversation_audio_test.cpp
+)
+target_link_libraries(conversation_audio_tests PRIVATE mesen_speech)
