@@ -20,6 +20,7 @@ add_executable(mesen
   commands/gaze_sim.cpp
   commands/vad.cpp
   commands/audio_devices.cpp
+  commands/make_conversation.cpp
 )
 target_link_libraries(mesen PRIVATE mesen_gazesim CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -67,3 +67,19 @@ mesen_cli_test(audio_devices OK ${MESEN} audio-devices
 mesen_cli_test(audio_devices_virtual OK ${MESEN} audio-devices MATCH "\n +[0-9]+ +[0-9]+ +48000 Hz +ALSA +mesen_cli_mic\n")
 set_tests_properties(cli.audio_devices_virtual PROPERTIES ENVIRONMENT
   "ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${CMAKE_CURRENT_SOURCE_DIR}/../data/capture.asoundrc;HOME=${CMAKE_CURRENT_BINARY_DIR}")
+
+# make-conversation: arguments checked before any speech is made; a short run prints its summary.
+mesen_cli_test(make_conversation_bad_crosstalk FAILS ${MESEN} make-conversation --out-audio x.flac --out-labels x.rttm
+               --crosstalk-db 5 MATCH "--crosstalk-db: Value 5 not in range -30")
+mesen_cli_test(make_conversation_needs_labels FAILS ${MESEN} make-conversation --out-audio x.flac
+               MATCH "--out-labels is required")
+mesen_cli_test(make_conversation_bad_format FAILS ${MESEN} make-conversation --out-audio x.mp3 --out-labels x.rttm
+               MATCH "--out-audio 'x.mp3': write .flac or .wav")
+mesen_cli_test(make_conversation_bad_voices FAILS ${MESEN} make-conversation --out-audio x.flac --out-labels x.rttm
+               --voices en-us MATCH "--voices 'en-us': give two espeak-ng voices")
+mesen_cli_test(make_conversation_unknown_voice FAILS ${MESEN} make-conversation --minutes 0.05
+               --out-audio ${CMAKE_CURRENT_BINARY_DIR}/mc_bad.flac --out-labels ${CMAKE_CURRENT_BINARY_DIR}/mc_bad.rttm
+               --voices en-us,xx-nope MATCH "espeak-ng voice 'xx-nope'")
+mesen_cli_test(make_conversation_short OK ${MESEN} make-conversation --minutes 0.1 --seed 3 --snr-db 25
+               --out-audio ${CMAKE_CURRENT_BINARY_DIR}/mc.wav --out-labels ${CMAKE_CURRENT_BINARY_DIR}/mc.rttm
+               MATCH "^6.0 s of conversation .*crosstalk -12.0 dB .*SNR 25.0 dB")
