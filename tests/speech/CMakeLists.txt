@@ -29,5 +29,7 @@ target_link_libraries(speech_stats_tests PRIVATE mesen_speech)
 mesen_test(conversation_audio_tests unit
   synth_test.cpp
   conversation_audio_test.cpp
+  bundled_sample_test.cpp
 )
 target_link_libraries(conversation_audio_tests PRIVATE mesen_speech)
+target_compile_definitions(conversation_audio_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
