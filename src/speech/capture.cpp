@@ -150,24 +150,20 @@ struct AudioCapture::Impl {
     }
   }
 
-  // The rate to run the device at, or an empty optional and the reason in `problem`.
-  std::optional<int> pick_rate(const Group& g, const InputDeviceInfo& d, std::string& problem) const {
-    const int default_hz = static_cast<int>(std::lround(d.default_rate_hz));
-    if (g.device.rate_hz > 0) {
-      const std::string reason = session->check_format(d.index, g.channels_needed, g.device.rate_hz);
-      if (reason.empty()) return g.device.rate_hz;
-      problem = fmt::format("input device '{}': cannot capture at {} Hz ({}); its default rate is {} Hz: set the "
-                            "device's rate to 0 (automatic) or to one it supports", d.name, g.device.rate_hz, reason,
-                            default_hz);
-      return std::nullopt;
+  // Readies the group's seats for a stream at rate_hz and returns where its channels go. No
+  // stream fills these rings now: they can be replaced or emptied.
+  std::vector<detail::StreamRoute> prepare_seats(const Group& g, int rate_hz) {
+    std::vector<detail::StreamRoute> routes;
+    const auto ring_samples = static_cast<std::size_t>(std::ceil(config.buffer_s * rate_hz));
+    for (std::size_t r = 0; r < g.seats.size(); ++r) {
+      Seat& seat = seats[g.seats[r]];
+      if (!seat.ring || seat.ring->capacity() != ring_samples) seat.ring = std::make_unique<SampleRing>(ring_samples);
+      seat.ring->clear();
+      seat.framer.emplace(rate_hz, config.rate_hz);
+      seat.scratch.resize(static_cast<std::size_t>(std::max(1, rate_hz / 100)));
+      routes.push_back({seat.ring.get(), g.channels[r]});
     }
-    const std::string reason = session->check_format(d.index, g.channels_needed, config.rate_hz);
-    if (reason.empty()) return config.rate_hz;
-    if (default_hz > 0 && session->check_format(d.index, g.channels_needed, default_hz).empty()) return default_hz;
-    problem = fmt::format("input device '{}': cannot capture {} channel{} at {} Hz nor at its default {} Hz ({}); "
-                          "check its settings, or name its rate", d.name, g.channels_needed,
-                          g.channels_needed == 1 ? "" : "s", config.rate_hz, default_hz, reason);
-    return std::nullopt;
+    return routes;
   }
 
   void open(Group& g, double now_s) {
@@ -192,31 +188,40 @@ struct AudioCapture::Impl {
                              "for every seat that uses it", d.name, seat_list(other.seats)), now_s);
         return;
       }
-    std::string problem;
-    const std::optional<int> rate_hz = pick_rate(g, d, problem);
-    if (!rate_hz) {
+    // The configured rate; or, left to us, the show's rate and failing that the device's own.
+    const int default_hz = static_cast<int>(std::lround(d.default_rate_hz));
+    std::vector<int> rates = {g.device.rate_hz > 0 ? g.device.rate_hz : config.rate_hz};
+    if (g.device.rate_hz == 0 && default_hz > 0 && default_hz != config.rate_hz) rates.push_back(default_hz);
+    detail::StreamOpening opening;
+    int rate_hz = 0;
+    for (int r : rates) {
+      rate_hz = r;
+      // A rate other than the one the device reports it runs at is asked about first: the answer
+      // is quiet (a refused Pa_OpenStream prints PortAudio's trace) and every retry asks again.
+      if (r != default_hz) {
+        opening.error = session->check_format(d.index, g.channels_needed, r);
+        opening.rate_refused = !opening.error.empty();
+        if (opening.rate_refused) continue;
+      }
+      opening = detail::InputStream::open(*session, d.index, g.channels_needed, r, prepare_seats(g, r));
+      if (opening.stream || !opening.rate_refused) break;
+    }
+    if (!opening.stream) {
+      std::string problem;
+      if (!opening.rate_refused)
+        problem = fmt::format("input device '{}': would not open ({}); is another program using it?", d.name,
+                              opening.error);
+      else if (g.device.rate_hz > 0)
+        problem = fmt::format("input device '{}': cannot capture at {} Hz ({}); its default rate is {} Hz: set the "
+                              "device's rate to 0 (automatic) or to one it supports", d.name, g.device.rate_hz,
+                              opening.error, default_hz);
+      else
+        problem = fmt::format("input device '{}': cannot capture at {} Hz nor at its default {} Hz ({}); check its "
+                              "settings, or name its rate", d.name, config.rate_hz, default_hz, opening.error);
       set_down(g, SeatState::DeviceRefused, problem, now_s);
       return;
     }
-    // No stream fills these rings now: they can be replaced or emptied.
-    std::vector<detail::StreamRoute> routes;
-    const std::size_t ring_samples = static_cast<std::size_t>(std::ceil(config.buffer_s * *rate_hz));
-    for (std::size_t r = 0; r < g.seats.size(); ++r) {
-      Seat& seat = seats[g.seats[r]];
-      if (!seat.ring || seat.ring->capacity() != ring_samples) seat.ring = std::make_unique<SampleRing>(ring_samples);
-      seat.ring->clear();
-      seat.framer.emplace(*rate_hz, config.rate_hz);
-      seat.scratch.resize(static_cast<std::size_t>(std::max(1, *rate_hz / 100)));
-      routes.push_back({seat.ring.get(), g.channels[r]});
-    }
-    std::string error;
-    g.stream = detail::InputStream::open(*session, d.index, g.channels_needed, *rate_hz, std::move(routes), error);
-    if (!g.stream) {
-      set_down(g, SeatState::DeviceRefused,
-               fmt::format("input device '{}': would not open ({}); is another program using it?", d.name, error),
-               now_s);
-      return;
-    }
+    g.stream = std::move(opening.stream);
     g.device_index = d.index;
     g.frames_seen = 0;
     g.progress_at_s = now_s;
@@ -224,7 +229,7 @@ struct AudioCapture::Impl {
       SeatStatus& s = seats[k].status;
       s.state = SeatState::Running;
       s.device = d.name;
-      s.device_rate_hz = *rate_hz;
+      s.device_rate_hz = rate_hz;
       s.message.clear();
       s.retry_at_s = 0;
     }

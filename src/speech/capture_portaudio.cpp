@@ -106,11 +106,12 @@ std::string PortAudioSession::check_format(int device_index, int channels, int r
   return result == paFormatIsSupported ? std::string() : pa_reason(result);
 }
 
-std::optional<InputStream> InputStream::open(const PortAudioSession& session, int device_index, int channels,
-                                             int rate_hz, std::vector<StreamRoute> routes, std::string& error) {
+StreamOpening InputStream::open(const PortAudioSession& session, int device_index, int channels, int rate_hz,
+                                std::vector<StreamRoute> routes) {
+  StreamOpening opening;
   if (!session.ok()) {
-    error = session.error();
-    return std::nullopt;
+    opening.error = session.error();
+    return opening;
   }
   const unsigned long frames_per_buffer = static_cast<unsigned long>(std::max(1, rate_hz / 100));  // 10 ms
   auto context = std::make_unique<StreamContext>();
@@ -123,16 +124,18 @@ std::optional<InputStream> InputStream::open(const PortAudioSession& session, in
   // Dither off: the samples as the device made them, no noise added where PortAudio converts.
   PaError result = Pa_OpenStream(&stream, &p, nullptr, rate_hz, frames_per_buffer, paDitherOff, on_input, context.get());
   if (result != paNoError) {
-    error = fmt::format("Pa_OpenStream: {}", pa_reason(result));
-    return std::nullopt;
+    opening.error = fmt::format("Pa_OpenStream: {}", pa_reason(result));
+    opening.rate_refused = result == paInvalidSampleRate;
+    return opening;
   }
   InputStream opened(stream, std::move(context));  // closes it if starting fails
   result = Pa_StartStream(stream);
   if (result != paNoError) {
-    error = fmt::format("Pa_StartStream: {}", pa_reason(result));
-    return std::nullopt;
+    opening.error = fmt::format("Pa_StartStream: {}", pa_reason(result));
+    return opening;
   }
-  return opened;
+  opening.stream = std::move(opened);
+  return opening;
 }
 
 InputStream::InputStream(void* stream, std::unique_ptr<StreamContext> context)

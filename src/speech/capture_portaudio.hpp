@@ -28,7 +28,8 @@ class PortAudioSession {
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }  // why PortAudio did not start
   std::vector<InputDeviceInfo> input_devices() const;
-  // Empty when the device can capture `channels` 16-bit channels at rate_hz, else PortAudio's reason.
+  // Empty when the device can capture `channels` 16-bit channels at rate_hz, else PortAudio's
+  // reason. Quiet, where a failing Pa_OpenStream prints PortAudio's debug trace to stderr.
   std::string check_format(int device_index, int channels, int rate_hz) const;
 
  private:
@@ -51,14 +52,17 @@ struct StreamContext {
   std::vector<std::atomic<std::uint64_t>> dropped;  // per route: samples its full ring refused
 };
 
+struct StreamOpening;
+
 // One open, started input stream of 16-bit samples: 16 bits is the format every capture device
 // and ALSA plugin offers without conversion, and holds 96 dB, more than a voice at a mic needs.
-// The destructor aborts and closes it.
+// The destructor aborts and closes it; that blocks if the driver hangs inside a read, since
+// PortAudio's thread cannot be cancelled there.
 class InputStream {
  public:
-  // Opens and starts; on failure returns nothing and sets `error` to PortAudio's reason.
-  static std::optional<InputStream> open(const PortAudioSession& session, int device_index, int channels,
-                                         int rate_hz, std::vector<StreamRoute> routes, std::string& error);
+  // Opens and starts.
+  static StreamOpening open(const PortAudioSession& session, int device_index, int channels, int rate_hz,
+                            std::vector<StreamRoute> routes);
   ~InputStream();
   InputStream(InputStream&& other) noexcept;
   InputStream& operator=(InputStream&& other) noexcept;
@@ -75,6 +79,13 @@ class InputStream {
   void close();
   void* stream_ = nullptr;  // PaStream
   std::unique_ptr<StreamContext> context_;  // the callback's; outlives the stream
+};
+
+// InputStream::open's answer: the stream, or PortAudio's reason (and whether it was the rate).
+struct StreamOpening {
+  std::optional<InputStream> stream;
+  std::string error;
+  bool rate_refused = false;
 };
 
 // Changes when what PortAudio would list may have changed: the sound devices under /dev/snd and
