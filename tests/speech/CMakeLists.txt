@@ -7,6 +7,7 @@ mesen_test(speech_unit_tests unit
   vad_evaluation_test.cpp
 )
 target_link_libraries(speech_unit_tests PRIVATE mesen_speech)
+target_compile_definitions(speech_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # Capture: the ring, framing and device matching, and the real PortAudio path on ALSA devices
 # that play files (virtual_alsa.hpp): no hardware, no sound server.

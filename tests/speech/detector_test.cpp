@@ -122,3 +122,27 @@ TEST(SpeakerDetector, SilenceAndDigitalZerosGiveNoSpeech) {
   const Detection d = detect(clip);
   for (int k = 0; k < 2; ++k) EXPECT_TRUE(d.activity.per_seat[k].empty());
 }
+
+#ifdef MESEN_ASSETS_DIR
+#include "mesen/speech/audio_file.hpp"
+#include "mesen/speech/rttm.hpp"
+
+// The bundled sample (−12 dB crosstalk, 20 dB SNR): issue 3's targets, asserted.
+TEST(SpeakerDetector, MeetsTheTargetsOnTheBundledSample) {
+  const AudioClip clip = read_audio_file(MESEN_ASSETS_DIR "/conversation/two_mics.flac");
+  const VoiceActivity labels = read_rttm(MESEN_ASSETS_DIR "/conversation/two_mics.rttm");
+  DetectorConfig config;
+  config.lip_sync = false;  // not scored here; keeps the ASan run short
+  const auto scores = score(labels, detect(clip, config).activity, clip.length_s());
+  ASSERT_EQ(scores.size(), 2u);
+  for (const SeatScore& s : scores) {
+    EXPECT_GE(s.f1, 0.97);
+    EXPECT_LE(s.crosstalk_false_alarm, 0.005);
+    EXPECT_LE(s.onset_median_ms, 30.0);
+    EXPECT_LE(s.onset_p95_ms, 80.0);
+    // A labelled onset after a pause just over 250 ms can fall inside the hangover (no new
+    // detected onset): most must still be matched.
+    EXPECT_GE(s.onsets_matched, 0.9 * s.onsets_labelled);
+  }
+}
+#endif
