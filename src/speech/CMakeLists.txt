@@ -9,6 +9,7 @@ add_library(mesen_speech
   rttm.cpp
   conversation_generator.cpp
   audio_file.cpp
+  file_source.cpp
   frame_power.cpp
   noise_floor.cpp
   crosstalk_gate.cpp

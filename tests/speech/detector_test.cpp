@@ -2,6 +2,8 @@
 // seat on, overlap is seen, onsets are fast; the VAD's hysteresis and hangover.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "mesen/speech/speaker_detector.hpp"
 #include "mesen/speech/vad.hpp"
 #include "mesen/speech/vad_evaluation.hpp"
@@ -146,3 +148,36 @@ TEST(SpeakerDetector, MeetsTheTargetsOnTheBundledSample) {
   }
 }
 #endif
+
+#include "mesen/speech/file_source.hpp"
+
+TEST(FileSource, PacesHopsByTheCallersClockAndResamples) {
+  AudioClip clip;
+  clip.sample_rate_hz = 16000;
+  clip.channels = 2;
+  clip.samples.assign(2 * 16000, 0.25f);  // 1 s
+  FileSource source(clip, 48000);
+  EXPECT_EQ(source.hop_samples(), 480);
+  EXPECT_EQ(source.hops_due(0.0), 0);
+  EXPECT_EQ(source.hops_due(0.0299), 2);   // hops ending at 10 and 20 ms
+  EXPECT_EQ(source.hops_due(0.030), 3);
+  std::vector<std::vector<float>> hops;
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(source.next(hops));
+  EXPECT_EQ(source.hops_due(0.030), 0);    // taken
+  ASSERT_EQ(hops.size(), 2u);
+  EXPECT_NEAR(hops[1][200], 0.25f, 1e-3f);  // a constant survives resampling
+  int more = 0;
+  while (source.next(hops)) ++more;
+  EXPECT_NEAR(more, 97, 1);  // 1 s is 100 hops
+  EXPECT_EQ(source.hops_due(100.0), 0);
+}
+
+TEST(SpeakerDetector, ClippedMicsStillGiveADefinedGoodResult) {
+  Case c = conversation(-12.0, 4.0);
+  for (float& x : c.clip.samples) x = std::clamp(x * 20.0f, -1.0f, 1.0f);  // hard clipping
+  const auto scores = score(c.truth, detect(c.clip).activity, c.truth.length_s);
+  for (const SeatScore& s : scores) {
+    EXPECT_GT(s.f1, 0.9);
+    EXPECT_LT(s.crosstalk_false_alarm, 0.02);
+  }
+}
