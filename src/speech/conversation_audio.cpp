@@ -159,7 +159,7 @@ struct SeatRender {
 // Fills one seat's planned intervals with speech: a backchannel at the start of a short
 // interval; sentences one after another in a turn while one of the next few from the deck fits,
 // then one cut at a word when more than 0.8 s is left (or when nothing fits at all), so turns
-// end by their planned end; a turn the other seat breaks into is cut at its planned end.
+// end by their planned end; a turn the other seat breaks into talks on into the overlap.
 SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceActivity& plan, Voices& voices) {
   const int rate = voices.rate_hz();
   SeatRender out;
@@ -181,17 +181,18 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
       out.turns.push_back(turn);
       continue;
     }
-    // A turn the other seat breaks into keeps talking to its planned end, so the planned
-    // overlap is heard; the rest end at a sentence or a word.
-    const auto& others = plan.per_seat[1 - seat];
-    const bool interrupted = std::any_of(others.begin(), others.end(), [&](const Interval& o) {
-      return o.length_s() >= kBackchannelMax_s && o.start_s > planned.start_s && o.start_s < planned.end_s;
-    });
+    // A turn the other seat breaks into keeps talking until the overlap has lasted the
+    // generator's shortest overlap, so the planned overlap is heard.
+    double reach_s = 0.0;
+    for (const Interval& o : plan.per_seat[1 - seat])
+      if (o.length_s() >= kBackchannelMax_s && o.start_s > planned.start_s && o.start_s < planned.end_s)
+        reach_s = std::min(o.start_s + p.shape.overlap_min_s, planned.end_s);
     double cursor_s = planned.start_s;
     bool placed_any = false;
     for (;;) {
       const double room_s = planned.end_s - cursor_s;
-      if (placed_any && room_s < (interrupted ? 0.05 : 0.3)) break;
+      const bool reached = turn.end_s >= reach_s;
+      if (placed_any && room_s < (reached ? 0.3 : 0.05)) break;
       // The first of a few sentences from the deck that should fit, else the first of them
       // (guessed from the text, so that only the sentence used is synthesized).
       std::size_t id = deck.next();
@@ -208,15 +209,21 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
         turn.text += sep + line->text;
         placed_any = true;
         cursor_s = turn.end_s + rng.uniform(p.sentence_pause_min_s, p.sentence_pause_max_s);
+        if (turn.end_s < reach_s) cursor_s = std::min(cursor_s, std::max(turn.end_s, reach_s - 0.1));
         continue;
       }
-      if (!interrupted && placed_any && room_s < 0.8) break;
-      // Cut at the last word that starts in the room (at least 0.25 s in), else at the room;
-      // an interrupted turn mid-word, at its planned end.
+      if (reached && placed_any && room_s < 0.8) break;
+      // Cut at the last word that starts in the room (at least 0.25 s in), else at the room; an
+      // interrupted turn at the first word after the overlap has lasted long enough, else at the room.
       std::size_t cut = sample_at(std::max(room_s, 0.0));
-      const auto before = std::upper_bound(line->word_starts.begin(), line->word_starts.end(), cut);
-      if (!interrupted && before != line->word_starts.begin() && *(before - 1) >= sample_at(0.25))
-        cut = *(before - 1);
+      if (reached) {
+        const auto before = std::upper_bound(line->word_starts.begin(), line->word_starts.end(), cut);
+        if (before != line->word_starts.begin() && *(before - 1) >= sample_at(0.25)) cut = *(before - 1);
+      } else {
+        const auto after = std::lower_bound(line->word_starts.begin(), line->word_starts.end(),
+                                            sample_at(reach_s - cursor_s));
+        if (after != line->word_starts.end() && *after < cut) cut = *after;
+      }
       place(out.track, sample_at(cursor_s), line->samples, cut, fade);
       turn.end_s = cursor_s + static_cast<double>(cut) / rate;
       turn.text += sep + line->text + " [cut]";

@@ -270,6 +270,32 @@ TEST(ConversationAudio, TurnsKeepToThePlan) {
   }
 }
 
+// A turn the other seat breaks into (its planned start inside this turn's planned interval)
+// is still talking the generator's shortest overlap (0.2 s) after the other starts, or up to its
+// own planned end if that comes first.
+TEST(ConversationAudio, PlannedOverlapsAreHeard) {
+  for (const std::uint64_t seed : {2u, 10u, 29u}) {  // seeds whose 16 s plan has an overlapping turn
+    ConversationAudioParams p = short_params();
+    p.shape.seed = seed;
+    const ConversationAudio a = make_conversation_audio(p);
+    int overlaps = 0;
+    for (const RenderedTurn& t : a.turns) {
+      if (t.backchannel) continue;
+      const auto& plan = a.plan.per_seat[t.seat];
+      const auto planned = std::find_if(plan.begin(), plan.end(), [&](const Interval& i) { return i.start_s == t.start_s; });
+      ASSERT_NE(planned, plan.end());
+      for (const Interval& o : a.plan.per_seat[1 - t.seat]) {
+        if (o.length_s() < 1.0 || o.start_s <= planned->start_s || o.start_s >= planned->end_s) continue;
+        ++overlaps;
+        EXPECT_GE(t.end_s, std::min(o.start_s + 0.2, planned->end_s) - 1e-3)
+            << "seed " << seed << ": seat " << t.seat << " stops at " << t.end_s << " s, the other starts at "
+            << o.start_s << " s";
+      }
+    }
+    EXPECT_GT(overlaps, 0) << "seed " << seed << " plans no overlap to check";
+  }
+}
+
 TEST(ConversationAudio, SameSeedSameSamplesOtherSeedOthers) {
   const ConversationAudio again = make_conversation_audio(short_params());
   EXPECT_EQ(again.mix.samples, conversation().mix.samples);
