@@ -1,0 +1,30 @@
+# The simulated OpenXR runtime: a shared library the stock Khronos loader opens through the
+# manifest generated next to it (XR_RUNTIME_JSON=build/src/simxr/mesen_simxr.json). It shares no
+# code with the app: only xrNegotiateLoaderRuntimeInterface is exported.
+pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
+
+add_library(mesen_simxr SHARED
+  negotiate.cpp
+  instance.cpp
+  paths_and_strings.cpp
+  events.cpp
+  session.cpp
+  frame_loop.cpp
+  spaces.cpp
+)
+# Headers only: the runtime must not link the loader it is loaded by.
+target_include_directories(mesen_simxr PRIVATE ${OPENXR_INCLUDE_DIRS})
+target_compile_definitions(mesen_simxr PRIVATE XR_NO_PROTOTYPES XR_USE_TIMESPEC)
+target_link_libraries(mesen_simxr PRIVATE mesen_warnings)
+set_target_properties(mesen_simxr PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# Runtime manifest (loader spec "Runtime Manifest File Format"), absolute library_path.
+set(MESEN_SIMXR_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/mesen_simxr.json CACHE INTERNAL "simxr runtime manifest")
+file(GENERATE OUTPUT ${MESEN_SIMXR_MANIFEST} CONTENT [[{
+    "file_format_version": "1.0.0",
+    "runtime": {
+        "name": "mesen simxr",
+        "library_path": "$<TARGET_FILE:mesen_simxr>"
+    }
+}
+]])

@@ -1,0 +1,76 @@
+// The frame loop (spec §10.4 "Frame Synchronization", §10.5 "Frame Submission"): xrWaitFrame
+// on a virtual clock (no sleeping; display times one period apart), xrBeginFrame/xrEndFrame
+// order checks, and the frame-driven state changes (SYNCHRONIZED → VISIBLE → FOCUSED, and
+// STOPPING after MESEN_SIMXR_EXIT_AFTER_FRAMES frames).
+#include "api.hpp"
+
+namespace mesen::simxr {
+namespace {
+
+bool is_known_blend_mode(XrEnvironmentBlendMode m) {
+  return m == XR_ENVIRONMENT_BLEND_MODE_OPAQUE || m == XR_ENVIRONMENT_BLEND_MODE_ADDITIVE ||
+         m == XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND;
+}
+
+bool visible(XrSessionState s) { return s == XR_SESSION_STATE_VISIBLE || s == XR_SESSION_STATE_FOCUSED; }
+
+}  // namespace
+
+XrResult wait_frame(XrSession session, const XrFrameWaitInfo* info, XrFrameState* state) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (info != nullptr && info->type != XR_TYPE_FRAME_WAIT_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (state == nullptr || state->type != XR_TYPE_FRAME_STATE) return XR_ERROR_VALIDATION_FAILURE;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  // A real runtime would block a second xrWaitFrame until the first frame is begun; a virtual
+  // clock simply predicts the next display time.
+  session->frames_waited += 1;
+  session->wait_pending = true;
+  if (session->state == XR_SESSION_STATE_READY)
+    push_session_state(*session, XR_SESSION_STATE_SYNCHRONIZED, virtual_now(*session));
+  state->predictedDisplayTime = session->clock_origin + session->frames_waited * display_period_ns;
+  state->predictedDisplayPeriod = display_period_ns;
+  state->shouldRender = visible(session->state) ? XR_TRUE : XR_FALSE;
+  return XR_SUCCESS;
+}
+
+XrResult begin_frame(XrSession session, const XrFrameBeginInfo* info) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (info != nullptr && info->type != XR_TYPE_FRAME_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (!session->wait_pending) return XR_ERROR_CALL_ORDER_INVALID;
+  session->wait_pending = false;
+  // A frame begun but never ended is discarded by the next xrBeginFrame (spec: XR_FRAME_DISCARDED).
+  const bool discarded = session->frame_in_progress;
+  session->frame_in_progress = true;
+  return discarded ? XR_FRAME_DISCARDED : XR_SUCCESS;
+}
+
+XrResult end_frame(XrSession session, const XrFrameEndInfo* info) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || info->type != XR_TYPE_FRAME_END_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (!session->frame_in_progress) return XR_ERROR_CALL_ORDER_INVALID;
+  if (info->displayTime <= 0) return XR_ERROR_TIME_INVALID;
+  if (!is_known_blend_mode(info->environmentBlendMode)) return XR_ERROR_VALIDATION_FAILURE;
+  if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE) return XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
+  if (info->layerCount > XR_MIN_COMPOSITION_LAYERS_SUPPORTED) return XR_ERROR_LAYER_LIMIT_EXCEEDED;
+  if (info->layerCount > 0 && info->layers == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  // Every layer names a swapchain, and a headless session has none: any layer is invalid.
+  if (info->layerCount > 0) return XR_ERROR_LAYER_INVALID;
+  session->frame_in_progress = false;
+  session->frames_ended += 1;
+  const XrTime now = virtual_now(*session);
+  if (session->state == XR_SESSION_STATE_SYNCHRONIZED && !session->exit_requested) {
+    push_session_state(*session, XR_SESSION_STATE_VISIBLE, now);
+    push_session_state(*session, XR_SESSION_STATE_FOCUSED, now);
+  }
+  if (session->exit_after_frames > 0 && session->frames_ended >= session->exit_after_frames &&
+      !session->exit_requested)
+    request_stop(*session);
+  return XR_SUCCESS;
+}
+
+}  // namespace mesen::simxr

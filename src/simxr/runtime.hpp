@@ -1,0 +1,108 @@
+// The runtime's objects behind the OpenXR handles, the one lock every entry point takes, and the
+// small helpers every entry point uses (handle checks, the two-call idiom, events).
+#pragma once
+
+#include <time.h>  // struct timespec, before openxr_platform.h (XR_USE_TIMESPEC)
+
+#include <openxr/openxr.h>
+#include <openxr/openxr_platform.h>
+
+#include <cstdint>
+#include <cstring>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace mesen::simxr {
+
+inline constexpr XrSystemId hmd_system_id = 1;
+inline constexpr uint32_t recommended_width_px = 1512;
+inline constexpr uint32_t recommended_height_px = 1680;
+inline constexpr uint32_t max_image_side_px = 4096;
+inline constexpr XrDuration display_period_ns = 11'111'111;  // 90 Hz
+
+}  // namespace mesen::simxr
+
+// The handle types of openxr.h are pointers to these incomplete structs; the runtime completes them.
+struct XrInstance_T {
+  std::vector<std::string> enabled_extensions;
+  bool headless = false;
+  bool convert_timespec = false;
+  bool system_fetched = false;  // xrGetSystem succeeded (xrCreateSession needs it)
+  std::deque<XrEventDataBuffer> events;
+  std::vector<std::string> paths;  // XrPath p names paths[p - 1]
+  XrSession_T* session = nullptr;  // one session per instance
+};
+
+struct XrSession_T {
+  XrInstance_T* instance = nullptr;
+  XrSessionState state = XR_SESSION_STATE_UNKNOWN;
+  bool running = false;         // between xrBeginSession and xrEndSession
+  bool exit_requested = false;  // STOPPING was sent to end the session for good (then EXITING)
+  // Frame loop on the virtual clock: the nth xrWaitFrame predicts clock_origin + n * period, and
+  // "now" is the last predicted time, so time moves only with frames (no sleeping in tests).
+  XrTime clock_origin = 0;
+  int64_t frames_waited = 0;
+  int64_t frames_ended = 0;
+  bool wait_pending = false;       // xrWaitFrame returned, xrBeginFrame not yet called
+  bool frame_in_progress = false;  // between xrBeginFrame and xrEndFrame
+  int64_t exit_after_frames = -1;  // MESEN_SIMXR_EXIT_AFTER_FRAMES, or -1
+  std::vector<XrSpace_T*> spaces;
+};
+
+struct XrSpace_T {
+  XrSession_T* session = nullptr;
+  XrReferenceSpaceType type = XR_REFERENCE_SPACE_TYPE_VIEW;
+  XrPosef ref_from_space{};  // the reference space's frame from this space's frame
+};
+
+namespace mesen::simxr {
+
+// All live objects, so that a stale or made-up handle is XR_ERROR_HANDLE_INVALID, never a crash.
+struct Registry {
+  std::mutex mutex;
+  std::unordered_set<XrInstance_T*> instances;
+  std::unordered_set<XrSession_T*> sessions;
+  std::unordered_set<XrSpace_T*> spaces;
+};
+Registry& registry();
+
+inline bool valid(XrInstance_T* p) { return p != nullptr && registry().instances.count(p) != 0; }
+inline bool valid(XrSession_T* p) { return p != nullptr && registry().sessions.count(p) != 0; }
+inline bool valid(XrSpace_T* p) { return p != nullptr && registry().spaces.count(p) != 0; }
+
+// Two-call idiom (spec §2.11): count first, then fill; a short buffer is SIZE_INSUFFICIENT.
+template <typename T>
+XrResult fill_array(uint32_t capacity, uint32_t* count_out, T* out, const std::vector<T>& items) {
+  if (count_out == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  *count_out = static_cast<uint32_t>(items.size());
+  if (capacity == 0) return XR_SUCCESS;
+  if (out == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+  if (capacity < items.size()) return XR_ERROR_SIZE_INSUFFICIENT;
+  for (size_t i = 0; i < items.size(); ++i) out[i] = items[i];
+  return XR_SUCCESS;
+}
+
+// Two-call idiom for strings: the count includes the terminating NUL.
+XrResult fill_string(uint32_t capacity, uint32_t* count_out, char* out, const std::string& text);
+
+// Copies text into a fixed char array of the API's structs (capacity_chars with the NUL),
+// cut short if need be and always terminated.
+inline void copy_text(char* dst, size_t capacity_chars, const std::string& text) {
+  const size_t n = text.size() < capacity_chars - 1 ? text.size() : capacity_chars - 1;
+  std::memcpy(dst, text.data(), n);
+  dst[n] = '\0';
+}
+template <size_t N>
+void copy_name(char (&dst)[N], const std::string& text) {
+  copy_text(dst, N, text);
+}
+
+// Events: queued per instance, handed out by xrPollEvent in order.
+void push_session_state(XrSession_T& session, XrSessionState state, XrTime time);
+XrTime virtual_now(const XrSession_T& session);
+
+}  // namespace mesen::simxr

@@ -1,0 +1,138 @@
+// The session lifecycle (spec §9.3 "Session Lifecycle"): IDLE → READY on creation, running from
+// xrBeginSession, STOPPING on request (the app's or MESEN_SIMXR_EXIT_AFTER_FRAMES), then
+// xrEndSession → IDLE → EXITING. Frames drive SYNCHRONIZED → VISIBLE → FOCUSED (frame_loop.cpp).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+#include "api.hpp"
+
+namespace mesen::simxr {
+namespace {
+
+XrTime monotonic_now() {
+  timespec now{};
+  if (clock_gettime(CLOCK_MONOTONIC, &now) != 0) return 1;
+  return static_cast<XrTime>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
+
+// MESEN_SIMXR_EXIT_AFTER_FRAMES: a positive frame count, or unset (-1). Anything else is an error.
+bool read_exit_after_frames(int64_t& frames) {
+  frames = -1;
+  const char* text = std::getenv("MESEN_SIMXR_EXIT_AFTER_FRAMES");
+  if (text == nullptr || text[0] == '\0') return true;
+  char* end = nullptr;
+  const long long value = std::strtoll(text, &end, 10);
+  if (*end != '\0' || value <= 0) {
+    std::fprintf(stderr, "mesen simxr: MESEN_SIMXR_EXIT_AFTER_FRAMES='%s' is not a positive frame count\n", text);
+    return false;
+  }
+  frames = value;
+  return true;
+}
+
+}  // namespace
+
+XrTime virtual_now(const XrSession_T& session) {
+  return session.clock_origin + session.frames_waited * display_period_ns;
+}
+
+void request_stop(XrSession_T& session) {
+  const XrTime now = virtual_now(session);
+  session.exit_requested = true;
+  // Down the ladder one state at a time (spec: FOCUSED → VISIBLE → SYNCHRONIZED → STOPPING).
+  if (session.state == XR_SESSION_STATE_FOCUSED) push_session_state(session, XR_SESSION_STATE_VISIBLE, now);
+  if (session.state == XR_SESSION_STATE_VISIBLE || session.state == XR_SESSION_STATE_READY)
+    push_session_state(session, XR_SESSION_STATE_SYNCHRONIZED, now);
+  push_session_state(session, XR_SESSION_STATE_STOPPING, now);
+}
+
+XrResult create_session(XrInstance instance, const XrSessionCreateInfo* info, XrSession* session) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(instance)) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || session == nullptr || info->type != XR_TYPE_SESSION_CREATE_INFO)
+    return XR_ERROR_VALIDATION_FAILURE;
+  if (info->createFlags != 0) return XR_ERROR_VALIDATION_FAILURE;
+  if (info->systemId != hmd_system_id || !instance->system_fetched) return XR_ERROR_SYSTEM_INVALID;
+  // Without XR_MND_headless a graphics binding is required, and none is supported yet.
+  if (!instance->headless) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
+  if (instance->session != nullptr) return XR_ERROR_LIMIT_REACHED;
+  auto created = std::make_unique<XrSession_T>();
+  if (!read_exit_after_frames(created->exit_after_frames)) return XR_ERROR_RUNTIME_FAILURE;
+  created->instance = instance;
+  created->clock_origin = monotonic_now();
+  XrSession_T* s = created.release();
+  registry().sessions.insert(s);
+  instance->session = s;
+  push_session_state(*s, XR_SESSION_STATE_IDLE, virtual_now(*s));
+  push_session_state(*s, XR_SESSION_STATE_READY, virtual_now(*s));
+  *session = s;
+  return XR_SUCCESS;
+}
+
+void destroy_session_locked(XrSession_T* session) {
+  for (XrSpace_T* space : session->spaces) {
+    registry().spaces.erase(space);
+    delete space;  // owned by the session since xrCreateReferenceSpace
+  }
+  // Events about a destroyed session would hand the app a dangling handle.
+  auto& events = session->instance->events;
+  events.erase(std::remove_if(events.begin(), events.end(),
+                              [&](const XrEventDataBuffer& e) {
+                                return e.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED &&
+                                       reinterpret_cast<const XrEventDataSessionStateChanged&>(e).session == session;
+                              }),
+               events.end());
+  session->instance->session = nullptr;
+  registry().sessions.erase(session);
+  delete session;  // owned by the registry since xrCreateSession
+}
+
+XrResult destroy_session(XrSession session) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  destroy_session_locked(session);
+  return XR_SUCCESS;
+}
+
+XrResult begin_session(XrSession session, const XrSessionBeginInfo* info) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || info->type != XR_TYPE_SESSION_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
+  if (session->running) return XR_ERROR_SESSION_RUNNING;
+  if (session->state != XR_SESSION_STATE_READY) return XR_ERROR_SESSION_NOT_READY;
+  if (info->primaryViewConfigurationType != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
+    return info->primaryViewConfigurationType == XR_VIEW_CONFIGURATION_TYPE_PRIMARY_MONO
+               ? XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED
+               : XR_ERROR_VALIDATION_FAILURE;
+  session->running = true;
+  session->wait_pending = false;
+  session->frame_in_progress = false;
+  return XR_SUCCESS;
+}
+
+XrResult end_session(XrSession session) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (session->state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
+  session->running = false;
+  session->wait_pending = false;
+  session->frame_in_progress = false;
+  const XrTime now = virtual_now(*session);
+  push_session_state(*session, XR_SESSION_STATE_IDLE, now);
+  if (session->exit_requested) push_session_state(*session, XR_SESSION_STATE_EXITING, now);
+  return XR_SUCCESS;
+}
+
+XrResult request_exit_session(XrSession session) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (session->state != XR_SESSION_STATE_STOPPING) request_stop(*session);
+  return XR_SUCCESS;
+}
+
+}  // namespace mesen::simxr
