@@ -1,0 +1,14 @@
+# The simulated runtime driven through the real Khronos loader, as any OpenXR app drives it.
+pkg_check_modules(OPENXR_LOADER REQUIRED IMPORTED_TARGET openxr)
+mesen_test(simxr_unit_tests unit
+  loader_client.cpp
+  instance_test.cpp
+  session_test.cpp
+  frame_loop_test.cpp
+  spaces_test.cpp
+)
+target_link_libraries(simxr_unit_tests PRIVATE PkgConfig::OPENXR_LOADER)
+target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"" XR_USE_TIMESPEC)
+add_dependencies(simxr_unit_tests mesen_simxr)
+# `XrFrameState frame{XR_TYPE_FRAME_STATE};` (type set, the rest zero) is the OpenXR idiom.
+target_compile_options(simxr_unit_tests PRIVATE -Wno-missing-field-initializers)

@@ -1,0 +1,77 @@
+// The loader client's handles and loops (see loader_client.hpp).
+#include "loader_client.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace mesen::simxr::test {
+
+void use_sim_runtime() {
+  if (setenv("XR_RUNTIME_JSON", MESEN_SIMXR_MANIFEST, 1) != 0) throw std::runtime_error("setenv XR_RUNTIME_JSON failed");
+}
+
+Client::Client(const std::vector<const char*>& extensions) {
+  use_sim_runtime();
+  XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
+  std::strcpy(info.applicationInfo.applicationName, "simxr_unit_tests");
+  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.enabledExtensionNames = extensions.data();
+  create_result = xrCreateInstance(&info, &instance);
+  if (XR_FAILED(create_result)) return;
+  XrSystemGetInfo get{XR_TYPE_SYSTEM_GET_INFO};
+  get.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
+  if (XR_FAILED(xrGetSystem(instance, &get, &system))) system = XR_NULL_SYSTEM_ID;
+}
+
+Client::~Client() {
+  if (instance != XR_NULL_HANDLE) (void)xrDestroyInstance(instance);  // nothing to do if it fails
+}
+
+Session::Session(const Client& client) {
+  XrSessionCreateInfo info{XR_TYPE_SESSION_CREATE_INFO};
+  info.systemId = client.system;
+  create_result = xrCreateSession(client.instance, &info, &session);
+}
+
+Session::~Session() {
+  if (session != XR_NULL_HANDLE) (void)xrDestroySession(session);  // nothing to do if it fails
+}
+
+std::vector<XrSessionState> poll_states(XrInstance instance) {
+  std::vector<XrSessionState> states;
+  for (;;) {
+    XrEventDataBuffer event{XR_TYPE_EVENT_DATA_BUFFER};
+    const XrResult r = xrPollEvent(instance, &event);
+    if (r == XR_EVENT_UNAVAILABLE) return states;
+    if (r != XR_SUCCESS) throw std::runtime_error("xrPollEvent failed: " + std::to_string(r));
+    if (event.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED)
+      states.push_back(reinterpret_cast<const XrEventDataSessionStateChanged&>(event).state);
+  }
+}
+
+XrResult run_frame(XrSession session, XrFrameState* frame_state_out) {
+  XrFrameState frame_state{XR_TYPE_FRAME_STATE};
+  if (const XrResult r = xrWaitFrame(session, nullptr, &frame_state); XR_FAILED(r)) return r;
+  if (frame_state_out != nullptr) *frame_state_out = frame_state;
+  if (const XrResult r = xrBeginFrame(session, nullptr); XR_FAILED(r)) return r;
+  XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+  end.displayTime = frame_state.predictedDisplayTime;
+  end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+  return xrEndFrame(session, &end);
+}
+
+XrResult begin_stereo(XrSession session) {
+  XrSessionBeginInfo begin{XR_TYPE_SESSION_BEGIN_INFO};
+  begin.primaryViewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+  return xrBeginSession(session, &begin);
+}
+
+std::string result_name(XrInstance instance, XrResult result) {
+  char text[XR_MAX_RESULT_STRING_SIZE] = {};
+  if (XR_FAILED(xrResultToString(instance, result, text))) return "(xrResultToString failed)";
+  return text;
+}
+
+}  // namespace mesen::simxr::test
