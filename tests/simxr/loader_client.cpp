@@ -5,6 +5,13 @@
 #include <cstring>
 #include <stdexcept>
 
+// Debian's loader 1.0.20 never frees its LoaderInstance: xrDestroyInstance releases the
+// unique_ptr that owns it instead of resetting it (~1.3 KB per instance, all allocated by the
+// loader itself). LeakSanitizer reads this hook in the debug preset. It also hides leaks whose
+// stacks pass through the loader, which every runtime call's stack does: the runtime's own
+// objects are not leak-checked here (its registry owns them; xrDestroyInstance frees the rest).
+extern "C" const char* __lsan_default_suppressions() { return "leak:libopenxr_loader.so\n"; }
+
 namespace mesen::simxr::test {
 
 void use_sim_runtime() {

@@ -120,5 +120,19 @@ TEST(SimxrSession, ExitBeforeAnyFrameGoesThroughSynchronized) {
   EXPECT_EQ(poll_states(client.instance), (States{XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING}));
 }
 
+TEST(SimxrSession, DestroyedSessionIsAnInvalidHandle) {
+  Client client;
+  ASSERT_EQ(client.create_result, XR_SUCCESS);
+  XrSessionCreateInfo info{XR_TYPE_SESSION_CREATE_INFO};
+  info.systemId = client.system;
+  XrSession session = XR_NULL_HANDLE;
+  ASSERT_EQ(xrCreateSession(client.instance, &info, &session), XR_SUCCESS);
+  ASSERT_EQ(xrDestroySession(session), XR_SUCCESS);
+  EXPECT_EQ(begin_stereo(session), XR_ERROR_HANDLE_INVALID);
+  EXPECT_EQ(poll_states(client.instance), States{});  // its queued events went with it
+  Session again(client);  // the one session slot is free again
+  EXPECT_EQ(again.create_result, XR_SUCCESS);
+}
+
 }  // namespace
 }  // namespace mesen::simxr::test
