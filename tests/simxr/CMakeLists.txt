@@ -12,3 +12,17 @@ target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${ME
 add_dependencies(simxr_unit_tests mesen_simxr)
 # `XrFrameState frame{XR_TYPE_FRAME_STATE};` (type set, the rest zero) is the OpenXR idiom.
 target_compile_options(simxr_unit_tests PRIVATE -Wno-missing-field-initializers)
+
+# `mesen sim-runtime --print-manifest` prints the manifest's absolute path, and nothing else.
+set(RUN_CLI ${CMAKE_CURRENT_SOURCE_DIR}/../app/run_cli.cmake)
+add_test(NAME cli.sim_runtime_print_manifest
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesen>|sim-runtime|--print-manifest" -DEXPECT=OK
+                 "-DMATCH=^${MESEN_SIMXR_MANIFEST}\n$" -P ${RUN_CLI})
+add_test(NAME cli.sim_runtime_needs_an_action
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesen>|sim-runtime" -DEXPECT=FAILS
+                 "-DMATCH=--print-manifest" -P ${RUN_CLI})
+add_test(NAME cli.sim_runtime_help
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesen>|sim-runtime|--help" -DEXPECT=OK
+                 "-DMATCH=XR_RUNTIME_JSON=" -P ${RUN_CLI})
+set_tests_properties(cli.sim_runtime_print_manifest cli.sim_runtime_needs_an_action cli.sim_runtime_help
+                     PROPERTIES LABELS cli)
