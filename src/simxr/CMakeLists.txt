@@ -16,7 +16,9 @@ add_library(mesen_simxr SHARED
 target_include_directories(mesen_simxr PRIVATE ${OPENXR_INCLUDE_DIRS})
 target_compile_definitions(mesen_simxr PRIVATE XR_NO_PROTOTYPES XR_USE_TIMESPEC)
 target_link_libraries(mesen_simxr PRIVATE mesen_warnings)
-set_target_properties(mesen_simxr PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set_target_properties(mesen_simxr PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                             LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+target_link_options(mesen_simxr PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 
 # Runtime manifest (loader spec "Runtime Manifest File Format"), absolute library_path.
 set(MESEN_SIMXR_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/mesen_simxr.json CACHE INTERNAL "simxr runtime manifest")

@@ -6,10 +6,20 @@ mesen_test(simxr_unit_tests unit
   session_test.cpp
   frame_loop_test.cpp
   spaces_test.cpp
+  negotiation_test.cpp
 )
 target_link_libraries(simxr_unit_tests PRIVATE PkgConfig::OPENXR_LOADER)
 target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"" XR_USE_TIMESPEC)
 add_dependencies(simxr_unit_tests mesen_simxr)
+# negotiation_test.cpp calls the runtime's export directly, with the runtime's own declarations.
+target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_LIBRARY=\"$<TARGET_FILE:mesen_simxr>\"")
+target_include_directories(simxr_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/simxr)
+target_link_libraries(simxr_unit_tests PRIVATE ${CMAKE_DL_LIBS})
+
+# The runtime exports one function, xrNegotiateLoaderRuntimeInterface, and nothing else.
+add_test(NAME simxr.exports_only_negotiation
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:mesen_simxr> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+set_tests_properties(simxr.exports_only_negotiation PROPERTIES LABELS unit)
 # `XrFrameState frame{XR_TYPE_FRAME_STATE};` (type set, the rest zero) is the OpenXR idiom.
 target_compile_options(simxr_unit_tests PRIVATE -Wno-missing-field-initializers)
 
