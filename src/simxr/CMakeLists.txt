@@ -3,6 +3,16 @@
 # code with the app: only xrNegotiateLoaderRuntimeInterface is exported.
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 
+# What the simulated person does (scenario file, motions, timed events): no OpenXR entry points,
+# so the unit tests link it directly. Position independent, for the shared library.
+add_library(mesen_simxr_scenario STATIC
+  scenario.cpp
+)
+target_include_directories(mesen_simxr_scenario PUBLIC ${OPENXR_INCLUDE_DIRS})
+target_link_libraries(mesen_simxr_scenario PRIVATE mesen_warnings)
+set_target_properties(mesen_simxr_scenario PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                                                      VISIBILITY_INLINES_HIDDEN ON)
+
 add_library(mesen_simxr SHARED
   negotiate.cpp
   instance.cpp
@@ -15,7 +25,7 @@ add_library(mesen_simxr SHARED
 # Headers only: the runtime must not link the loader it is loaded by.
 target_include_directories(mesen_simxr PRIVATE ${OPENXR_INCLUDE_DIRS})
 target_compile_definitions(mesen_simxr PRIVATE XR_NO_PROTOTYPES XR_USE_TIMESPEC)
-target_link_libraries(mesen_simxr PRIVATE mesen_warnings)
+target_link_libraries(mesen_simxr PRIVATE mesen_simxr_scenario mesen_warnings)
 set_target_properties(mesen_simxr PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                              LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 target_link_options(mesen_simxr PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)

@@ -1,6 +1,8 @@
 // Instance, system and view configuration: what the simulated headset is (a 90 Hz stereo HMD,
 // 1512×1680 per eye recommended, opaque display) as the core 1.0 queries report it.
 #include <algorithm>
+#include <cstdio>
+#include <string>
 #include <string_view>
 
 #include "api.hpp"
@@ -70,6 +72,13 @@ XrResult create_instance(const XrInstanceCreateInfo* info, XrInstance* instance)
   if (info->applicationInfo.applicationName[0] == '\0') return XR_ERROR_NAME_INVALID;
   if (info->enabledApiLayerCount > 0) return XR_ERROR_API_LAYER_NOT_PRESENT;  // the loader strips layers
   auto created = std::make_unique<XrInstance_T>();
+  std::string scenario_error;
+  auto scenario = Scenario::from_environment(scenario_error);
+  if (!scenario) {
+    std::fprintf(stderr, "mesen simxr: %s\n", scenario_error.c_str());
+    return XR_ERROR_RUNTIME_FAILURE;
+  }
+  created->scenario = std::move(*scenario);
   for (uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
     const char* name = info->enabledExtensionNames[i];
     if (name == nullptr || !is_supported_extension(name)) return XR_ERROR_EXTENSION_NOT_PRESENT;

@@ -16,6 +16,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "scenario.hpp"
+
 namespace mesen::simxr {
 
 inline constexpr XrSystemId hmd_system_id = 1;
@@ -28,6 +30,7 @@ inline constexpr XrDuration display_period_ns = 11'111'111;  // 90 Hz
 
 // The handle types of openxr.h are pointers to these incomplete structs; the runtime completes them.
 struct XrInstance_T {
+  mesen::simxr::Scenario scenario;  // read at xrCreateInstance
   std::vector<std::string> enabled_extensions;
   bool headless = false;
   bool convert_timespec = false;
