@@ -3,13 +3,19 @@
 # code with the app: only xrNegotiateLoaderRuntimeInterface is exported.
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 
+# toml++ reads the scenario file.
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+
 # What the simulated person does (scenario file, motions, timed events): no OpenXR entry points,
 # so the unit tests link it directly. Position independent, for the shared library.
 add_library(mesen_simxr_scenario STATIC
   scenario.cpp
+  scenario_toml.cpp
+  motion.cpp
+  pose_trace.cpp
 )
 target_include_directories(mesen_simxr_scenario PUBLIC ${OPENXR_INCLUDE_DIRS})
-target_link_libraries(mesen_simxr_scenario PRIVATE mesen_warnings)
+target_link_libraries(mesen_simxr_scenario PRIVATE PkgConfig::TOMLPLUSPLUS mesen_warnings)
 set_target_properties(mesen_simxr_scenario PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                                                       VISIBILITY_INLINES_HIDDEN ON)
 

@@ -34,23 +34,39 @@ class Scenario {
   // The defaults: a still person seated 1.2 m above the stage floor looking down −Z, controllers
   // resting in front at waist height, one chest tracker; virtual clock, 90 Hz, 1512×1680 per eye.
   static Scenario defaults();
-  // MESEN_SIMXR_SCENARIO's file if set, else the defaults. On a bad file, nullopt and an error
-  // that names the file, the line and what is wrong.
+  // MESEN_SIMXR_SCENARIO's file if set, else the defaults, with the environment's overrides
+  // (below). On a bad file or variable, nullopt and an error that names the file, the line and
+  // what is wrong.
   static std::optional<Scenario> from_environment(std::string& error);
+  // The variables from_environment reads (null or "" = unset), for a caller that has them.
+  struct Environment {
+    const char* scenario_path = nullptr;      // MESEN_SIMXR_SCENARIO
+    const char* exit_after_frames = nullptr;  // MESEN_SIMXR_EXIT_AFTER_FRAMES: replaces stop_after_frames
+    const char* capture_dir = nullptr;        // MESEN_SIMXR_CAPTURE_DIR: replaces capture_dir
+  };
+  static std::optional<Scenario> from_environment(const Environment& env, std::string& error);
   static std::optional<Scenario> load(const std::string& path, std::string& error);
+  // A scenario's TOML text; path names it in messages, and relative trace files are found
+  // next to it.
+  static std::optional<Scenario> parse(std::string_view toml, const std::string& path, std::string& error);
 
-  std::string seat = "a";  // which performer this runtime plays ("a" or "b")
+  std::string source = "(defaults)";  // the file it came from
+  std::string seat = "a";  // which performer this runtime plays ("a", "b", …)
   double display_rate_hz = 90.0;
   uint32_t eye_width_px = 1512;
   uint32_t eye_height_px = 1680;
   Clock clock = Clock::virtual_frames;
+  uint64_t seed = 0;                // the idle motions' phases
   bool eye_gaze = false;            // XR_EXT_eye_gaze_interaction is offered (off by default)
   int64_t stop_after_frames = -1;   // STOPPING after this many frames, or -1
-  int64_t capture_every_frames = 0;  // capture every Nth projection layer, 0 = off
+  // Capture every Nth projection layer, 0 = off. After from_environment: N > 0 exactly when
+  // capture_dir is set (a directory without N gets one frame a second, N = rate rounded).
+  int64_t capture_every_frames = 0;
   std::string capture_dir;          // where captured frames go ("" = MESEN_SIMXR_CAPTURE_DIR only)
   std::vector<TrackerSpec> trackers;
 
   XrDuration display_period_ns() const;
+  bool capture_enabled() const { return capture_every_frames > 0 && !capture_dir.empty(); }
 
   // Pose of a device at t; unknown devices are at the stage origin.
   DevicePose pose(std::string_view device, double t_s) const;
@@ -60,13 +76,20 @@ class Scenario {
   // Value of an input component at t, from the scripted presses: component is the path under
   // the device's user path as the Vive controller profile names it, e.g. "trigger/value",
   // "trigger/click", "squeeze/click", "menu/click", "trackpad/x", "trackpad/click". 0 when idle.
+  // A trigger/click press also pulls trigger/value to 1, a trackpad/click press touches it.
   float input(std::string_view device, std::string_view component, double t_s) const;
   // Where the eyes look at t, as the pose of the gaze in stage (XR_EXT_eye_gaze_interaction).
   DevicePose eye_gaze_pose(double t_s) const;
   // Time of the first session-loss event (XR_SESSION_STATE_LOSS_PENDING), if any.
   std::optional<double> session_loss_at_s() const;
 
-  struct Impl;  // motions and events, defined in scenario.cpp
+  // The names the scenario knows: XR_HTCX_vive_tracker_interaction's roles, and the input
+  // components press and value events may name.
+  static const std::vector<std::string_view>& tracker_roles();
+  static const std::vector<std::string_view>& button_components();  // press: 0 or 1
+  static const std::vector<std::string_view>& analog_components();  // value: trigger 0…1, trackpad −1…1
+
+  struct Impl;  // motions and events (scenario_impl.hpp)
 
  private:
   std::shared_ptr<const Impl> impl_;

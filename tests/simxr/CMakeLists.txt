@@ -36,3 +36,13 @@ add_test(NAME cli.sim_runtime_help
                  "-DMATCH=XR_RUNTIME_JSON=" -P ${RUN_CLI})
 set_tests_properties(cli.sim_runtime_print_manifest cli.sim_runtime_needs_an_action cli.sim_runtime_help
                      PROPERTIES LABELS cli)
+
+# The scenario library alone (scenario file, motions, traces, events): pure, no loader.
+mesen_test(simxr_scenario_tests unit
+  scenario_toml_test.cpp
+  scenario_events_test.cpp
+  motion_test.cpp
+)
+target_link_libraries(simxr_scenario_tests PRIVATE mesen_simxr_scenario)
+target_include_directories(simxr_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/simxr)
+target_compile_definitions(simxr_scenario_tests PRIVATE "MESEN_SIMXR_ASSETS=\"${PROJECT_SOURCE_DIR}/assets/simxr\"")

@@ -84,7 +84,7 @@ TEST(SimxrFrameLoop, EndFrameChecksBlendModeTimeAndLayers) {
       reinterpret_cast<const XrCompositionLayerBaseHeader*>(&projection)};
   end.layerCount = 1;
   end.layers = layers;
-  EXPECT_EQ(xrEndFrame(session.session, &end), XR_ERROR_LAYER_INVALID);  // headless: no swapchain to show
+  EXPECT_EQ(xrEndFrame(session.session, &end), XR_ERROR_HANDLE_INVALID);  // its space is no space
   end.layerCount = 0;
   end.layers = nullptr;
   EXPECT_EQ(xrEndFrame(session.session, &end), XR_SUCCESS);
@@ -113,11 +113,10 @@ TEST(SimxrFrameLoop, ExitAfterFramesSendsStoppingAfterTheNthFrame) {
 }
 
 TEST(SimxrFrameLoop, ExitAfterFramesMustBeAPositiveCount) {
+  // Read with the scenario at xrCreateInstance, so a bad value stops the app there.
   ScopedEnv exit_after("MESEN_SIMXR_EXIT_AFTER_FRAMES", "five");
   Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  EXPECT_EQ(session.create_result, XR_ERROR_RUNTIME_FAILURE);
+  EXPECT_EQ(client.create_result, XR_ERROR_RUNTIME_FAILURE);
 }
 
 }  // namespace
