@@ -1,0 +1,129 @@
+// Frame capture: every Nth frame's projection layer, both eyes side by side, read back from the
+// app's swapchain images into a PNG with the colours the app drew.
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "vulkan_client.hpp"
+
+namespace mesen::simxr::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Png {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba;
+  const uint8_t* at(uint32_t x, uint32_t y) const { return &rgba[(size_t{y} * width + x) * 4]; }
+};
+
+Png read_png(const fs::path& path) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  Png png;
+  if (png_image_begin_read_from_file(&image, path.c_str()) == 0) {
+    ADD_FAILURE() << path << ": " << image.message;
+    return png;
+  }
+  image.format = PNG_FORMAT_RGBA;
+  png.width = image.width;
+  png.height = image.height;
+  png.rgba.resize(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, png.rgba.data(), 0, nullptr) == 0) ADD_FAILURE() << image.message;
+  return png;
+}
+
+// A fresh capture directory named in MESEN_SIMXR_CAPTURE_DIR while the test runs.
+struct CaptureDir {
+  fs::path path;
+  CaptureDir() {
+    std::string pattern = (fs::temp_directory_path() / "simxr_capture_XXXXXX").string();
+    path = mkdtemp(pattern.data());
+    setenv("MESEN_SIMXR_CAPTURE_DIR", path.c_str(), 1);
+  }
+  ~CaptureDir() {
+    unsetenv("MESEN_SIMXR_CAPTURE_DIR");
+    fs::remove_all(path);
+  }
+};
+
+// Draws both eyes (left one colour, right another) and submits them, frames times.
+void run_frames(XrSession session, VulkanApp& app, XrSpace space, ColourSwapchain* eyes[2], int frames,
+                VkClearColorValue left, VkClearColorValue right) {
+  XrCompositionLayerProjectionView views[2]{{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW},
+                                            {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW}};
+  for (int eye = 0; eye < 2; ++eye) {
+    views[eye].pose.orientation.w = 1.0f;
+    views[eye].subImage.swapchain = eyes[eye]->swapchain;
+    views[eye].subImage.imageRect = {{0, 0},
+                                     {static_cast<int32_t>(eyes[eye]->width), static_cast<int32_t>(eyes[eye]->height)}};
+  }
+  XrCompositionLayerProjection projection{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+  projection.space = space;
+  projection.viewCount = 2;
+  projection.views = views;
+  const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<XrCompositionLayerBaseHeader*>(&projection)};
+  for (int i = 0; i < frames; ++i) {
+    XrFrameState state{XR_TYPE_FRAME_STATE};
+    ASSERT_EQ(xrWaitFrame(session, nullptr, &state), XR_SUCCESS);
+    ASSERT_EQ(xrBeginFrame(session, nullptr), XR_SUCCESS);
+    ASSERT_EQ(eyes[0]->draw(app, left), XR_SUCCESS);
+    ASSERT_EQ(eyes[1]->draw(app, right), XR_SUCCESS);
+    XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+    end.displayTime = state.predictedDisplayTime;
+    end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+    end.layerCount = 1;
+    end.layers = layers;
+    ASSERT_EQ(xrEndFrame(session, &end), XR_SUCCESS);
+  }
+}
+
+void capture_both_eyes(int64_t format) {
+  CaptureDir dir;
+  Client client(vulkan2_extensions);
+  VulkanApp app(client);
+  ASSERT_EQ(app.error, "");
+  VulkanSession session(client, app);
+  ASSERT_EQ(session.create_result, XR_SUCCESS);
+  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
+  XrReferenceSpaceCreateInfo space_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+  space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
+  space_info.poseInReferenceSpace.orientation.w = 1.0f;
+  XrSpace local = XR_NULL_HANDLE;
+  ASSERT_EQ(xrCreateReferenceSpace(session.session, &space_info, &local), XR_SUCCESS);
+  ColourSwapchain left(session.session, 40, 24, format);
+  ColourSwapchain right(session.session, 40, 24, format);
+  ASSERT_EQ(left.create_result, XR_SUCCESS);
+  ASSERT_EQ(right.create_result, XR_SUCCESS);
+  ColourSwapchain* eyes[2] = {&left, &right};
+  // With a directory and no scenario, one frame a second: frame 90 at 90 Hz, and none before.
+  run_frames(session.session, app, local, eyes, 89, {{1.0f, 1.0f, 1.0f, 1.0f}}, {{1.0f, 1.0f, 1.0f, 1.0f}});
+  EXPECT_FALSE(fs::exists(dir.path / "frame_000089.png"));
+  EXPECT_TRUE(fs::is_empty(dir.path));
+  run_frames(session.session, app, local, eyes, 1, {{1.0f, 0.0f, 0.0f, 1.0f}}, {{0.0f, 0.0f, 1.0f, 1.0f}});
+  const fs::path frame = dir.path / "frame_000090.png";
+  ASSERT_TRUE(fs::exists(frame));
+  const Png png = read_png(frame);
+  ASSERT_EQ(png.width, 80u);  // two 40 px eyes side by side
+  ASSERT_EQ(png.height, 24u);
+  for (const auto [x, y] : {std::pair{0u, 0u}, {39u, 23u}, {20u, 12u}}) {
+    const uint8_t* p = png.at(x, y);
+    EXPECT_EQ((std::vector<int>{p[0], p[1], p[2], p[3]}), (std::vector<int>{255, 0, 0, 255})) << x << "," << y;
+  }
+  for (const auto [x, y] : {std::pair{40u, 0u}, {79u, 23u}, {60u, 12u}}) {
+    const uint8_t* p = png.at(x, y);
+    EXPECT_EQ((std::vector<int>{p[0], p[1], p[2], p[3]}), (std::vector<int>{0, 0, 255, 255})) << x << "," << y;
+  }
+  EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
+}
+
+TEST(SimxrFrameCapture, WritesBothEyesOfTheNthFrameInRgbaOrder) { capture_both_eyes(VK_FORMAT_R8G8B8A8_SRGB); }
+
+TEST(SimxrFrameCapture, SwapsBlueAndRedOfBgraSwapchains) { capture_both_eyes(VK_FORMAT_B8G8R8A8_UNORM); }
+
+}  // namespace
+}  // namespace mesen::simxr::test
