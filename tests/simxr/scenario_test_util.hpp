@@ -14,11 +14,17 @@
 
 namespace mesen::simxr::test {
 
-// A folder of its own per test, under GoogleTest's temporary directory.
+// A folder of its own per test, under GoogleTest's temporary directory, emptied when the test
+// first asks for it (files of an earlier run must not leak in).
 inline std::filesystem::path test_dir() {
+  static std::string emptied_for;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::path(::testing::TempDir()) / "simxr_scenario" /
-             (std::string(info->test_suite_name()) + "." + info->name());
+  const std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  auto dir = std::filesystem::path(::testing::TempDir()) / "simxr_scenario" / name;
+  if (emptied_for != name) {
+    std::filesystem::remove_all(dir);
+    emptied_for = name;
+  }
   std::filesystem::create_directories(dir);
   return dir;
 }
