@@ -27,6 +27,17 @@ add_library(mesen_simxr SHARED
   session.cpp
   frame_loop.cpp
   spaces.cpp
+  input_common.cpp
+  interaction_profiles.cpp
+  actions.cpp
+  bindings.cpp
+  action_state.cpp
+  action_spaces.cpp
+  haptics.cpp
+  input_sources.cpp
+  vive_trackers.cpp
+  eye_gaze.cpp
+  conformance_automation.cpp
 )
 # Headers only: the runtime must not link the loader it is loaded by.
 target_include_directories(mesen_simxr PRIVATE ${OPENXR_INCLUDE_DIRS})

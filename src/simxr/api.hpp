@@ -67,6 +67,67 @@ XRAPI_ATTR XrResult XRAPI_CALL locate_space(XrSpace space, XrSpace base, XrTime 
 XRAPI_ATTR XrResult XRAPI_CALL locate_views(XrSession session, const XrViewLocateInfo* info, XrViewState* state,
                                             uint32_t capacity, uint32_t* count, XrView* views);
 
+// actions.cpp, bindings.cpp (input: action sets, actions, suggested bindings, attaching)
+XRAPI_ATTR XrResult XRAPI_CALL create_action_set(XrInstance instance, const XrActionSetCreateInfo* info,
+                                                 XrActionSet* action_set);
+XRAPI_ATTR XrResult XRAPI_CALL destroy_action_set(XrActionSet action_set);
+XRAPI_ATTR XrResult XRAPI_CALL create_action(XrActionSet action_set, const XrActionCreateInfo* info, XrAction* action);
+XRAPI_ATTR XrResult XRAPI_CALL destroy_action(XrAction action);
+XRAPI_ATTR XrResult XRAPI_CALL suggest_interaction_profile_bindings(XrInstance instance,
+                                                                    const XrInteractionProfileSuggestedBinding* info);
+XRAPI_ATTR XrResult XRAPI_CALL attach_session_action_sets(XrSession session, const XrSessionActionSetsAttachInfo* info);
+XRAPI_ATTR XrResult XRAPI_CALL get_current_interaction_profile(XrSession session, XrPath top_level_user_path,
+                                                               XrInteractionProfileState* state);
+// action_state.cpp
+XRAPI_ATTR XrResult XRAPI_CALL sync_actions(XrSession session, const XrActionsSyncInfo* info);
+XRAPI_ATTR XrResult XRAPI_CALL get_action_state_boolean(XrSession session, const XrActionStateGetInfo* info,
+                                                        XrActionStateBoolean* state);
+XRAPI_ATTR XrResult XRAPI_CALL get_action_state_float(XrSession session, const XrActionStateGetInfo* info,
+                                                      XrActionStateFloat* state);
+XRAPI_ATTR XrResult XRAPI_CALL get_action_state_vector2f(XrSession session, const XrActionStateGetInfo* info,
+                                                         XrActionStateVector2f* state);
+XRAPI_ATTR XrResult XRAPI_CALL get_action_state_pose(XrSession session, const XrActionStateGetInfo* info,
+                                                     XrActionStatePose* state);
+// haptics.cpp; get_last_haptic_feedback is xrGetLastHapticFeedbackMESEN, for tests
+XRAPI_ATTR XrResult XRAPI_CALL apply_haptic_feedback(XrSession session, const XrHapticActionInfo* info,
+                                                     const XrHapticBaseHeader* feedback);
+XRAPI_ATTR XrResult XRAPI_CALL stop_haptic_feedback(XrSession session, const XrHapticActionInfo* info);
+XRAPI_ATTR XrResult XRAPI_CALL get_last_haptic_feedback(XrSession session, XrHapticVibration* vibration,
+                                                        XrBool32* stopped, int64_t* count);
+// input_sources.cpp
+XRAPI_ATTR XrResult XRAPI_CALL enumerate_bound_sources_for_action(XrSession session,
+                                                                  const XrBoundSourcesForActionEnumerateInfo* info,
+                                                                  uint32_t capacity, uint32_t* count, XrPath* sources);
+XRAPI_ATTR XrResult XRAPI_CALL get_input_source_localized_name(XrSession session,
+                                                               const XrInputSourceLocalizedNameGetInfo* info,
+                                                               uint32_t capacity, uint32_t* count, char* buffer);
+// action_spaces.cpp; locate_space hands pairs with an action space to locate_with_action_spaces
+XRAPI_ATTR XrResult XRAPI_CALL create_action_space(XrSession session, const XrActionSpaceCreateInfo* info,
+                                                   XrSpace* space);
+XrResult locate_with_action_spaces(const XrSpace_T& space, const XrSpace_T& base, XrTime time,
+                                   XrSpaceLocation* location);
+// spaces.cpp: a reference space in stage at time (lock held).
+XrPosef stage_from_reference_space(const XrSpace_T& space, XrTime time);
+// vive_trackers.cpp (XR_HTCX_vive_tracker_interaction)
+XRAPI_ATTR XrResult XRAPI_CALL enumerate_vive_tracker_paths(XrInstance instance, uint32_t capacity, uint32_t* count,
+                                                            XrViveTrackerPathsHTCX* paths);
+// conformance_automation.cpp (XR_EXT_conformance_automation)
+XRAPI_ATTR XrResult XRAPI_CALL set_input_device_active(XrSession session, XrPath interaction_profile,
+                                                       XrPath top_level_path, XrBool32 is_active);
+XRAPI_ATTR XrResult XRAPI_CALL set_input_device_state_bool(XrSession session, XrPath top_level_path,
+                                                           XrPath input_source_path, XrBool32 state);
+XRAPI_ATTR XrResult XRAPI_CALL set_input_device_state_float(XrSession session, XrPath top_level_path,
+                                                            XrPath input_source_path, float state);
+XRAPI_ATTR XrResult XRAPI_CALL set_input_device_state_vector2f(XrSession session, XrPath top_level_path,
+                                                               XrPath input_source_path, XrVector2f state);
+XRAPI_ATTR XrResult XRAPI_CALL set_input_device_location(XrSession session, XrPath top_level_path,
+                                                         XrPath input_source_path, XrSpace space, XrPosef pose);
+// Input hooks (lock held): trackers at xrCreateInstance, the eye gaze system property, and
+// tracker connections at every xrEndFrame.
+void init_input(XrInstance_T& instance);
+void fill_input_system_properties(const XrInstance_T& instance, XrSystemProperties& props);
+void update_input_devices(XrSession_T& session);
+
 // Session teardown shared by xrDestroySession and xrDestroyInstance (lock held).
 void destroy_session_locked(XrSession_T* session);
 // Sends the session down to STOPPING and marks it for EXITING after xrEndSession (lock held).

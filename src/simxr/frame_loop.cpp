@@ -62,6 +62,7 @@ XrResult end_frame(XrSession session, const XrFrameEndInfo* info) {
   if (info->layerCount > 0) return XR_ERROR_LAYER_INVALID;
   session->frame_in_progress = false;
   session->frames_ended += 1;
+  update_input_devices(*session);  // trackers come and go with the scenario's time
   const XrTime now = virtual_now(*session);
   if (session->state == XR_SESSION_STATE_SYNCHRONIZED && !session->exit_requested) {
     push_session_state(*session, XR_SESSION_STATE_VISIBLE, now);

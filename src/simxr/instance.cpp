@@ -15,6 +15,12 @@ const XrExtensionProperties supported_extensions[] = {
     {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
     {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME,
      XR_KHR_convert_timespec_time_SPEC_VERSION},
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME,
+     XR_HTCX_vive_tracker_interaction_SPEC_VERSION},
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_EXT_EYE_GAZE_INTERACTION_EXTENSION_NAME,
+     XR_EXT_eye_gaze_interaction_SPEC_VERSION},
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_EXT_CONFORMANCE_AUTOMATION_EXTENSION_NAME,
+     XR_EXT_conformance_automation_SPEC_VERSION},
 };
 
 bool is_supported_extension(std::string_view name) {
@@ -86,6 +92,7 @@ XrResult create_instance(const XrInstanceCreateInfo* info, XrInstance* instance)
     if (std::string_view(name) == XR_MND_HEADLESS_EXTENSION_NAME) created->headless = true;
     if (std::string_view(name) == XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME) created->convert_timespec = true;
   }
+  init_input(*created);  // trackers connected from the start send their events first
   std::lock_guard lock(registry().mutex);
   *instance = created.get();
   registry().instances.insert(created.release());
@@ -133,6 +140,7 @@ XrResult get_system_properties(XrInstance instance, XrSystemId system, XrSystemP
   props->graphicsProperties.maxLayerCount = XR_MIN_COMPOSITION_LAYERS_SUPPORTED;
   props->trackingProperties.orientationTracking = XR_TRUE;
   props->trackingProperties.positionTracking = XR_TRUE;
+  fill_input_system_properties(*instance, *props);
   return XR_SUCCESS;
 }
 

@@ -26,6 +26,14 @@ inline constexpr uint32_t recommended_height_px = 1680;
 inline constexpr uint32_t max_image_side_px = 4096;
 inline constexpr XrDuration display_period_ns = 11'111'111;  // 90 Hz
 
+// The input system's state (input.hpp), freed with its instance or session.
+struct InstanceInput;
+struct SessionInput;
+struct InputDeleter {
+  void operator()(InstanceInput* input) const;
+  void operator()(SessionInput* input) const;
+};
+
 }  // namespace mesen::simxr
 
 // The handle types of openxr.h are pointers to these incomplete structs; the runtime completes them.
@@ -38,6 +46,7 @@ struct XrInstance_T {
   std::deque<XrEventDataBuffer> events;
   std::vector<std::string> paths;  // XrPath p names paths[p - 1]
   XrSession_T* session = nullptr;  // one session per instance
+  std::unique_ptr<mesen::simxr::InstanceInput, mesen::simxr::InputDeleter> input;  // action sets, trackers
 };
 
 struct XrSession_T {
@@ -54,12 +63,16 @@ struct XrSession_T {
   bool frame_in_progress = false;  // between xrBeginFrame and xrEndFrame
   int64_t exit_after_frames = -1;  // MESEN_SIMXR_EXIT_AFTER_FRAMES, or -1
   std::vector<XrSpace_T*> spaces;
+  std::unique_ptr<mesen::simxr::SessionInput, mesen::simxr::InputDeleter> input;  // attached actions, bindings
 };
 
 struct XrSpace_T {
   XrSession_T* session = nullptr;
   XrReferenceSpaceType type = XR_REFERENCE_SPACE_TYPE_VIEW;
   XrPosef ref_from_space{};  // the reference space's frame from this space's frame
+  // An action space (action_spaces.cpp) when set: ref_from_space is then action_from_space.
+  XrAction_T* action = nullptr;
+  XrPath subaction_path = XR_NULL_PATH;
 };
 
 namespace mesen::simxr {
@@ -70,12 +83,16 @@ struct Registry {
   std::unordered_set<XrInstance_T*> instances;
   std::unordered_set<XrSession_T*> sessions;
   std::unordered_set<XrSpace_T*> spaces;
+  std::unordered_set<XrActionSet_T*> action_sets;
+  std::unordered_set<XrAction_T*> actions;
 };
 Registry& registry();
 
 inline bool valid(XrInstance_T* p) { return p != nullptr && registry().instances.count(p) != 0; }
 inline bool valid(XrSession_T* p) { return p != nullptr && registry().sessions.count(p) != 0; }
 inline bool valid(XrSpace_T* p) { return p != nullptr && registry().spaces.count(p) != 0; }
+inline bool valid(XrActionSet_T* p) { return p != nullptr && registry().action_sets.count(p) != 0; }
+inline bool valid(XrAction_T* p) { return p != nullptr && registry().actions.count(p) != 0; }
 
 // Two-call idiom (spec §2.11): count first, then fill; a short buffer is SIZE_INSUFFICIENT.
 template <typename T>

@@ -42,6 +42,8 @@ XrPosef stage_from_space(const XrSpace_T& space) { return compose(stage_from_ref
 
 }  // namespace
 
+XrPosef stage_from_reference_space(const XrSpace_T& space, XrTime) { return stage_from_space(space); }
+
 XrResult enumerate_reference_spaces(XrSession session, uint32_t capacity, uint32_t* count,
                                     XrReferenceSpaceType* spaces) {
   std::lock_guard lock(registry().mutex);
@@ -97,6 +99,7 @@ XrResult locate_space(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation*
   if (!valid(space) || !valid(base)) return XR_ERROR_HANDLE_INVALID;
   if (location == nullptr || location->type != XR_TYPE_SPACE_LOCATION) return XR_ERROR_VALIDATION_FAILURE;
   if (time <= 0) return XR_ERROR_TIME_INVALID;
+  if (space->action != nullptr || base->action != nullptr) return locate_with_action_spaces(*space, *base, time, location);
   location->pose = compose(invert(stage_from_space(*base)), stage_from_space(*space));
   location->locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
                             XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;

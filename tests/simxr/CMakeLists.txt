@@ -7,8 +7,15 @@ mesen_test(simxr_unit_tests unit
   frame_loop_test.cpp
   spaces_test.cpp
   negotiation_test.cpp
+  actions_test.cpp
+  input_state_test.cpp
+  conformance_automation_test.cpp
+  vive_tracker_test.cpp
+  eye_gaze_test.cpp
 )
 target_link_libraries(simxr_unit_tests PRIVATE PkgConfig::OPENXR_LOADER)
+# The input tests compare poses with the scenario's own answers.
+target_link_libraries(simxr_unit_tests PRIVATE mesen_simxr_scenario)
 target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"" XR_USE_TIMESPEC)
 add_dependencies(simxr_unit_tests mesen_simxr)
 # negotiation_test.cpp calls the runtime's export directly, with the runtime's own declarations.

@@ -1,0 +1,103 @@
+// Action spaces (spec §7.3 "Action Spaces", §11.6.4 xrCreateActionSpace): a space that follows
+// the device pose bound to a pose action, valid only while that action was active at the last
+// xrSyncActions. Located in xrLocateSpace against reference spaces or other action spaces.
+#include <algorithm>
+
+#include "api.hpp"
+#include "input.hpp"
+#include "pose_math.hpp"
+
+namespace mesen::simxr {
+namespace {
+
+XrVector3f cross(const XrVector3f& a, const XrVector3f& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+XrVector3f add(const XrVector3f& a, const XrVector3f& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+XrVector3f sub(const XrVector3f& a, const XrVector3f& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+// Where an action space is in stage at time, with its velocities; nullopt while its pose
+// action has no active source (unbound, inactive or its device gone).
+std::optional<DevicePose> stage_from_action_space(const XrSpace_T& space, XrTime time) {
+  const SessionInput* input = space.session->input.get();
+  if (input == nullptr) return std::nullopt;
+  for (const auto& source : input->bound) {
+    if (source.action != space.action || !source.active) continue;
+    if (!serves(*space.session->instance, source, space.subaction_path)) continue;
+    const double t_s = scenario_time_s(*space.session, time);
+    auto pose = read_pose(*input, source.source.top_level, source.source.subpath, t_s);
+    if (!pose) return std::nullopt;
+    // The offset poseInActionSpace rides on the device: v + ω × r.
+    const XrVector3f r = rotate(pose->stage_from_device.orientation, space.ref_from_space.position);
+    pose->linear_velocity_mps = add(pose->linear_velocity_mps, cross(pose->angular_velocity_radps, r));
+    pose->stage_from_device = compose(pose->stage_from_device, space.ref_from_space);
+    return pose;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<DevicePose> locate_in_stage(const XrSpace_T& space, XrTime time) {
+  if (space.action != nullptr) return stage_from_action_space(space, time);
+  // Reference spaces: the still stage, or the head whose velocity the HMD pose does not give yet.
+  return DevicePose{stage_from_reference_space(space, time), {}, {}};
+}
+
+XrResult create_action_space(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* space) {
+  std::lock_guard lock(registry().mutex);
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (info == nullptr || space == nullptr || info->type != XR_TYPE_ACTION_SPACE_CREATE_INFO)
+    return XR_ERROR_VALIDATION_FAILURE;
+  if (!valid(info->action) || info->action->set->instance != session->instance) return XR_ERROR_HANDLE_INVALID;
+  if (info->action->type != XR_ACTION_TYPE_POSE_INPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
+  if (info->subactionPath != XR_NULL_PATH) {
+    if (path_text(*session->instance, info->subactionPath) == nullptr) return XR_ERROR_PATH_INVALID;
+    const auto& paths = info->action->subaction_paths;
+    if (std::find(paths.begin(), paths.end(), info->subactionPath) == paths.end()) return XR_ERROR_PATH_UNSUPPORTED;
+  }
+  if (!is_unit(info->poseInActionSpace.orientation)) return XR_ERROR_POSE_INVALID;
+  auto created = std::make_unique<XrSpace_T>();
+  created->session = session;
+  created->action = info->action;
+  created->subaction_path = info->subactionPath;
+  created->ref_from_space = info->poseInActionSpace;
+  XrSpace_T* s = created.release();
+  registry().spaces.insert(s);
+  session->spaces.push_back(s);  // freed with the session, like reference spaces
+  *space = s;
+  return XR_SUCCESS;
+}
+
+XrResult locate_with_action_spaces(const XrSpace_T& space, const XrSpace_T& base, XrTime time,
+                                   XrSpaceLocation* location) {
+  const auto stage_from_space = locate_in_stage(space, time);
+  const auto stage_from_base = locate_in_stage(base, time);
+  XrSpaceVelocity* velocity = nullptr;
+  for (auto* next = static_cast<XrBaseOutStructure*>(location->next); next != nullptr; next = next->next)
+    if (next->type == XR_TYPE_SPACE_VELOCITY) velocity = reinterpret_cast<XrSpaceVelocity*>(next);
+  if (!stage_from_space || !stage_from_base) {
+    location->locationFlags = 0;
+    location->pose = identity_pose;
+    if (velocity != nullptr) velocity->velocityFlags = 0;
+    return XR_SUCCESS;
+  }
+  const XrPosef base_from_stage = invert(stage_from_base->stage_from_device);
+  location->pose = compose(base_from_stage, stage_from_space->stage_from_device);
+  location->locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
+                            XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
+  if (velocity != nullptr) {
+    // Relative to the base's frame, in the base's axes (spec §7.4 XrSpaceVelocity):
+    // v = R_baseᵀ (v_space − v_base − ω_base × (p_space − p_base)), ω = R_baseᵀ (ω_space − ω_base).
+    const XrVector3f offset = sub(stage_from_space->stage_from_device.position, stage_from_base->stage_from_device.position);
+    const XrVector3f v_stage = sub(sub(stage_from_space->linear_velocity_mps, stage_from_base->linear_velocity_mps),
+                                   cross(stage_from_base->angular_velocity_radps, offset));
+    const XrVector3f w_stage = sub(stage_from_space->angular_velocity_radps, stage_from_base->angular_velocity_radps);
+    velocity->linearVelocity = rotate(base_from_stage.orientation, v_stage);
+    velocity->angularVelocity = rotate(base_from_stage.orientation, w_stage);
+    velocity->velocityFlags = XR_SPACE_VELOCITY_LINEAR_VALID_BIT | XR_SPACE_VELOCITY_ANGULAR_VALID_BIT;
+  }
+  return XR_SUCCESS;
+}
+
+}  // namespace mesen::simxr
