@@ -27,6 +27,7 @@ add_library(mesen_simxr SHARED
   session.cpp
   frame_loop.cpp
   spaces.cpp
+  frame_clock.cpp
   input_common.cpp
   interaction_profiles.cpp
   actions.cpp

@@ -106,8 +106,13 @@ XRAPI_ATTR XrResult XRAPI_CALL create_action_space(XrSession session, const XrAc
                                                    XrSpace* space);
 XrResult locate_with_action_spaces(const XrSpace_T& space, const XrSpace_T& base, XrTime time,
                                    XrSpaceLocation* location);
-// spaces.cpp: a reference space in stage at time (lock held).
+// spaces.cpp: a reference space in stage at time (lock held): its pose, and with its velocities
+// (the head's motion for VIEW; LOCAL and STAGE are at rest in stage).
 XrPosef stage_from_reference_space(const XrSpace_T& space, XrTime time);
+DevicePose reference_space_in_stage(const XrSpace_T& space, XrTime time);
+// space located in base from both in stage: pose, flags, and any XrSpaceVelocity in the chain
+// (relative velocities in base's axes, spec §7.4).
+void locate_relative(const DevicePose& stage_from_space, const DevicePose& stage_from_base, XrSpaceLocation& location);
 // vive_trackers.cpp (XR_HTCX_vive_tracker_interaction)
 XRAPI_ATTR XrResult XRAPI_CALL enumerate_vive_tracker_paths(XrInstance instance, uint32_t capacity, uint32_t* count,
                                                             XrViveTrackerPathsHTCX* paths);
@@ -132,5 +137,7 @@ void update_input_devices(XrSession_T& session);
 void destroy_session_locked(XrSession_T* session);
 // Sends the session down to STOPPING and marks it for EXITING after xrEndSession (lock held).
 void request_stop(XrSession_T& session);
+// The scenario's session loss: LOSS_PENDING now, XR_ERROR_SESSION_LOST from then on (lock held).
+void lose_session(XrSession_T& session);
 
 }  // namespace mesen::simxr

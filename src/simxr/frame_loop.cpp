@@ -1,8 +1,10 @@
 // The frame loop (spec §10.4 "Frame Synchronization", §10.5 "Frame Submission"): xrWaitFrame
-// on a virtual clock (no sleeping; display times one period apart), xrBeginFrame/xrEndFrame
-// order checks, and the frame-driven state changes (SYNCHRONIZED → VISIBLE → FOCUSED, and
-// STOPPING after MESEN_SIMXR_EXIT_AFTER_FRAMES frames).
+// on the scenario's clock (virtual: no sleeping, display times one period apart; real: the next
+// CLOCK_MONOTONIC period boundary), xrBeginFrame/xrEndFrame order checks, and the frame-driven
+// state changes (SYNCHRONIZED → VISIBLE → FOCUSED, STOPPING after the scenario's
+// stop_after_frames or MESEN_SIMXR_EXIT_AFTER_FRAMES, LOSS_PENDING at its lose_at_s).
 #include "api.hpp"
+#include "frame_clock.hpp"
 
 namespace mesen::simxr {
 namespace {
@@ -17,26 +19,48 @@ bool visible(XrSessionState s) { return s == XR_SESSION_STATE_VISIBLE || s == XR
 }  // namespace
 
 XrResult wait_frame(XrSession session, const XrFrameWaitInfo* info, XrFrameState* state) {
-  std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  std::unique_lock lock(registry().mutex);
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info != nullptr && info->type != XR_TYPE_FRAME_WAIT_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (state == nullptr || state->type != XR_TYPE_FRAME_STATE) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
-  // A real runtime would block a second xrWaitFrame until the first frame is begun; a virtual
-  // clock simply predicts the next display time.
+  const Scenario& scenario = session->instance->scenario;
+  const XrDuration period = scenario.display_period_ns();
+  const bool real = scenario.clock == Clock::real_time;
+  const int64_t index = next_display_index(session->clock_origin, period, session->display_index,
+                                           real ? std::optional<XrTime>(monotonic_now()) : std::nullopt);
+  const XrTime predicted = session->clock_origin + index * period;
+  // The scenario loses the instance's first session at the first frame displayed from lose_at_s on.
+  const auto lose_at_s = scenario.session_loss_at_s();
+  const double t_s = static_cast<double>(predicted - session->clock_origin) * 1e-9;
+  if (lose_at_s && !session->instance->session_lost && t_s >= *lose_at_s) {
+    lose_session(*session);
+    return XR_ERROR_SESSION_LOST;
+  }
+  session->display_index = index;
+  if (real) {
+    // Until the period boundary the frame starts at, without the lock: other threads go on
+    // (locating spaces, syncing actions). The session may be gone when it is taken again.
+    lock.unlock();
+    sleep_until_monotonic(predicted - period);
+    lock.lock();
+    if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
+  }
+  // A real runtime would block a second xrWaitFrame until the first frame is begun; here the
+  // next one simply predicts the next display time.
   session->frames_waited += 1;
   session->wait_pending = true;
   if (session->state == XR_SESSION_STATE_READY)
     push_session_state(*session, XR_SESSION_STATE_SYNCHRONIZED, virtual_now(*session));
-  state->predictedDisplayTime = session->clock_origin + session->frames_waited * display_period_ns;
-  state->predictedDisplayPeriod = display_period_ns;
+  state->predictedDisplayTime = predicted;
+  state->predictedDisplayPeriod = period;
   state->shouldRender = visible(session->state) ? XR_TRUE : XR_FALSE;
   return XR_SUCCESS;
 }
 
 XrResult begin_frame(XrSession session, const XrFrameBeginInfo* info) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info != nullptr && info->type != XR_TYPE_FRAME_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (!session->wait_pending) return XR_ERROR_CALL_ORDER_INVALID;
@@ -49,7 +73,7 @@ XrResult begin_frame(XrSession session, const XrFrameBeginInfo* info) {
 
 XrResult end_frame(XrSession session, const XrFrameEndInfo* info) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_FRAME_END_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (!session->frame_in_progress) return XR_ERROR_CALL_ORDER_INVALID;

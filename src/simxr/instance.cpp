@@ -1,5 +1,6 @@
-// Instance, system and view configuration: what the simulated headset is (a 90 Hz stereo HMD,
-// 1512×1680 per eye recommended, opaque display) as the core 1.0 queries report it.
+// Instance, system and view configuration: what the simulated headset is (a stereo HMD at the
+// scenario's rate and image size, 90 Hz and 1512×1680 per eye by default, opaque display) as the
+// core 1.0 queries report it.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -175,8 +176,8 @@ XrResult enumerate_view_configuration_views(XrInstance instance, XrSystemId syst
   if (capacity < eye_count) return XR_ERROR_SIZE_INSUFFICIENT;
   for (uint32_t eye = 0; eye < eye_count; ++eye) {
     if (views[eye].type != XR_TYPE_VIEW_CONFIGURATION_VIEW) return XR_ERROR_VALIDATION_FAILURE;
-    views[eye].recommendedImageRectWidth = recommended_width_px;
-    views[eye].recommendedImageRectHeight = recommended_height_px;
+    views[eye].recommendedImageRectWidth = instance->scenario.eye_width_px;
+    views[eye].recommendedImageRectHeight = instance->scenario.eye_height_px;
     views[eye].maxImageRectWidth = max_image_side_px;
     views[eye].maxImageRectHeight = max_image_side_px;
     views[eye].recommendedSwapchainSampleCount = 1;

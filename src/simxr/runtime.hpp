@@ -21,10 +21,8 @@
 namespace mesen::simxr {
 
 inline constexpr XrSystemId hmd_system_id = 1;
-inline constexpr uint32_t recommended_width_px = 1512;
-inline constexpr uint32_t recommended_height_px = 1680;
+// Display rate and recommended image size are the scenario's (instance->scenario).
 inline constexpr uint32_t max_image_side_px = 4096;
-inline constexpr XrDuration display_period_ns = 11'111'111;  // 90 Hz
 
 // The input system's state (input.hpp), freed with its instance or session.
 struct InstanceInput;
@@ -43,6 +41,7 @@ struct XrInstance_T {
   bool headless = false;
   bool convert_timespec = false;
   bool system_fetched = false;  // xrGetSystem succeeded (xrCreateSession needs it)
+  bool session_lost = false;    // the scenario's session loss happened (to the first session only)
   std::deque<XrEventDataBuffer> events;
   std::vector<std::string> paths;  // XrPath p names paths[p - 1]
   XrSession_T* session = nullptr;  // one session per instance
@@ -54,14 +53,21 @@ struct XrSession_T {
   XrSessionState state = XR_SESSION_STATE_UNKNOWN;
   bool running = false;         // between xrBeginSession and xrEndSession
   bool exit_requested = false;  // STOPPING was sent to end the session for good (then EXITING)
-  // Frame loop on the virtual clock: the nth xrWaitFrame predicts clock_origin + n * period, and
-  // "now" is the last predicted time, so time moves only with frames (no sleeping in tests).
+  // Frame loop (frame_clock.hpp): xrWaitFrame predicts clock_origin + display_index · period,
+  // display_index + 1 on the virtual clock (no sleeping in tests), the next period boundary of
+  // CLOCK_MONOTONIC on the real one; "now" is the last predicted time. The scenario's t is
+  // seconds since clock_origin.
   XrTime clock_origin = 0;
+  int64_t display_index = 0;
   int64_t frames_waited = 0;
   int64_t frames_ended = 0;
   bool wait_pending = false;       // xrWaitFrame returned, xrBeginFrame not yet called
   bool frame_in_progress = false;  // between xrBeginFrame and xrEndFrame
-  int64_t exit_after_frames = -1;  // MESEN_SIMXR_EXIT_AFTER_FRAMES, or -1
+  int64_t exit_after_frames = -1;  // the scenario's stop_after_frames (or MESEN_SIMXR_EXIT_AFTER_FRAMES), or -1
+  // The scenario lost this session (XR_SESSION_STATE_LOSS_PENDING sent): its calls return
+  // XR_ERROR_SESSION_LOST until it is destroyed (check_session).
+  bool lost = false;
+  XrPosef stage_from_local{{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.0f}};  // the head at t = 0, yaw only
   std::vector<XrSpace_T*> spaces;
   std::unique_ptr<mesen::simxr::SessionInput, mesen::simxr::InputDeleter> input;  // attached actions, bindings
 };
@@ -124,5 +130,12 @@ void copy_name(char (&dst)[N], const std::string& text) {
 // Events: queued per instance, handed out by xrPollEvent in order.
 void push_session_state(XrSession_T& session, XrSessionState state, XrTime time);
 XrTime virtual_now(const XrSession_T& session);
+
+// The common first check of a call on a session: a live handle, and not lost (spec §9.3: after
+// XR_SESSION_STATE_LOSS_PENDING the session's functions return XR_ERROR_SESSION_LOST).
+inline XrResult check_session(XrSession_T* session) {
+  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  return session->lost ? XR_ERROR_SESSION_LOST : XR_SUCCESS;
+}
 
 }  // namespace mesen::simxr

@@ -1,42 +1,36 @@
 // The session lifecycle (spec §9.3 "Session Lifecycle"): IDLE → READY on creation, running from
-// xrBeginSession, STOPPING on request (the app's or MESEN_SIMXR_EXIT_AFTER_FRAMES), then
-// xrEndSession → IDLE → EXITING. Frames drive SYNCHRONIZED → VISIBLE → FOCUSED (frame_loop.cpp).
+// xrBeginSession, STOPPING on request (the app's or the scenario's stop_after_frames), then
+// xrEndSession → IDLE → EXITING; LOSS_PENDING when the scenario loses it. Frames drive
+// SYNCHRONIZED → VISIBLE → FOCUSED (frame_loop.cpp).
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
+#include <cmath>
 #include <string>
 
 #include "api.hpp"
+#include "frame_clock.hpp"
+#include "pose_math.hpp"
 
 namespace mesen::simxr {
 namespace {
 
-XrTime monotonic_now() {
-  timespec now{};
-  if (clock_gettime(CLOCK_MONOTONIC, &now) != 0) return 1;
-  return static_cast<XrTime>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
-}
-
-// MESEN_SIMXR_EXIT_AFTER_FRAMES: a positive frame count, or unset (-1). Anything else is an error.
-bool read_exit_after_frames(int64_t& frames) {
-  frames = -1;
-  const char* text = std::getenv("MESEN_SIMXR_EXIT_AFTER_FRAMES");
-  if (text == nullptr || text[0] == '\0') return true;
-  char* end = nullptr;
-  const long long value = std::strtoll(text, &end, 10);
-  if (*end != '\0' || value <= 0) {
-    std::fprintf(stderr, "mesen simxr: MESEN_SIMXR_EXIT_AFTER_FRAMES='%s' is not a positive frame count\n", text);
-    return false;
-  }
-  frames = value;
-  return true;
+// LOCAL (spec §7.1): at the head where the session starts, gravity aligned: the head's yaw only.
+XrPosef stage_from_local(const Scenario& scenario) {
+  const XrPosef head = scenario.pose("hmd", 0.0).stage_from_device;
+  const XrVector3f forward = rotate(head.orientation, {0.0f, 0.0f, -1.0f});
+  const float yaw_rad = std::atan2(-forward.x, -forward.z);
+  return {{0.0f, std::sin(0.5f * yaw_rad), 0.0f, std::cos(0.5f * yaw_rad)}, head.position};
 }
 
 }  // namespace
 
 XrTime virtual_now(const XrSession_T& session) {
-  return session.clock_origin + session.frames_waited * display_period_ns;
+  return session.clock_origin + session.display_index * session.instance->scenario.display_period_ns();
+}
+
+void lose_session(XrSession_T& session) {
+  session.lost = true;
+  session.instance->session_lost = true;
+  push_session_state(session, XR_SESSION_STATE_LOSS_PENDING, virtual_now(session));
 }
 
 void request_stop(XrSession_T& session) {
@@ -60,7 +54,8 @@ XrResult create_session(XrInstance instance, const XrSessionCreateInfo* info, Xr
   if (!instance->headless) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
   if (instance->session != nullptr) return XR_ERROR_LIMIT_REACHED;
   auto created = std::make_unique<XrSession_T>();
-  if (!read_exit_after_frames(created->exit_after_frames)) return XR_ERROR_RUNTIME_FAILURE;
+  created->exit_after_frames = instance->scenario.stop_after_frames;  // MESEN_SIMXR_EXIT_AFTER_FRAMES merged in
+  created->stage_from_local = stage_from_local(instance->scenario);
   created->instance = instance;
   created->clock_origin = monotonic_now();
   XrSession_T* s = created.release();
@@ -99,7 +94,7 @@ XrResult destroy_session(XrSession session) {
 
 XrResult begin_session(XrSession session, const XrSessionBeginInfo* info) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_SESSION_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (session->running) return XR_ERROR_SESSION_RUNNING;
   if (session->state != XR_SESSION_STATE_READY) return XR_ERROR_SESSION_NOT_READY;
@@ -115,7 +110,7 @@ XrResult begin_session(XrSession session, const XrSessionBeginInfo* info) {
 
 XrResult end_session(XrSession session) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (session->state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
   session->running = false;
@@ -129,7 +124,7 @@ XrResult end_session(XrSession session) {
 
 XrResult request_exit_session(XrSession session) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (session->state != XR_SESSION_STATE_STOPPING) request_stop(*session);
   return XR_SUCCESS;

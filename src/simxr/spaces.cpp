@@ -1,6 +1,7 @@
-// Reference spaces VIEW, LOCAL and STAGE for a still headset (spec §7 "Spaces"), located
-// against each other (xrLocateSpace) and the two eyes (xrLocateViews). The head stands still
-// 1.6 m above the stage origin; LOCAL starts at the head, gravity aligned.
+// Reference spaces VIEW, LOCAL and STAGE (spec §7 "Spaces"), located against each other
+// (xrLocateSpace) and the two eyes (xrLocateViews) at the time asked: the head moves as the
+// scenario's hmd does, LOCAL is where the head was at the session's start (gravity aligned),
+// STAGE is the scenario's own frame.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,43 +12,71 @@
 namespace mesen::simxr {
 namespace {
 
-constexpr float head_height_m = 1.6f;
 constexpr float ipd_m = 0.063f;
 constexpr float stage_width_m = 3.0f;
 constexpr float stage_depth_m = 3.0f;
 // Per eye: ±45° vertically, and horizontally the angle whose tangent keeps square pixels at
-// 1512×1680 (tan = 1512/1680 · tan 45°).
+// the scenario's image size (tan = width/height · tan 45°).
 const float fov_half_vertical_rad = std::numbers::pi_v<float> / 4.0f;
-const float fov_half_horizontal_rad =
-    std::atan(static_cast<float>(recommended_width_px) / static_cast<float>(recommended_height_px));
 
 bool is_supported_type(XrReferenceSpaceType t) {
   return t == XR_REFERENCE_SPACE_TYPE_VIEW || t == XR_REFERENCE_SPACE_TYPE_LOCAL || t == XR_REFERENCE_SPACE_TYPE_STAGE;
 }
 
-XrPosef stage_from_head() { return {{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, head_height_m, 0.0f}}; }
-
-XrPosef stage_from_reference(XrReferenceSpaceType t) {
-  switch (t) {
-    case XR_REFERENCE_SPACE_TYPE_VIEW:
-      return stage_from_head();
-    case XR_REFERENCE_SPACE_TYPE_LOCAL:
-      return {{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, head_height_m, 0.0f}};
-    default:
-      return identity_pose;
-  }
+XrVector3f add(XrVector3f a, XrVector3f b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+XrVector3f sub(XrVector3f a, XrVector3f b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+XrVector3f cross(XrVector3f a, XrVector3f b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-XrPosef stage_from_space(const XrSpace_T& space) { return compose(stage_from_reference(space.type), space.ref_from_space); }
+// The scenario's t: seconds since the session's clock origin.
+DevicePose head_in_stage(const XrSession_T& session, XrTime time) {
+  return session.instance->scenario.pose("hmd", static_cast<double>(time - session.clock_origin) * 1e-9);
+}
 
 }  // namespace
 
-XrPosef stage_from_reference_space(const XrSpace_T& space, XrTime) { return stage_from_space(space); }
+DevicePose reference_space_in_stage(const XrSpace_T& space, XrTime time) {
+  DevicePose stage_from_reference;  // STAGE: the identity, at rest
+  if (space.type == XR_REFERENCE_SPACE_TYPE_VIEW) stage_from_reference = head_in_stage(*space.session, time);
+  if (space.type == XR_REFERENCE_SPACE_TYPE_LOCAL) stage_from_reference.stage_from_device = space.session->stage_from_local;
+  // The space's offset is fixed in the reference frame: it turns with it, so a point there moves
+  // at v + ω × (its offset in stage axes).
+  DevicePose out = stage_from_reference;
+  out.stage_from_device = compose(stage_from_reference.stage_from_device, space.ref_from_space);
+  const XrVector3f arm = rotate(stage_from_reference.stage_from_device.orientation, space.ref_from_space.position);
+  out.linear_velocity_mps = add(stage_from_reference.linear_velocity_mps, cross(stage_from_reference.angular_velocity_radps, arm));
+  return out;
+}
+
+XrPosef stage_from_reference_space(const XrSpace_T& space, XrTime time) {
+  return reference_space_in_stage(space, time).stage_from_device;
+}
+
+void locate_relative(const DevicePose& stage_from_space, const DevicePose& stage_from_base, XrSpaceLocation& location) {
+  const XrPosef base_from_stage = invert(stage_from_base.stage_from_device);
+  location.pose = compose(base_from_stage, stage_from_space.stage_from_device);
+  location.locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
+                           XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
+  for (auto* next = static_cast<XrBaseOutStructure*>(location.next); next != nullptr; next = next->next) {
+    if (next->type != XR_TYPE_SPACE_VELOCITY) continue;
+    // Relative to the base's frame, in the base's axes (spec §7.4 XrSpaceVelocity):
+    // v = R_baseᵀ (v_space − v_base − ω_base × (p_space − p_base)), ω = R_baseᵀ (ω_space − ω_base).
+    auto* velocity = reinterpret_cast<XrSpaceVelocity*>(next);
+    const XrVector3f offset = sub(stage_from_space.stage_from_device.position, stage_from_base.stage_from_device.position);
+    const XrVector3f v_stage = sub(sub(stage_from_space.linear_velocity_mps, stage_from_base.linear_velocity_mps),
+                                   cross(stage_from_base.angular_velocity_radps, offset));
+    const XrVector3f w_stage = sub(stage_from_space.angular_velocity_radps, stage_from_base.angular_velocity_radps);
+    velocity->linearVelocity = rotate(base_from_stage.orientation, v_stage);
+    velocity->angularVelocity = rotate(base_from_stage.orientation, w_stage);
+    velocity->velocityFlags = XR_SPACE_VELOCITY_LINEAR_VALID_BIT | XR_SPACE_VELOCITY_ANGULAR_VALID_BIT;
+  }
+}
 
 XrResult enumerate_reference_spaces(XrSession session, uint32_t capacity, uint32_t* count,
                                     XrReferenceSpaceType* spaces) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   return fill_array(capacity, count, spaces,
                     std::vector{XR_REFERENCE_SPACE_TYPE_VIEW, XR_REFERENCE_SPACE_TYPE_LOCAL,
                                 XR_REFERENCE_SPACE_TYPE_STAGE});
@@ -55,7 +84,7 @@ XrResult enumerate_reference_spaces(XrSession session, uint32_t capacity, uint32
 
 XrResult create_reference_space(XrSession session, const XrReferenceSpaceCreateInfo* info, XrSpace* space) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || space == nullptr || info->type != XR_TYPE_REFERENCE_SPACE_CREATE_INFO)
     return XR_ERROR_VALIDATION_FAILURE;
   if (!is_supported_type(info->referenceSpaceType)) return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
@@ -73,7 +102,7 @@ XrResult create_reference_space(XrSession session, const XrReferenceSpaceCreateI
 
 XrResult get_reference_space_bounds_rect(XrSession session, XrReferenceSpaceType type, XrExtent2Df* bounds) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (bounds == nullptr) return XR_ERROR_VALIDATION_FAILURE;
   if (!is_supported_type(type)) return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
   if (type != XR_REFERENCE_SPACE_TYPE_STAGE) {
@@ -99,25 +128,16 @@ XrResult locate_space(XrSpace space, XrSpace base, XrTime time, XrSpaceLocation*
   if (!valid(space) || !valid(base)) return XR_ERROR_HANDLE_INVALID;
   if (location == nullptr || location->type != XR_TYPE_SPACE_LOCATION) return XR_ERROR_VALIDATION_FAILURE;
   if (time <= 0) return XR_ERROR_TIME_INVALID;
+  if (space->session->lost || base->session->lost) return XR_ERROR_SESSION_LOST;
   if (space->action != nullptr || base->action != nullptr) return locate_with_action_spaces(*space, *base, time, location);
-  location->pose = compose(invert(stage_from_space(*base)), stage_from_space(*space));
-  location->locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
-                            XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
-  // A still headset: every space is at rest relative to every other.
-  for (auto* next = static_cast<XrBaseOutStructure*>(location->next); next != nullptr; next = next->next) {
-    if (next->type != XR_TYPE_SPACE_VELOCITY) continue;
-    auto* velocity = reinterpret_cast<XrSpaceVelocity*>(next);
-    velocity->linearVelocity = {0.0f, 0.0f, 0.0f};
-    velocity->angularVelocity = {0.0f, 0.0f, 0.0f};
-    velocity->velocityFlags = XR_SPACE_VELOCITY_LINEAR_VALID_BIT | XR_SPACE_VELOCITY_ANGULAR_VALID_BIT;
-  }
+  locate_relative(reference_space_in_stage(*space, time), reference_space_in_stage(*base, time), *location);
   return XR_SUCCESS;
 }
 
 XrResult locate_views(XrSession session, const XrViewLocateInfo* info, XrViewState* state, uint32_t capacity,
                       uint32_t* count, XrView* views) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_VIEW_LOCATE_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (state == nullptr || state->type != XR_TYPE_VIEW_STATE || count == nullptr) return XR_ERROR_VALIDATION_FAILURE;
   if (!valid(info->space) || info->space->session != session) return XR_ERROR_HANDLE_INVALID;
@@ -129,7 +149,11 @@ XrResult locate_views(XrSession session, const XrViewLocateInfo* info, XrViewSta
   if (capacity == 0) return XR_SUCCESS;
   if (views == nullptr) return XR_ERROR_VALIDATION_FAILURE;
   if (capacity < eye_count) return XR_ERROR_SIZE_INSUFFICIENT;
-  const XrPosef base_from_head = compose(invert(stage_from_space(*info->space)), stage_from_head());
+  const XrPosef base_from_head = compose(invert(stage_from_reference_space(*info->space, info->displayTime)),
+                                         head_in_stage(*session, info->displayTime).stage_from_device);
+  const Scenario& scenario = session->instance->scenario;
+  const float fov_half_horizontal_rad =
+      std::atan(static_cast<float>(scenario.eye_width_px) / static_cast<float>(scenario.eye_height_px));
   for (uint32_t eye = 0; eye < eye_count; ++eye) {
     if (views[eye].type != XR_TYPE_VIEW) return XR_ERROR_VALIDATION_FAILURE;
     const float x_m = (eye == 0 ? -0.5f : 0.5f) * ipd_m;  // eye 0 is the left eye

@@ -1,5 +1,6 @@
-// Reference spaces of the still headset: the head 1.6 m above the stage origin, LOCAL at the
-// head, eyes 63 mm apart; expected poses worked out by hand in the comments.
+// Reference spaces of the default scenario's still headset: the head 1.2 m above the stage
+// origin (a seated person), LOCAL at the head, eyes 63 mm apart; expected poses worked out by
+// hand in the comments.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,7 +51,7 @@ TEST(SimxrSpaces, ViewLocalAndStageAreOffered) {
             XR_SPACE_BOUNDS_UNAVAILABLE);
 }
 
-TEST(SimxrSpaces, HeadStandsStill1600mmAboveTheStage) {
+TEST(SimxrSpaces, HeadStandsStill1200mmAboveTheStage) {
   Client client;
   ASSERT_EQ(client.create_result, XR_SUCCESS);
   Session session(client);
@@ -64,7 +65,7 @@ TEST(SimxrSpaces, HeadStandsStill1600mmAboveTheStage) {
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION, &velocity};
   ASSERT_EQ(xrLocateSpace(view, stage, some_time, &location), XR_SUCCESS);
   EXPECT_NEAR(location.pose.position.x, 0.0f, tolerance);
-  EXPECT_NEAR(location.pose.position.y, 1.6f, tolerance);
+  EXPECT_NEAR(location.pose.position.y, 1.2f, tolerance);
   EXPECT_NEAR(location.pose.position.z, 0.0f, tolerance);
   EXPECT_NEAR(location.pose.orientation.w, 1.0f, tolerance);
   EXPECT_TRUE(location.locationFlags & XR_SPACE_LOCATION_POSITION_TRACKED_BIT);
@@ -74,7 +75,7 @@ TEST(SimxrSpaces, HeadStandsStill1600mmAboveTheStage) {
   ASSERT_EQ(xrLocateSpace(view, local, some_time, &location), XR_SUCCESS);
   EXPECT_NEAR(location.pose.position.y, 0.0f, tolerance);
   ASSERT_EQ(xrLocateSpace(stage, view, some_time, &location), XR_SUCCESS);
-  EXPECT_NEAR(location.pose.position.y, -1.6f, tolerance);
+  EXPECT_NEAR(location.pose.position.y, -1.2f, tolerance);
   EXPECT_EQ(xrLocateSpace(view, stage, 0, &location), XR_ERROR_TIME_INVALID);
 }
 
