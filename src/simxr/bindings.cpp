@@ -70,7 +70,10 @@ void rebind(SessionInput& input, XrTime now) {
       }
     }
   }
-  if (chosen != input.current_profile) queue_profile_changed(input);
+  // The bindings follow from the profiles alone (the suggestions are fixed at attach), so they
+  // are rebuilt, and the sources' active flags of the last sync lost, only when one changed.
+  if (chosen == input.current_profile) return;
+  queue_profile_changed(input);
   input.current_profile = std::move(chosen);
 
   input.bound.clear();

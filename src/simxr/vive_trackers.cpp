@@ -47,8 +47,9 @@ bool update_tracker_connections(XrInstance_T& instance, double t_s) {
 
 void update_input_devices(XrSession_T& session) {
   const XrTime now = virtual_now(session);
-  const bool changed = update_tracker_connections(*session.instance, scenario_time_s(session, now));
-  if (changed && session.input && !session.input->attached.empty()) rebind(*session.input, now);
+  update_tracker_connections(*session.instance, scenario_time_s(session, now));
+  // Controllers may come and go too (the scenario's disconnect events): profiles follow.
+  if (session.input && !session.input->attached.empty()) rebind(*session.input, now);
 }
 
 XrResult enumerate_vive_tracker_paths(XrInstance instance, uint32_t capacity, uint32_t* count,

@@ -10,6 +10,7 @@ mesen_test(simxr_unit_tests unit
   scenario_runtime_test.cpp
   actions_test.cpp
   input_state_test.cpp
+  input_scenario_test.cpp
   conformance_automation_test.cpp
   vive_tracker_test.cpp
   eye_gaze_test.cpp
