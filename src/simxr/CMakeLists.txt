@@ -2,6 +2,8 @@
 # manifest generated next to it (XR_RUNTIME_JSON=build/src/simxr/mesen_simxr.json). It shares no
 # code with the app: only xrNegotiateLoaderRuntimeInterface is exported.
 pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
+find_package(Vulkan REQUIRED)
+find_package(PNG REQUIRED)
 
 # toml++ reads the scenario file.
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
@@ -39,10 +41,23 @@ add_library(mesen_simxr SHARED
   vive_trackers.cpp
   eye_gaze.cpp
   conformance_automation.cpp
+  vulkan_device.cpp
+  vulkan_enable.cpp
+  swapchain_formats.cpp
+  swapchain.cpp
+  frame_layers.cpp
+  frame_capture.cpp
+  png_file.cpp
 )
 # Headers only: the runtime must not link the loader it is loaded by.
 target_include_directories(mesen_simxr PRIVATE ${OPENXR_INCLUDE_DIRS})
-target_compile_definitions(mesen_simxr PRIVATE XR_NO_PROTOTYPES XR_USE_TIMESPEC)
+target_compile_definitions(mesen_simxr PRIVATE XR_NO_PROTOTYPES XR_USE_TIMESPEC XR_USE_GRAPHICS_API_VULKAN)
+# The Vulkan loader for XR_KHR_vulkan_enable (whose apps hand over no vkGetInstanceProcAddr);
+# libpng for frame capture.
+target_link_libraries(mesen_simxr PRIVATE Vulkan::Vulkan PNG::PNG)
+# `VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};` (type set, the rest zero) is
+# the Vulkan and OpenXR idiom.
+target_compile_options(mesen_simxr PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(mesen_simxr PRIVATE mesen_simxr_scenario mesen_warnings)
 set_target_properties(mesen_simxr PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                              LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)

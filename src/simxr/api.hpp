@@ -67,6 +67,40 @@ XRAPI_ATTR XrResult XRAPI_CALL locate_space(XrSpace space, XrSpace base, XrTime 
 XRAPI_ATTR XrResult XRAPI_CALL locate_views(XrSession session, const XrViewLocateInfo* info, XrViewState* state,
                                             uint32_t capacity, uint32_t* count, XrView* views);
 
+// vulkan_enable.cpp (XR_KHR_vulkan_enable2 and XR_KHR_vulkan_enable)
+XRAPI_ATTR XrResult XRAPI_CALL get_vulkan_graphics_requirements(XrInstance instance, XrSystemId system,
+                                                                XrGraphicsRequirementsVulkanKHR* requirements);
+XRAPI_ATTR XrResult XRAPI_CALL create_vulkan_instance(XrInstance instance, const XrVulkanInstanceCreateInfoKHR* info,
+                                                      VkInstance* vulkan_instance, VkResult* vulkan_result);
+XRAPI_ATTR XrResult XRAPI_CALL get_vulkan_graphics_device2(XrInstance instance,
+                                                           const XrVulkanGraphicsDeviceGetInfoKHR* info,
+                                                           VkPhysicalDevice* physical_device);
+XRAPI_ATTR XrResult XRAPI_CALL get_vulkan_graphics_device(XrInstance instance, XrSystemId system,
+                                                          VkInstance vk_instance, VkPhysicalDevice* physical_device);
+XRAPI_ATTR XrResult XRAPI_CALL create_vulkan_device(XrInstance instance, const XrVulkanDeviceCreateInfoKHR* info,
+                                                    VkDevice* vulkan_device, VkResult* vulkan_result);
+XRAPI_ATTR XrResult XRAPI_CALL get_vulkan_instance_extensions(XrInstance instance, XrSystemId system,
+                                                              uint32_t capacity, uint32_t* count, char* buffer);
+XRAPI_ATTR XrResult XRAPI_CALL get_vulkan_device_extensions(XrInstance instance, XrSystemId system,
+                                                            uint32_t capacity, uint32_t* count, char* buffer);
+// The session's Vulkan device from the create info's graphics binding; none (headless) is fine
+// only with XR_MND_headless (lock held).
+XrResult open_graphics_binding(XrInstance_T& instance, const XrSessionCreateInfo& info,
+                               std::unique_ptr<VulkanDevice>& device);
+
+// swapchain.cpp
+XRAPI_ATTR XrResult XRAPI_CALL enumerate_swapchain_formats(XrSession session, uint32_t capacity, uint32_t* count,
+                                                           int64_t* formats);
+XRAPI_ATTR XrResult XRAPI_CALL create_swapchain(XrSession session, const XrSwapchainCreateInfo* info,
+                                                XrSwapchain* swapchain);
+XRAPI_ATTR XrResult XRAPI_CALL destroy_swapchain(XrSwapchain swapchain);
+XRAPI_ATTR XrResult XRAPI_CALL enumerate_swapchain_images(XrSwapchain swapchain, uint32_t capacity, uint32_t* count,
+                                                          XrSwapchainImageBaseHeader* images);
+XRAPI_ATTR XrResult XRAPI_CALL acquire_swapchain_image(XrSwapchain swapchain, const XrSwapchainImageAcquireInfo* info,
+                                                       uint32_t* index);
+XRAPI_ATTR XrResult XRAPI_CALL wait_swapchain_image(XrSwapchain swapchain, const XrSwapchainImageWaitInfo* info);
+XRAPI_ATTR XrResult XRAPI_CALL release_swapchain_image(XrSwapchain swapchain, const XrSwapchainImageReleaseInfo* info);
+
 // actions.cpp, bindings.cpp (input: action sets, actions, suggested bindings, attaching)
 XRAPI_ATTR XrResult XRAPI_CALL create_action_set(XrInstance instance, const XrActionSetCreateInfo* info,
                                                  XrActionSet* action_set);

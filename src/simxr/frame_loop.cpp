@@ -3,11 +3,31 @@
 // CLOCK_MONOTONIC period boundary), xrBeginFrame/xrEndFrame order checks, and the frame-driven
 // state changes (SYNCHRONIZED → VISIBLE → FOCUSED, STOPPING after the scenario's
 // stop_after_frames or MESEN_SIMXR_EXIT_AFTER_FRAMES, LOSS_PENDING at its lose_at_s).
+#include <cstdio>
+#include <string>
+
 #include "api.hpp"
+#include "frame_capture.hpp"
 #include "frame_clock.hpp"
+#include "frame_layers.hpp"
 
 namespace mesen::simxr {
 namespace {
+
+// Every Nth ended frame with a projection layer goes to a PNG; a failed capture is reported and
+// the frame still counts (the app did nothing wrong).
+void capture_if_due(XrSession_T& session, const XrFrameEndInfo& info) {
+  const CaptureSettings settings = capture_settings(*session.instance);
+  if (settings.dir.empty() || session.frames_ended % settings.every_frames != 0) return;
+  const XrCompositionLayerProjection* layer = first_projection_layer(info);
+  if (layer == nullptr) return;
+  std::string error;
+  if (capture_projection(session, *layer, session.frames_ended, settings.dir, error))
+    session.frames_captured += 1;
+  else
+    std::fprintf(stderr, "mesen simxr: frame capture %lld: %s\n", static_cast<long long>(session.frames_ended),
+                 error.c_str());
+}
 
 bool is_known_blend_mode(XrEnvironmentBlendMode m) {
   return m == XR_ENVIRONMENT_BLEND_MODE_OPAQUE || m == XR_ENVIRONMENT_BLEND_MODE_ADDITIVE ||
@@ -82,11 +102,11 @@ XrResult end_frame(XrSession session, const XrFrameEndInfo* info) {
   if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE) return XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
   if (info->layerCount > XR_MIN_COMPOSITION_LAYERS_SUPPORTED) return XR_ERROR_LAYER_LIMIT_EXCEEDED;
   if (info->layerCount > 0 && info->layers == nullptr) return XR_ERROR_VALIDATION_FAILURE;
-  // Every layer names a swapchain, and a headless session has none: any layer is invalid.
-  if (info->layerCount > 0) return XR_ERROR_LAYER_INVALID;
+  if (const XrResult r = check_layers(*session, *info); r != XR_SUCCESS) return r;
   session->frame_in_progress = false;
   session->frames_ended += 1;
   update_input_devices(*session);  // trackers come and go with the scenario's time
+  capture_if_due(*session, *info);
   const XrTime now = virtual_now(*session);
   if (session->state == XR_SESSION_STATE_SYNCHRONIZED && !session->exit_requested) {
     push_session_state(*session, XR_SESSION_STATE_VISIBLE, now);

@@ -11,8 +11,9 @@
 namespace mesen::simxr {
 namespace {
 
-// Advertise only what works (issue 5): vulkan_enable2 comes with swapchains.
 const XrExtensionProperties supported_extensions[] = {
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_vulkan_enable2_SPEC_VERSION},
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_KHR_VULKAN_ENABLE_EXTENSION_NAME, XR_KHR_vulkan_enable_SPEC_VERSION},
     {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
     {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME,
      XR_KHR_convert_timespec_time_SPEC_VERSION},
@@ -92,6 +93,9 @@ XrResult create_instance(const XrInstanceCreateInfo* info, XrInstance* instance)
     created->enabled_extensions.emplace_back(name);
     if (std::string_view(name) == XR_MND_HEADLESS_EXTENSION_NAME) created->headless = true;
     if (std::string_view(name) == XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME) created->convert_timespec = true;
+    if (std::string_view(name) == XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME ||
+        std::string_view(name) == XR_KHR_VULKAN_ENABLE_EXTENSION_NAME)
+      created->vulkan_enabled = true;
   }
   init_input(*created);  // trackers connected from the start send their events first
   std::lock_guard lock(registry().mutex);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <time.h>  // struct timespec, before openxr_platform.h (XR_USE_TIMESPEC)
+#include <vulkan/vulkan.h>  // before openxr_platform.h (XR_USE_GRAPHICS_API_VULKAN)
 
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform.h>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "scenario.hpp"
+#include "vulkan_device.hpp"
 
 namespace mesen::simxr {
 
@@ -37,9 +39,11 @@ struct InputDeleter {
 // The handle types of openxr.h are pointers to these incomplete structs; the runtime completes them.
 struct XrInstance_T {
   mesen::simxr::Scenario scenario;  // read at xrCreateInstance
+  mesen::simxr::VulkanInstanceState vulkan;  // XR_KHR_vulkan_enable(2) calls made so far
   std::vector<std::string> enabled_extensions;
   bool headless = false;
   bool convert_timespec = false;
+  bool vulkan_enabled = false;  // XR_KHR_vulkan_enable or XR_KHR_vulkan_enable2
   bool system_fetched = false;  // xrGetSystem succeeded (xrCreateSession needs it)
   bool session_lost = false;    // the scenario's session loss happened (to the first session only)
   std::deque<XrEventDataBuffer> events;
@@ -70,6 +74,10 @@ struct XrSession_T {
   XrPosef stage_from_local{{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.0f}};  // the head at t = 0, yaw only
   std::vector<XrSpace_T*> spaces;
   std::unique_ptr<mesen::simxr::SessionInput, mesen::simxr::InputDeleter> input;  // attached actions, bindings
+  // The app's Vulkan device (a session with a Vulkan graphics binding), else null (headless).
+  std::unique_ptr<mesen::simxr::VulkanDevice> vulkan;
+  std::vector<XrSwapchain_T*> swapchains;
+  int64_t frames_captured = 0;
 };
 
 struct XrSpace_T {
@@ -91,6 +99,7 @@ struct Registry {
   std::unordered_set<XrSpace_T*> spaces;
   std::unordered_set<XrActionSet_T*> action_sets;
   std::unordered_set<XrAction_T*> actions;
+  std::unordered_set<XrSwapchain_T*> swapchains;
 };
 Registry& registry();
 
@@ -99,6 +108,7 @@ inline bool valid(XrSession_T* p) { return p != nullptr && registry().sessions.c
 inline bool valid(XrSpace_T* p) { return p != nullptr && registry().spaces.count(p) != 0; }
 inline bool valid(XrActionSet_T* p) { return p != nullptr && registry().action_sets.count(p) != 0; }
 inline bool valid(XrAction_T* p) { return p != nullptr && registry().actions.count(p) != 0; }
+inline bool valid(XrSwapchain_T* p) { return p != nullptr && registry().swapchains.count(p) != 0; }
 
 // Two-call idiom (spec §2.11): count first, then fill; a short buffer is SIZE_INSUFFICIENT.
 template <typename T>

@@ -9,6 +9,7 @@
 #include "api.hpp"
 #include "frame_clock.hpp"
 #include "pose_math.hpp"
+#include "swapchain.hpp"
 
 namespace mesen::simxr {
 namespace {
@@ -50,10 +51,10 @@ XrResult create_session(XrInstance instance, const XrSessionCreateInfo* info, Xr
     return XR_ERROR_VALIDATION_FAILURE;
   if (info->createFlags != 0) return XR_ERROR_VALIDATION_FAILURE;
   if (info->systemId != hmd_system_id || !instance->system_fetched) return XR_ERROR_SYSTEM_INVALID;
-  // Without XR_MND_headless a graphics binding is required, and none is supported yet.
-  if (!instance->headless) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
   if (instance->session != nullptr) return XR_ERROR_LIMIT_REACHED;
   auto created = std::make_unique<XrSession_T>();
+  // A Vulkan graphics binding, or none with XR_MND_headless.
+  if (const XrResult r = open_graphics_binding(*instance, *info, created->vulkan); r != XR_SUCCESS) return r;
   created->exit_after_frames = instance->scenario.stop_after_frames;  // MESEN_SIMXR_EXIT_AFTER_FRAMES merged in
   created->stage_from_local = stage_from_local(instance->scenario);
   created->instance = instance;
@@ -68,6 +69,7 @@ XrResult create_session(XrInstance instance, const XrSessionCreateInfo* info, Xr
 }
 
 void destroy_session_locked(XrSession_T* session) {
+  while (!session->swapchains.empty()) destroy_swapchain_locked(session->swapchains.back());
   for (XrSpace_T* space : session->spaces) {
     registry().spaces.erase(space);
     delete space;  // owned by the session since xrCreateReferenceSpace

@@ -14,12 +14,21 @@ mesen_test(simxr_unit_tests unit
   conformance_automation_test.cpp
   vive_tracker_test.cpp
   eye_gaze_test.cpp
+  vulkan_client.cpp
+  vulkan_session_test.cpp
+  swapchain_test.cpp
+  frame_capture_test.cpp
 )
 target_link_libraries(simxr_unit_tests PRIVATE PkgConfig::OPENXR_LOADER)
 # The input tests compare poses with the scenario's own answers.
 target_link_libraries(simxr_unit_tests PRIVATE mesen_simxr_scenario)
 target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"" XR_USE_TIMESPEC)
 add_dependencies(simxr_unit_tests mesen_simxr)
+# The Vulkan test app (vulkan_client.cpp) is a Vulkan app like any other.
+find_package(Vulkan REQUIRED)
+find_package(PNG REQUIRED)
+target_link_libraries(simxr_unit_tests PRIVATE Vulkan::Vulkan PNG::PNG)
+target_compile_definitions(simxr_unit_tests PRIVATE XR_USE_GRAPHICS_API_VULKAN)
 # negotiation_test.cpp calls the runtime's export directly, with the runtime's own declarations.
 target_compile_definitions(simxr_unit_tests PRIVATE "MESEN_SIMXR_LIBRARY=\"$<TARGET_FILE:mesen_simxr>\"")
 target_include_directories(simxr_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/simxr)
@@ -55,3 +64,11 @@ mesen_test(simxr_scenario_tests unit
 target_link_libraries(simxr_scenario_tests PRIVATE mesen_simxr_scenario)
 target_include_directories(simxr_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/simxr)
 target_compile_definitions(simxr_scenario_tests PRIVATE "MESEN_SIMXR_ASSETS=\"${PROJECT_SOURCE_DIR}/assets/simxr\"")
+
+# Real OpenXR clients against the runtime: Khronos hello_xr on the Vulkan device there is
+# (lavapipe on CI). Not under the sanitizers: hello_xr is not built with them.
+add_executable(simxr_client_tests hello_xr_test.cpp)
+target_link_libraries(simxr_client_tests PRIVATE GTest::gtest_main PNG::PNG mesen_warnings)
+target_compile_definitions(simxr_client_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
+add_dependencies(simxr_client_tests mesen_simxr)
+gtest_discover_tests(simxr_client_tests PROPERTIES LABELS client TIMEOUT 120 DISCOVERY_TIMEOUT 60)

@@ -31,7 +31,9 @@ TEST(SimxrInstance, AdvertisesOnlyWhatWorks) {
   const auto names = extension_names();
   EXPECT_TRUE(contains(names, XR_MND_HEADLESS_EXTENSION_NAME));
   EXPECT_TRUE(contains(names, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME));
-  EXPECT_FALSE(contains(names, "XR_KHR_vulkan_enable2"));  // comes with swapchains
+  EXPECT_TRUE(contains(names, XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME));
+  EXPECT_TRUE(contains(names, XR_KHR_VULKAN_ENABLE_EXTENSION_NAME));
+  EXPECT_FALSE(contains(names, "XR_KHR_opengl_enable"));  // no OpenGL
 }
 
 TEST(SimxrInstance, CreatesWithHeadlessAndNamesItself) {
@@ -43,7 +45,7 @@ TEST(SimxrInstance, CreatesWithHeadlessAndNamesItself) {
 }
 
 TEST(SimxrInstance, UnadvertisedExtensionIsNotPresent) {
-  Client client({"XR_KHR_vulkan_enable2"});
+  Client client({"XR_KHR_opengl_enable"});
   EXPECT_EQ(client.create_result, XR_ERROR_EXTENSION_NOT_PRESENT);
 }
 

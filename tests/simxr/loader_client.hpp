@@ -3,6 +3,7 @@
 #pragma once
 
 #include <time.h>  // before openxr_platform.h (XR_USE_TIMESPEC)
+#include <vulkan/vulkan.h>  // before openxr_platform.h (XR_USE_GRAPHICS_API_VULKAN)
 
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform.h>
