@@ -69,6 +69,14 @@ target_compile_definitions(simxr_scenario_tests PRIVATE "MESEN_SIMXR_ASSETS=\"${
 # (lavapipe on CI). Not under the sanitizers: hello_xr is not built with them.
 add_executable(simxr_client_tests hello_xr_test.cpp)
 target_link_libraries(simxr_client_tests PRIVATE GTest::gtest_main PNG::PNG mesen_warnings)
-target_compile_definitions(simxr_client_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
+target_compile_definitions(simxr_client_tests PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\""
+                                                     "MESEN_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_dependencies(simxr_client_tests mesen_simxr)
 gtest_discover_tests(simxr_client_tests PROPERTIES LABELS client TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# `mesen sim-runtime --help` explains the variables and the scenario format, with the bundled example.
+add_test(NAME cli.sim_runtime_help_scenario
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mesen>|sim-runtime|--help" -DEXPECT=OK
+                 "-DMATCH=MESEN_SIMXR_SCENARIO=.*MESEN_SIMXR_EXIT_AFTER_FRAMES=.*MESEN_SIMXR_CAPTURE_DIR=.*t_s,device,px,py,pz,qx,qy,qz,qw.*Example \\(assets/simxr/seat_a.toml\\).*\\[\\[trackers\\]\\]"
+                 -P ${RUN_CLI})
+set_tests_properties(cli.sim_runtime_help_scenario PROPERTIES LABELS cli)

@@ -24,14 +24,22 @@ struct ClientRun {
   std::string log;  // stdout and stderr together
 };
 
-// Runs hello_xr with the environment added, its stdin a pipe this process holds open until it
-// exits (hello_xr quits on the first key, or at once on end of file), and waits for it.
-ClientRun run_hello_xr(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
-                 const fs::path& log_path) {
+// A hello_xr process: its stdin a pipe this process holds open until it exits (hello_xr quits on
+// the first key, or at once on end of file), stdout and stderr to a log file.
+struct Child {
+  pid_t pid = -1;
+  int stdin_write = -1;
+  fs::path log_path;
+};
+
+Child start_hello_xr(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                     const fs::path& log_path) {
+  Child started;
+  started.log_path = log_path;
   int stdin_pipe[2];
-  if (pipe(stdin_pipe) != 0) return {};
-  const pid_t child = fork();
-  if (child == 0) {
+  if (pipe(stdin_pipe) != 0) return started;
+  started.pid = fork();
+  if (started.pid == 0) {
     dup2(stdin_pipe[0], STDIN_FILENO);
     close(stdin_pipe[0]);
     close(stdin_pipe[1]);
@@ -47,11 +55,18 @@ ClientRun run_hello_xr(const std::vector<std::string>& args, const std::map<std:
     _exit(127);  // hello_xr is not installed
   }
   close(stdin_pipe[0]);
+  started.stdin_write = stdin_pipe[1];
+  return started;
+}
+
+// Waits for the process to exit, then closes its stdin and reads its log.
+ClientRun finish(const Child& child) {
   ClientRun run;
   int status = 0;
-  if (child > 0 && waitpid(child, &status, 0) == child && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  close(stdin_pipe[1]);
-  std::ifstream in(log_path);
+  if (child.pid > 0 && waitpid(child.pid, &status, 0) == child.pid && WIFEXITED(status))
+    run.exit_code = WEXITSTATUS(status);
+  if (child.stdin_write >= 0) close(child.stdin_write);
+  std::ifstream in(child.log_path);
   std::stringstream text;
   text << in.rdbuf();
   run.log = text.str();
@@ -121,21 +136,26 @@ struct HelloXr : ::testing::Test {
   void SetUp() override {
     std::string pattern = (fs::temp_directory_path() / "simxr_hello_xr_XXXXXX").string();
     dir = mkdtemp(pattern.data());
-    fs::create_directory(dir / "frames");
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir);  // kept on failure, to look at
   }
-  ClientRun run(const std::string& graphics, std::map<std::string, std::string> env = {}) {
+  // hello_xr with frames captured into dir/<name>/frames and its log at dir/<name>.log.
+  Child start(const std::string& graphics, std::map<std::string, std::string> env = {},
+              const std::string& name = "hello_xr") {
+    fs::create_directories(dir / name / "frames");
     env["XR_RUNTIME_JSON"] = MESEN_SIMXR_MANIFEST;
     env["MESEN_SIMXR_EXIT_AFTER_FRAMES"] = "100";
-    env["MESEN_SIMXR_CAPTURE_DIR"] = (dir / "frames").string();
-    return run_hello_xr({"hello_xr", "-g", graphics}, env, dir / "hello_xr.log");
+    env["MESEN_SIMXR_CAPTURE_DIR"] = (dir / name / "frames").string();
+    return start_hello_xr({"hello_xr", "-g", graphics}, env, dir / (name + ".log"));
+  }
+  ClientRun run(const std::string& graphics, std::map<std::string, std::string> env = {}) {
+    return finish(start(graphics, std::move(env)));
   }
   // The capture at frame 90 (one a second at 90 Hz) shows cubes in both eyes, seen from two
   // places (the eyes differ).
-  void expect_cubes() {
-    const fs::path frame = dir / "frames" / "frame_000090.png";
+  void expect_cubes(const std::string& name = "hello_xr") {
+    const fs::path frame = dir / name / "frames" / "frame_000090.png";
     ASSERT_TRUE(fs::exists(frame)) << frame;
     const Image image = read_png(frame);
     ASSERT_EQ(image.width, 2u * 1512u);
@@ -189,6 +209,20 @@ TEST_F(HelloXr, CoreValidationLayerFindsNothingWrong) {
   EXPECT_EQ(result.log.find("VUID-"), std::string::npos) << result.log;
   EXPECT_EQ(result.log.find("Error"), std::string::npos) << result.log;
   expect_cubes();
+}
+
+// Two processes with two scenarios are two people: each loads its own runtime, plays its own
+// seat, and runs to its own end at the same time as the other.
+TEST_F(HelloXr, TwoProcessesWithTwoScenariosAreTwoPeople) {
+  const std::string scenarios = MESEN_SOURCE_DIR "/assets/simxr/";
+  Child a = start("Vulkan2", {{"MESEN_SIMXR_SCENARIO", scenarios + "seat_a.toml"}}, "seat_a");
+  Child b = start("Vulkan2", {{"MESEN_SIMXR_SCENARIO", scenarios + "seat_b.toml"}}, "seat_b");
+  const ClientRun run_a = finish(a);
+  const ClientRun run_b = finish(b);
+  expect_ran_to_exit(run_a);
+  expect_ran_to_exit(run_b);
+  expect_cubes("seat_a");
+  expect_cubes("seat_b");
 }
 
 }  // namespace
