@@ -27,4 +27,10 @@ target_link_libraries(mesen PRIVATE mesen_gazesim CLI11::CLI11 fmt::fmt mesen_wa
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
 target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
+# sim-runtime --help prints the bundled example scenario, read here so the two never disagree.
+set(MESEN_SIMXR_EXAMPLE_PATH assets/simxr/seat_a.toml)
+file(READ ${PROJECT_SOURCE_DIR}/${MESEN_SIMXR_EXAMPLE_PATH} MESEN_SIMXR_EXAMPLE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${MESEN_SIMXR_EXAMPLE_PATH})
+configure_file(commands/sim_runtime_example.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim_runtime_example.hpp @ONLY)
+target_include_directories(mesen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(mesen mesen_simxr)
