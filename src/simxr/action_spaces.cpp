@@ -14,7 +14,6 @@ XrVector3f cross(const XrVector3f& a, const XrVector3f& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 XrVector3f add(const XrVector3f& a, const XrVector3f& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-XrVector3f sub(const XrVector3f& a, const XrVector3f& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 
 // Where an action space is in stage at time, with its velocities; nullopt while its pose
 // action has no active source (unbound, inactive or its device gone).
@@ -40,13 +39,12 @@ std::optional<DevicePose> stage_from_action_space(const XrSpace_T& space, XrTime
 
 std::optional<DevicePose> locate_in_stage(const XrSpace_T& space, XrTime time) {
   if (space.action != nullptr) return stage_from_action_space(space, time);
-  // Reference spaces: the still stage, or the head whose velocity the HMD pose does not give yet.
-  return DevicePose{stage_from_reference_space(space, time), {}, {}};
+  return reference_space_in_stage(space, time);
 }
 
 XrResult create_action_space(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* space) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || space == nullptr || info->type != XR_TYPE_ACTION_SPACE_CREATE_INFO)
     return XR_ERROR_VALIDATION_FAILURE;
   if (!valid(info->action) || info->action->set->instance != session->instance) return XR_ERROR_HANDLE_INVALID;
@@ -73,30 +71,14 @@ XrResult locate_with_action_spaces(const XrSpace_T& space, const XrSpace_T& base
                                    XrSpaceLocation* location) {
   const auto stage_from_space = locate_in_stage(space, time);
   const auto stage_from_base = locate_in_stage(base, time);
-  XrSpaceVelocity* velocity = nullptr;
-  for (auto* next = static_cast<XrBaseOutStructure*>(location->next); next != nullptr; next = next->next)
-    if (next->type == XR_TYPE_SPACE_VELOCITY) velocity = reinterpret_cast<XrSpaceVelocity*>(next);
-  if (!stage_from_space || !stage_from_base) {
-    location->locationFlags = 0;
-    location->pose = identity_pose;
-    if (velocity != nullptr) velocity->velocityFlags = 0;
+  if (stage_from_space && stage_from_base) {
+    locate_relative(*stage_from_space, *stage_from_base, *location);
     return XR_SUCCESS;
   }
-  const XrPosef base_from_stage = invert(stage_from_base->stage_from_device);
-  location->pose = compose(base_from_stage, stage_from_space->stage_from_device);
-  location->locationFlags = XR_SPACE_LOCATION_ORIENTATION_VALID_BIT | XR_SPACE_LOCATION_POSITION_VALID_BIT |
-                            XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT | XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
-  if (velocity != nullptr) {
-    // Relative to the base's frame, in the base's axes (spec §7.4 XrSpaceVelocity):
-    // v = R_baseᵀ (v_space − v_base − ω_base × (p_space − p_base)), ω = R_baseᵀ (ω_space − ω_base).
-    const XrVector3f offset = sub(stage_from_space->stage_from_device.position, stage_from_base->stage_from_device.position);
-    const XrVector3f v_stage = sub(sub(stage_from_space->linear_velocity_mps, stage_from_base->linear_velocity_mps),
-                                   cross(stage_from_base->angular_velocity_radps, offset));
-    const XrVector3f w_stage = sub(stage_from_space->angular_velocity_radps, stage_from_base->angular_velocity_radps);
-    velocity->linearVelocity = rotate(base_from_stage.orientation, v_stage);
-    velocity->angularVelocity = rotate(base_from_stage.orientation, w_stage);
-    velocity->velocityFlags = XR_SPACE_VELOCITY_LINEAR_VALID_BIT | XR_SPACE_VELOCITY_ANGULAR_VALID_BIT;
-  }
+  location->locationFlags = 0;
+  location->pose = identity_pose;
+  for (auto* next = static_cast<XrBaseOutStructure*>(location->next); next != nullptr; next = next->next)
+    if (next->type == XR_TYPE_SPACE_VELOCITY) reinterpret_cast<XrSpaceVelocity*>(next)->velocityFlags = 0;
   return XR_SUCCESS;
 }
 

@@ -149,7 +149,7 @@ XrResult check_action_query(const XrSession_T& session, const XrAction_T& action
 
 XrResult sync_actions(XrSession session, const XrActionsSyncInfo* info) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_ACTIONS_SYNC_INFO ||
       (info->countActiveActionSets > 0 && info->activeActionSets == nullptr))
     return XR_ERROR_VALIDATION_FAILURE;
@@ -203,7 +203,7 @@ namespace {
 
 // The synced value of an action for a query, after the common checks.
 XrResult synced_value(XrSession session, const XrActionStateGetInfo* info, XrActionType type, ActionValue& out) {
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_ACTION_STATE_GET_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (!valid(info->action)) return XR_ERROR_HANDLE_INVALID;
   if (const XrResult r = check_action_query(*session, *info->action, type, info->subactionPath); r != XR_SUCCESS)
@@ -221,7 +221,7 @@ XrResult synced_value(XrSession session, const XrActionStateGetInfo* info, XrAct
 
 XrResult get_action_state_boolean(XrSession session, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (state == nullptr || state->type != XR_TYPE_ACTION_STATE_BOOLEAN) return XR_ERROR_VALIDATION_FAILURE;
   ActionValue v;
   if (const XrResult r = synced_value(session, info, XR_ACTION_TYPE_BOOLEAN_INPUT, v); r != XR_SUCCESS) return r;
@@ -234,7 +234,7 @@ XrResult get_action_state_boolean(XrSession session, const XrActionStateGetInfo*
 
 XrResult get_action_state_float(XrSession session, const XrActionStateGetInfo* info, XrActionStateFloat* state) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (state == nullptr || state->type != XR_TYPE_ACTION_STATE_FLOAT) return XR_ERROR_VALIDATION_FAILURE;
   ActionValue v;
   if (const XrResult r = synced_value(session, info, XR_ACTION_TYPE_FLOAT_INPUT, v); r != XR_SUCCESS) return r;
@@ -247,7 +247,7 @@ XrResult get_action_state_float(XrSession session, const XrActionStateGetInfo* i
 
 XrResult get_action_state_vector2f(XrSession session, const XrActionStateGetInfo* info, XrActionStateVector2f* state) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (state == nullptr || state->type != XR_TYPE_ACTION_STATE_VECTOR2F) return XR_ERROR_VALIDATION_FAILURE;
   ActionValue v;
   if (const XrResult r = synced_value(session, info, XR_ACTION_TYPE_VECTOR2F_INPUT, v); r != XR_SUCCESS) return r;
@@ -260,7 +260,7 @@ XrResult get_action_state_vector2f(XrSession session, const XrActionStateGetInfo
 
 XrResult get_action_state_pose(XrSession session, const XrActionStateGetInfo* info, XrActionStatePose* state) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (state == nullptr || state->type != XR_TYPE_ACTION_STATE_POSE) return XR_ERROR_VALIDATION_FAILURE;
   ActionValue v;
   if (const XrResult r = synced_value(session, info, XR_ACTION_TYPE_POSE_INPUT, v); r != XR_SUCCESS) return r;

@@ -122,7 +122,7 @@ XrResult suggest_interaction_profile_bindings(XrInstance instance, const XrInter
 
 XrResult attach_session_action_sets(XrSession session, const XrSessionActionSetsAttachInfo* info) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO || info->countActionSets == 0 ||
       info->actionSets == nullptr)
     return XR_ERROR_VALIDATION_FAILURE;
@@ -153,7 +153,7 @@ XrResult attach_session_action_sets(XrSession session, const XrSessionActionSets
 XrResult get_current_interaction_profile(XrSession session, XrPath top_level_user_path,
                                          XrInteractionProfileState* state) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (state == nullptr || state->type != XR_TYPE_INTERACTION_PROFILE_STATE) return XR_ERROR_VALIDATION_FAILURE;
   const std::string* text = path_text(*session->instance, top_level_user_path);
   if (text == nullptr) return XR_ERROR_PATH_INVALID;

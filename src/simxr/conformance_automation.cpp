@@ -12,7 +12,7 @@ namespace {
 
 // The two paths name a top-level /user path and an input source below it.
 XrResult source_path(XrSession session, XrPath top_level_path, XrPath source_path, std::string& source) {
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   const std::string* top_level = path_text(*session->instance, top_level_path);
   const std::string* text = path_text(*session->instance, source_path);
   if (top_level == nullptr || text == nullptr) return XR_ERROR_PATH_INVALID;
@@ -27,7 +27,7 @@ XrResult source_path(XrSession session, XrPath top_level_path, XrPath source_pat
 XrResult set_input_device_active(XrSession session, XrPath interaction_profile, XrPath top_level_path,
                                  XrBool32 is_active) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   const std::string* profile_text = path_text(*session->instance, interaction_profile);
   const std::string* top_level = path_text(*session->instance, top_level_path);
   if (profile_text == nullptr || top_level == nullptr) return XR_ERROR_PATH_INVALID;

@@ -8,7 +8,7 @@ namespace mesen::simxr {
 namespace {
 
 XrResult check_haptic(XrSession session, const XrHapticActionInfo* info) {
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_HAPTIC_ACTION_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (!valid(info->action)) return XR_ERROR_HANDLE_INVALID;
   return check_action_query(*session, *info->action, XR_ACTION_TYPE_VIBRATION_OUTPUT, info->subactionPath);
@@ -55,7 +55,7 @@ XrResult stop_haptic_feedback(XrSession session, const XrHapticActionInfo* info)
 
 XrResult get_last_haptic_feedback(XrSession session, XrHapticVibration* vibration, XrBool32* stopped, int64_t* count) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (vibration == nullptr || stopped == nullptr || count == nullptr) return XR_ERROR_VALIDATION_FAILURE;
   const HapticRecord record = session->input ? session->input->last_haptic : HapticRecord{};
   *vibration = record.vibration;

@@ -51,7 +51,7 @@ constexpr XrInputSourceLocalizedNameFlags known_flags = XR_INPUT_SOURCE_LOCALIZE
 XrResult enumerate_bound_sources_for_action(XrSession session, const XrBoundSourcesForActionEnumerateInfo* info,
                                             uint32_t capacity, uint32_t* count, XrPath* sources) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_BOUND_SOURCES_FOR_ACTION_ENUMERATE_INFO)
     return XR_ERROR_VALIDATION_FAILURE;
   if (!valid(info->action)) return XR_ERROR_HANDLE_INVALID;
@@ -69,7 +69,7 @@ XrResult enumerate_bound_sources_for_action(XrSession session, const XrBoundSour
 XrResult get_input_source_localized_name(XrSession session, const XrInputSourceLocalizedNameGetInfo* info,
                                          uint32_t capacity, uint32_t* count, char* buffer) {
   std::lock_guard lock(registry().mutex);
-  if (!valid(session)) return XR_ERROR_HANDLE_INVALID;
+  if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
   if (info == nullptr || info->type != XR_TYPE_INPUT_SOURCE_LOCALIZED_NAME_GET_INFO || info->whichComponents == 0 ||
       (info->whichComponents & ~known_flags) != 0)
     return XR_ERROR_VALIDATION_FAILURE;

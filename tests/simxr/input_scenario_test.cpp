@@ -170,5 +170,26 @@ pitch_deg = -10
   EXPECT_NEAR(forward_y, -std::sin(10.0f * 3.14159265f / 180.0f), 1e-3f);
 }
 
+
+TEST(SimxrInputScenario, LostSessionGetsNoInput) {
+  const ScenarioFile file(R"(
+[session]
+lose_at_s = 0.03
+)");
+  ReadySession ready;
+  ASSERT_TRUE(ready.focused);
+  const HelloXrActions a(ready.instance());
+  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
+  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  ASSERT_EQ(sync(ready.handle(), a.set), XR_SUCCESS);
+  XrResult frame = XR_SUCCESS;
+  for (int i = 0; i < 10 && frame == XR_SUCCESS; ++i) frame = run_frame(ready.handle());
+  ASSERT_EQ(frame, XR_ERROR_SESSION_LOST);
+  EXPECT_EQ(sync(ready.handle(), a.set), XR_ERROR_SESSION_LOST);
+  const auto quit = get_info(a.quit);
+  XrActionStateBoolean state{XR_TYPE_ACTION_STATE_BOOLEAN};
+  EXPECT_EQ(xrGetActionStateBoolean(ready.handle(), &quit, &state), XR_ERROR_SESSION_LOST);
+}
+
 }  // namespace
 }  // namespace mesen::simxr::test
