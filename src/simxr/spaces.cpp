@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "api.hpp"
+#include "input.hpp"
 #include "pose_math.hpp"
 
 namespace mesen::simxr {
@@ -149,7 +150,13 @@ XrResult locate_views(XrSession session, const XrViewLocateInfo* info, XrViewSta
   if (capacity == 0) return XR_SUCCESS;
   if (views == nullptr) return XR_ERROR_VALIDATION_FAILURE;
   if (capacity < eye_count) return XR_ERROR_SIZE_INSUFFICIENT;
-  const XrPosef base_from_head = compose(invert(stage_from_reference_space(*info->space, info->displayTime)),
+  // The base may be an action space, which is not located while its controller is off.
+  const std::optional<DevicePose> base_in_stage = locate_in_stage(*info->space, info->displayTime);
+  if (!base_in_stage) {
+    state->viewStateFlags = 0;
+    return XR_SUCCESS;
+  }
+  const XrPosef base_from_head = compose(invert(base_in_stage->stage_from_device),
                                          head_in_stage(*session, info->displayTime).stage_from_device);
   const Scenario& scenario = session->instance->scenario;
   const float fov_half_horizontal_rad =

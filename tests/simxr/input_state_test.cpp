@@ -160,6 +160,38 @@ TEST(SimxrInputState, GripIsWhereTheScenarioSaysAndAimIsTiltedAhead) {
   EXPECT_EQ(xrDestroySpace(right_aim), XR_SUCCESS);  // the rest go with the session
 }
 
+// Views located in a grip space: where the head is seen from the controller, and nowhere while
+// the grip is not located.
+TEST(SimxrInputState, ViewsLocateInAnActionSpace) {
+  ReadySession ready;
+  ASSERT_TRUE(ready.focused);
+  const HelloXrActions a(ready.instance());
+  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
+  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const XrSpace left_grip = action_space(ready.handle(), a.pose, a.left);
+  const XrSpace view = reference_space(ready.handle(), XR_REFERENCE_SPACE_TYPE_VIEW);
+  const XrTime time = ready.last_frame.predictedDisplayTime;
+  XrViewLocateInfo info{XR_TYPE_VIEW_LOCATE_INFO};
+  info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+  info.displayTime = time;
+  info.space = left_grip;
+  XrViewState state{XR_TYPE_VIEW_STATE};
+  XrView views[2]{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}};
+  uint32_t count = 0;
+  ASSERT_EQ(xrLocateViews(ready.handle(), &info, &state, 2, &count, views), XR_SUCCESS);
+  EXPECT_EQ(state.viewStateFlags, 0u);  // not synced yet: the grip is not located
+
+  ASSERT_EQ(sync(ready.handle(), a.set), XR_SUCCESS);
+  ASSERT_EQ(xrLocateViews(ready.handle(), &info, &state, 2, &count, views), XR_SUCCESS);
+  EXPECT_TRUE(state.viewStateFlags & XR_VIEW_STATE_POSITION_VALID_BIT);
+  XrSpaceLocation head{XR_TYPE_SPACE_LOCATION};
+  ASSERT_EQ(xrLocateSpace(view, left_grip, time, &head), XR_SUCCESS);
+  // The two eyes straddle the head: their midpoint is the head seen from the grip.
+  EXPECT_NEAR((views[0].pose.position.x + views[1].pose.position.x) / 2, head.pose.position.x, tolerance);
+  EXPECT_NEAR((views[0].pose.position.y + views[1].pose.position.y) / 2, head.pose.position.y, tolerance);
+  EXPECT_NEAR((views[0].pose.position.z + views[1].pose.position.z) / 2, head.pose.position.z, tolerance);
+}
+
 using GetLastHaptic = XrResult(XRAPI_PTR*)(XrSession, XrHapticVibration*, XrBool32*, int64_t*);
 
 TEST(SimxrInputState, HapticsAreCheckedAndReachTheHand) {
