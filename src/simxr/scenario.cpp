@@ -122,7 +122,26 @@ float Scenario::input(std::string_view device, std::string_view component, doubl
   return 0.0f;
 }
 
-DevicePose Scenario::eye_gaze_pose(double t_s) const { return pose("hmd", t_s); }
+DevicePose Scenario::eye_gaze_pose(double t_s) const {
+  // [devices.eyes] moves the gaze in the head's frame (still: straight ahead from the head).
+  const DevicePose head = pose("hmd", t_s);
+  const DevicePose eyes = pose("eyes", t_s);
+  const auto vec = [](XrVector3f v) { return Vec3{v.x, v.y, v.z}; };
+  const XrQuaternionf& hq = head.stage_from_device.orientation;
+  const XrQuaternionf& eq = eyes.stage_from_device.orientation;
+  const Quat head_q{hq.x, hq.y, hq.z, hq.w};
+  const Quat eyes_q{eq.x, eq.y, eq.z, eq.w};
+  const Vec3 offset_in_stage = rotate(head_q, vec(eyes.stage_from_device.position));
+  const Vec3 head_w = vec(head.angular_velocity_radps);
+  // Rigid composition: the gaze rides on the head and moves within it.
+  DevicePose gaze;
+  gaze.stage_from_device.orientation = to_xr(normalized(head_q * eyes_q));
+  gaze.stage_from_device.position = to_xr(vec(head.stage_from_device.position) + offset_in_stage);
+  gaze.angular_velocity_radps = to_xr(head_w + rotate(head_q, vec(eyes.angular_velocity_radps)));
+  gaze.linear_velocity_mps = to_xr(vec(head.linear_velocity_mps) + cross(head_w, offset_in_stage) +
+                                   rotate(head_q, vec(eyes.linear_velocity_mps)));
+  return gaze;
+}
 
 std::optional<double> Scenario::session_loss_at_s() const {
   return impl_ == nullptr ? std::nullopt : impl_->session_loss_at_s;

@@ -217,7 +217,8 @@ bool Reader::read(const toml::table& root, Scenario& s, Scenario::Impl& impl) {
   const toml::table* devices = table(root.get("devices"), "devices");
   if (devices == nullptr && !error_.empty()) return false;
   if (devices != nullptr) {
-    if (!check_keys(*devices, "[devices]", {"hmd", "left_controller", "right_controller"})) return false;
+    // "eyes": the gaze (XR_EXT_eye_gaze_interaction) in the head's frame.
+    if (!check_keys(*devices, "[devices]", {"hmd", "left_controller", "right_controller", "eyes"})) return false;
     for (auto&& [key, node] : *devices) {
       const std::string name = "devices." + std::string(key.str());
       const toml::table* t = table(&node, name);

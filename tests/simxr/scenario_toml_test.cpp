@@ -88,6 +88,42 @@ yaw_deg = 90
   EXPECT_NEAR(s->pose("right_controller", 0.0).stage_from_device.position.x, 0.2f, 1e-6f);
 }
 
+// [devices.eyes] turns the gaze within the head: with the head yawed 90° left and the eyes 10°
+// further, the gaze looks 100° left, from a point the head carries.
+TEST(ScenarioToml, EyesTurnTheGazeWithinTheHead) {
+  std::string error;
+  const auto s = parse(R"(
+eye_gaze = true
+[devices.hmd]
+motion = "still"
+position = [0, 1.5, 0]
+yaw_deg = 90
+[devices.eyes]
+motion = "keyframes"
+keyframes = [
+  { t_s = 0.0, position = [0, 0, -0.05], yaw_deg = 0 },
+  { t_s = 1.0, position = [0, 0, -0.05], yaw_deg = 10 },
+]
+)",
+                       error);
+  ASSERT_TRUE(s) << error;
+  const DevicePose start = s->eye_gaze_pose(0.0);
+  // 5 cm ahead of a head facing −X (yawed left from −Z): at x = −0.05.
+  EXPECT_NEAR(start.stage_from_device.position.x, -0.05f, 1e-5f);
+  EXPECT_NEAR(start.stage_from_device.position.y, 1.5f, 1e-5f);
+  EXPECT_NEAR(start.stage_from_device.position.z, 0.0f, 1e-5f);
+  const DevicePose end = s->eye_gaze_pose(1.0);
+  const XrQuaternionf q = end.stage_from_device.orientation;
+  EXPECT_NEAR(2.0 * std::atan2(q.y, q.w) * 180.0 / M_PI, 100.0, 1e-3);
+  // Between the keyframes the eyes turn at 10°/s about +Y.
+  EXPECT_NEAR(s->eye_gaze_pose(0.5).angular_velocity_radps.y, 10.0 * M_PI / 180.0, 1e-4);
+  // Without [devices.eyes] the gaze is the head's.
+  const auto plain = parse("", error);
+  ASSERT_TRUE(plain) << error;
+  EXPECT_NEAR(plain->eye_gaze_pose(2.0).stage_from_device.position.y,
+              plain->pose("hmd", 2.0).stage_from_device.position.y, 1e-6f);
+}
+
 TEST(ScenarioToml, TrackersReplaceTheDefaultChest) {
   std::string error;
   const auto s = parse(R"(
