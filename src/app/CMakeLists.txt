@@ -22,8 +22,9 @@ add_executable(mesen
   commands/audio_devices.cpp
   commands/make_conversation.cpp
   commands/sim_runtime.cpp
+  commands/avatar_info.cpp
 )
-target_link_libraries(mesen PRIVATE mesen_gazesim CLI11::CLI11 fmt::fmt mesen_warnings)
+target_link_libraries(mesen PRIVATE mesen_gazesim mesen_avatar CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
 target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")

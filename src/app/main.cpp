@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   mesen::app::add_audio_devices_command(app);
   mesen::app::add_make_conversation_command(app);
   mesen::app::add_sim_runtime_command(app);
+  mesen::app::add_avatar_info_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

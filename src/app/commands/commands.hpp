@@ -11,5 +11,6 @@ void add_vad_commands(CLI::App& app);  // vad, vad-eval
 void add_audio_devices_command(CLI::App& app);
 void add_make_conversation_command(CLI::App& app);
 void add_sim_runtime_command(CLI::App& app);
+void add_avatar_info_command(CLI::App& app);
 
 }  // namespace mesen::app
