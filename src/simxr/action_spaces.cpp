@@ -10,11 +10,6 @@
 namespace mesen::simxr {
 namespace {
 
-XrVector3f cross(const XrVector3f& a, const XrVector3f& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-XrVector3f add(const XrVector3f& a, const XrVector3f& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-
 // Where an action space is in stage at time, with its velocities; nullopt while its pose
 // action has no active source (unbound, inactive or its device gone).
 std::optional<DevicePose> stage_from_action_space(const XrSpace_T& space, XrTime time) {

@@ -22,10 +22,6 @@ const float aim_pitch_rad = -15.0f * std::numbers::pi_v<float> / 180.0f;  // abo
 const XrPosef grip_from_aim{{std::sin(aim_pitch_rad / 2.0f), 0.0f, 0.0f, std::cos(aim_pitch_rad / 2.0f)},
                             {0.0f, 0.0f, -0.05f}};
 
-XrVector3f cross(const XrVector3f& a, const XrVector3f& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
 // The scenario's name of a profile component on the Vive controller (its own profile names
 // them, "trigger/value"); the emulated simple controller's select is the trigger's click.
 std::string scenario_component(const SessionInput& input, const std::string& top_level, const std::string& subpath) {

@@ -20,6 +20,12 @@ inline XrVector3f rotate(const XrQuaternionf& q, const XrVector3f& v) {
   return {r.x, r.y, r.z};
 }
 
+inline XrVector3f add(const XrVector3f& a, const XrVector3f& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline XrVector3f sub(const XrVector3f& a, const XrVector3f& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline XrVector3f cross(const XrVector3f& a, const XrVector3f& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
 // a_from_c = a_from_b * b_from_c
 inline XrPosef compose(const XrPosef& a_from_b, const XrPosef& b_from_c) {
   const XrVector3f t = rotate(a_from_b.orientation, b_from_c.position);

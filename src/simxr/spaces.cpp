@@ -24,12 +24,6 @@ bool is_supported_type(XrReferenceSpaceType t) {
   return t == XR_REFERENCE_SPACE_TYPE_VIEW || t == XR_REFERENCE_SPACE_TYPE_LOCAL || t == XR_REFERENCE_SPACE_TYPE_STAGE;
 }
 
-XrVector3f add(XrVector3f a, XrVector3f b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-XrVector3f sub(XrVector3f a, XrVector3f b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-XrVector3f cross(XrVector3f a, XrVector3f b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
 // The scenario's t: seconds since the session's clock origin.
 DevicePose head_in_stage(const XrSession_T& session, XrTime time) {
   return session.instance->scenario.pose("hmd", static_cast<double>(time - session.clock_origin) * 1e-9);
