@@ -29,6 +29,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_subdirectory(src/gaze)
 add_subdirectory(src/speech)
 add_subdirectory(src/avatar)
+add_subdirectory(src/render)
 add_subdirectory(src/simxr)
 add_subdirectory(src/app)
 

@@ -1,0 +1,47 @@
+# mesen_render: Vulkan 1.3 (dynamic rendering, synchronization2): device, memory, offscreen
+# targets, pipelines, drawing a Scene from one or more views, readback to PNG. Links no layer
+# above it; shares nothing with simxr (which has a Vulkan device of its own, the app's).
+find_package(Vulkan REQUIRED)
+find_package(PNG REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED DOC "glslang-tools: compiles shaders/ to SPIR-V")
+
+# shaders/*.{vert,frag} → SPIR-V words in a C header each (glslangValidator --vn), included by
+# shader_code.cpp: the shaders are part of the binary and never read at run time.
+set(MESEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
+set(MESEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${MESEN_SHADER_OUT})
+set(MESEN_SHADER_HEADERS)
+foreach(shader mesh.vert lit.frag)
+  string(REPLACE "." "_" symbol ${shader})
+  set(header ${MESEN_SHADER_OUT}/${shader}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 --quiet --vn ${symbol} -o ${header} ${MESEN_SHADER_DIR}/${shader}
+    DEPENDS ${MESEN_SHADER_DIR}/${shader}
+    COMMENT "glslangValidator ${shader}"
+    VERBATIM)
+  list(APPEND MESEN_SHADER_HEADERS ${header})
+endforeach()
+
+add_library(mesen_render
+  vk_check.cpp
+  block_space.cpp
+  memory.cpp
+  device_choice.cpp
+  device.cpp
+  deletion_queue.cpp
+  resources.cpp
+  offscreen_target.cpp
+  png_file.cpp
+  view.cpp
+  shapes.cpp
+  shader_code.cpp
+  mesh_pipeline.cpp
+  renderer.cpp
+  ${MESEN_SHADER_HEADERS}
+)
+target_include_directories(mesen_render PUBLIC include PRIVATE ${MESEN_SHADER_OUT})
+target_link_libraries(mesen_render PUBLIC Vulkan::Vulkan glm::glm PRIVATE PNG::PNG mesen_warnings)
+# `VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};` (type set, the rest zero) is
+# the Vulkan idiom.
+target_compile_options(mesen_render PRIVATE -Wno-missing-field-initializers)

@@ -1,0 +1,209 @@
+// Instance, validation messenger, physical device, logical device and queue (device.hpp).
+#include "mesen/render/device.hpp"
+
+#include "mesen/render/vk_check.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace mesen::render {
+namespace {
+
+constexpr const char* validation_layer = "VK_LAYER_KHRONOS_validation";
+
+VKAPI_ATTR VkBool32 VKAPI_CALL keep_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                            VkDebugUtilsMessageTypeFlagsEXT,
+                                            const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* log = static_cast<Device::MessageLog*>(user);
+  std::string line = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0 ? "error: " : "warning: ";
+  if (data->pMessageIdName != nullptr) line += std::string(data->pMessageIdName) + ": ";
+  line += data->pMessage != nullptr ? data->pMessage : "";
+  const std::lock_guard lock(log->mutex);  // layers may call back from the driver's threads
+  log->lines.push_back(std::move(line));
+  return VK_FALSE;
+}
+
+bool layer_present(const char* name) {
+  uint32_t count = 0;
+  vk_check(vkEnumerateInstanceLayerProperties(&count, nullptr), "vkEnumerateInstanceLayerProperties");
+  std::vector<VkLayerProperties> layers(count);
+  vk_check(vkEnumerateInstanceLayerProperties(&count, layers.data()), "vkEnumerateInstanceLayerProperties");
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+int graphics_family(VkPhysicalDevice device) {
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  for (uint32_t i = 0; i < count; ++i)
+    if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0) return static_cast<int>(i);
+  return -1;
+}
+
+DeviceCandidate describe(VkPhysicalDevice device) {
+  VkPhysicalDeviceProperties properties{};
+  vkGetPhysicalDeviceProperties(device, &properties);
+  DeviceCandidate c;
+  c.name = properties.deviceName;
+  c.type = properties.deviceType;
+  c.api_version = properties.apiVersion;
+  if (c.api_version >= VK_API_VERSION_1_3) {  // the 1.3 feature struct is only defined there
+    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+    vkGetPhysicalDeviceFeatures2(device, &features);
+    c.dynamic_rendering = features13.dynamicRendering == VK_TRUE;
+    c.synchronization2 = features13.synchronization2 == VK_TRUE;
+  }
+  c.graphics_queue = graphics_family(device) >= 0;
+  return c;
+}
+
+}  // namespace
+
+Device::Device(const DeviceOptions& options) {
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  if (options.validation) {
+    if (!layer_present(validation_layer))
+      throw std::runtime_error(std::string(validation_layer) +
+                               " is not installed (apt install vulkan-validationlayers), and validation was asked for");
+    layers.push_back(validation_layer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = options.app_name.c_str();
+  app.pEngineName = "mesen";
+  app.apiVersion = VK_API_VERSION_1_3;
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = keep_message;
+  messenger_info.pUserData = log_.get();
+  VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  if (options.validation) instance_info.pNext = &messenger_info;  // also reports on vkCreateInstance
+  instance_info.pApplicationInfo = &app;
+  instance_info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  instance_info.ppEnabledLayerNames = layers.data();
+  instance_info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  instance_info.ppEnabledExtensionNames = extensions.data();
+  vk_check(vkCreateInstance(&instance_info, nullptr, &instance_), "vkCreateInstance");
+  try {
+    if (options.validation) {
+      const auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+      if (create_messenger == nullptr) throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is missing");
+      vk_check(create_messenger(instance_, &messenger_info, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
+    }
+
+    uint32_t count = 0;
+    vk_check(vkEnumeratePhysicalDevices(instance_, &count, nullptr), "vkEnumeratePhysicalDevices");
+    std::vector<VkPhysicalDevice> devices(count);
+    vk_check(vkEnumeratePhysicalDevices(instance_, &count, devices.data()), "vkEnumeratePhysicalDevices");
+    std::vector<DeviceCandidate> candidates;
+    for (VkPhysicalDevice d : devices) candidates.push_back(describe(d));
+    const DeviceChoice choice = choose_device(candidates, options.preference);
+    if (choice.index < 0)
+      throw std::runtime_error("no Vulkan device will do (" + choice.reason +
+                               "); the renderer needs Vulkan 1.3 with dynamicRendering and synchronization2");
+    physical_device_ = devices[static_cast<size_t>(choice.index)];
+    vkGetPhysicalDeviceProperties(physical_device_, &properties_);
+    queue_family_ = static_cast<uint32_t>(graphics_family(physical_device_));
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queue_info.queueFamilyIndex = queue_family_;
+    queue_info.queueCount = 1;
+    queue_info.pQueuePriorities = &priority;
+    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    features13.dynamicRendering = VK_TRUE;
+    features13.synchronization2 = VK_TRUE;
+    VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features13};
+    device_info.queueCreateInfoCount = 1;
+    device_info.pQueueCreateInfos = &queue_info;
+    vk_check(vkCreateDevice(physical_device_, &device_info, nullptr, &device_), "vkCreateDevice");
+    vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+    allocator_ = std::make_unique<MemoryAllocator>(device_, physical_device_);
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    pool_info.queueFamilyIndex = queue_family_;
+    VkCommandPool pool = VK_NULL_HANDLE;
+    vk_check(vkCreateCommandPool(device_, &pool_info, nullptr, &pool), "vkCreateCommandPool (one-time work)");
+    one_time_pool_ = UniqueCommandPool(device_, pool);
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    vk_check(vkCreateFence(device_, &fence_info, nullptr, &fence), "vkCreateFence (one-time work)");
+    one_time_fence_ = UniqueFence(device_, fence);
+  } catch (...) {
+    destroy();  // a constructor that throws gets no destructor call
+    throw;
+  }
+}
+
+Device::~Device() { destroy(); }
+
+void Device::destroy() {
+  if (device_ != VK_NULL_HANDLE) vkDeviceWaitIdle(device_);
+  one_time_fence_.reset();
+  one_time_pool_.reset();
+  allocator_.reset();
+  if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
+  device_ = VK_NULL_HANDLE;
+  if (messenger_ != VK_NULL_HANDLE) {
+    const auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy_messenger != nullptr) destroy_messenger(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+  instance_ = VK_NULL_HANDLE;
+}
+
+std::vector<std::string> Device::validation_messages() const {
+  const std::lock_guard lock(log_->mutex);
+  return log_->lines;
+}
+
+void Device::clear_validation_messages() {
+  const std::lock_guard lock(log_->mutex);
+  log_->lines.clear();
+}
+
+void Device::wait_idle() { vk_check(vkDeviceWaitIdle(device_), "vkDeviceWaitIdle"); }
+
+void Device::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = one_time_pool_.get();
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer commands = VK_NULL_HANDLE;
+  vk_check(vkAllocateCommandBuffers(device_, &alloc, &commands), "vkAllocateCommandBuffers (one-time work)");
+  struct FreeCommands {  // freed however this function leaves
+    VkDevice device;
+    VkCommandPool pool;
+    VkCommandBuffer commands;
+    ~FreeCommands() { vkFreeCommandBuffers(device, pool, 1, &commands); }
+  } free_commands{device_, one_time_pool_.get(), commands};
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vk_check(vkBeginCommandBuffer(commands, &begin), "vkBeginCommandBuffer (one-time work)");
+  record(commands);
+  vk_check(vkEndCommandBuffer(commands), "vkEndCommandBuffer (one-time work)");
+  VkCommandBufferSubmitInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  command_info.commandBuffer = commands;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &command_info;
+  const VkFence fence = one_time_fence_.get();
+  vk_check(vkQueueSubmit2(queue_, 1, &submit, fence), "vkQueueSubmit2 (one-time work)");
+  vk_check(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences (one-time work)");
+  vk_check(vkResetFences(device_, 1, &fence), "vkResetFences (one-time work)");
+}
+
+}  // namespace mesen::render

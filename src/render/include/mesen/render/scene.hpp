@@ -1,0 +1,47 @@
+// What the renderer draws: plain data (value semantics), no Vulkan. glTF's frame: right-handed,
+// +Y up, metres; colours linear. Meshes are geometry in their own frame; instances place them.
+// Skinned and morphed meshes will add vertex streams (joints, weights, morph deltas) to Mesh and
+// a skin to MeshInstance; nothing here assumes a mesh is rigid beyond world_from_object.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace mesen::render {
+
+struct Mesh {
+  std::vector<glm::vec3> positions_object;  // metres
+  std::vector<glm::vec3> normals_object;    // unit length, one per position
+  std::vector<glm::vec4> colors;            // linear RGBA per vertex; empty means white
+  std::vector<uint32_t> indices;            // triangle list, counter-clockwise front faces (glTF)
+};
+
+struct Material {
+  glm::vec4 base_color{1.0f};  // linear RGBA, multiplies the vertex colours
+};
+
+struct MeshInstance {
+  uint32_t mesh = 0;      // into Scene::meshes
+  uint32_t material = 0;  // into Scene::materials
+  glm::mat4 world_from_object{1.0f};
+};
+
+struct DirectionalLight {
+  glm::vec3 direction_world{0.0f, -1.0f, 0.0f};  // the way the light travels (unit length)
+  glm::vec3 color{1.0f};                         // linear, at a surface facing the light
+  glm::vec3 ambient{0.1f};                       // linear, added everywhere
+};
+
+struct Scene {
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<MeshInstance> instances;
+  DirectionalLight light;
+  glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  // linear RGBA behind everything
+};
+
+}  // namespace mesen::render

@@ -1,0 +1,48 @@
+// The graphics pipeline for lit meshes (shaders/mesh.vert, shaders/lit.frag) for dynamic
+// rendering into OffscreenTarget's formats, one per sample count, and the layouts its draws use.
+#pragma once
+
+#include "mesen/render/device.hpp"
+#include "mesen/render/handles.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include <map>
+
+namespace mesen::render {
+
+// shaders/mesh.vert's push constants (std430: a mat3 is three vec4 columns).
+struct DrawConstants {
+  glm::mat4 clip_from_object;
+  glm::vec4 world_from_object_normals[3];
+  glm::vec4 base_color;
+};
+static_assert(sizeof(DrawConstants) == 128, "push constants must fit the 128 bytes every device has");
+
+// shaders/lit.frag's uniform block (set 0, binding 0).
+struct LightUniforms {
+  glm::vec4 direction_world;
+  glm::vec4 color;
+  glm::vec4 ambient;
+};
+
+// Vertex streams: binding 0 positions (vec3), 1 normals (vec3), 2 colours (vec4).
+class MeshPipeline {
+ public:
+  explicit MeshPipeline(Device& device);
+
+  VkPipeline pipeline(VkSampleCountFlagBits samples);  // made on first use
+  VkPipelineLayout layout() const { return layout_.get(); }
+  VkDescriptorSetLayout light_set_layout() const { return set_layout_.get(); }
+
+ private:
+  Device& device_;
+  UniqueShaderModule vertex_;
+  UniqueShaderModule fragment_;
+  UniqueDescriptorSetLayout set_layout_;
+  UniquePipelineLayout layout_;
+  std::map<VkSampleCountFlagBits, UniquePipeline> pipelines_;
+};
+
+}  // namespace mesen::render

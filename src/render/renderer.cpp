@@ -1,0 +1,274 @@
+// Scene upload, per-frame resources and command recording (renderer.hpp).
+#include "mesen/render/renderer.hpp"
+
+#include "mesen/render/resources.hpp"
+#include "mesen/render/vk_check.hpp"
+#include "mesh_pipeline.hpp"
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <array>
+#include <cstring>
+#include <stdexcept>
+
+namespace mesen::render {
+
+// One mesh's streams in one buffer: positions | normals | colours | indices.
+struct GpuMesh {
+  Buffer buffer;
+  VkDeviceSize normals_offset = 0;
+  VkDeviceSize colors_offset = 0;
+  VkDeviceSize indices_offset = 0;
+  uint32_t index_count = 0;
+};
+
+struct Renderer::GpuScene {
+  std::vector<GpuMesh> meshes;
+  std::vector<Material> materials;
+  std::vector<MeshInstance> instances;
+  DirectionalLight light;
+  glm::vec4 clear_color{0.0f};
+};
+
+struct Renderer::Frame {
+  UniqueCommandPool pool;
+  VkCommandBuffer commands = VK_NULL_HANDLE;  // freed with the pool
+  UniqueFence done;                           // signalled when the frame last submitted here ends
+  bool submitted = false;
+  Buffer light;  // host-visible LightUniforms
+  VkDescriptorSet light_set = VK_NULL_HANDLE;  // freed with the pool below
+};
+
+struct Renderer::Impl {
+  explicit Impl(Device& device) : pipeline(device) {}
+  MeshPipeline pipeline;
+  UniqueDescriptorPool descriptor_pool;
+  std::array<Frame, frames_in_flight> frames;
+  std::unique_ptr<GpuScene> scene;
+};
+
+namespace {
+
+void check_scene(const Scene& scene) {
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    const std::string name = "scene mesh " + std::to_string(m);
+    const size_t n = mesh.positions_object.size();
+    if (mesh.normals_object.size() != n)
+      throw std::invalid_argument(name + ": " + std::to_string(mesh.normals_object.size()) + " normals for " +
+                                  std::to_string(n) + " positions");
+    if (!mesh.colors.empty() && mesh.colors.size() != n)
+      throw std::invalid_argument(name + ": " + std::to_string(mesh.colors.size()) + " colours for " +
+                                  std::to_string(n) + " positions");
+    if (mesh.indices.size() % 3 != 0)
+      throw std::invalid_argument(name + ": " + std::to_string(mesh.indices.size()) +
+                                  " indices is not a whole number of triangles");
+    for (size_t i = 0; i < mesh.indices.size(); ++i)
+      if (mesh.indices[i] >= n)
+        throw std::invalid_argument(name + ": index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) +
+                                    ", past the last of " + std::to_string(n) + " vertices");
+  }
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const MeshInstance& instance = scene.instances[i];
+    if (instance.mesh >= scene.meshes.size())
+      throw std::invalid_argument("scene instance " + std::to_string(i) + " names mesh " +
+                                  std::to_string(instance.mesh) + " of " + std::to_string(scene.meshes.size()));
+    if (instance.material >= scene.materials.size())
+      throw std::invalid_argument("scene instance " + std::to_string(i) + " names material " +
+                                  std::to_string(instance.material) + " of " +
+                                  std::to_string(scene.materials.size()));
+  }
+}
+
+GpuMesh upload(Device& device, const Mesh& mesh, size_t index) {
+  const size_t n = mesh.positions_object.size();
+  GpuMesh g;
+  const VkDeviceSize positions_bytes = n * sizeof(glm::vec3);
+  g.normals_offset = positions_bytes;
+  g.colors_offset = g.normals_offset + n * sizeof(glm::vec3);
+  g.indices_offset = g.colors_offset + n * sizeof(glm::vec4);
+  g.index_count = static_cast<uint32_t>(mesh.indices.size());
+  const VkDeviceSize bytes = std::max<VkDeviceSize>(g.indices_offset + mesh.indices.size() * sizeof(uint32_t), 4);
+  // Host-visible for now (lavapipe's memory is all host memory); a staging copy into
+  // device-local memory is the step for discrete GPUs.
+  g.buffer = make_buffer(device, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, true,
+                         "mesh " + std::to_string(index));
+  auto* base = static_cast<char*>(g.buffer.memory.mapped());
+  std::memcpy(base, mesh.positions_object.data(), positions_bytes);
+  std::memcpy(base + g.normals_offset, mesh.normals_object.data(), n * sizeof(glm::vec3));
+  if (mesh.colors.empty()) {
+    const glm::vec4 white(1.0f);
+    for (size_t v = 0; v < n; ++v) std::memcpy(base + g.colors_offset + v * sizeof(glm::vec4), &white, sizeof white);
+  } else {
+    std::memcpy(base + g.colors_offset, mesh.colors.data(), n * sizeof(glm::vec4));
+  }
+  std::memcpy(base + g.indices_offset, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+  flush_host_writes(device, g.buffer);
+  return g;
+}
+
+}  // namespace
+
+Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Impl>(device)) {
+  const VkDevice d = device.device();
+  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = frames_in_flight;
+  pool_info.poolSizeCount = 1;
+  pool_info.pPoolSizes = &pool_size;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  vk_check(vkCreateDescriptorPool(d, &pool_info, nullptr, &pool), "vkCreateDescriptorPool (frames)");
+  impl_->descriptor_pool = UniqueDescriptorPool(d, pool);
+
+  for (uint32_t i = 0; i < frames_in_flight; ++i) {
+    Frame& f = impl_->frames[i];
+    VkCommandPoolCreateInfo command_pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    command_pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    command_pool_info.queueFamilyIndex = device.queue_family();
+    VkCommandPool command_pool = VK_NULL_HANDLE;
+    vk_check(vkCreateCommandPool(d, &command_pool_info, nullptr, &command_pool), "vkCreateCommandPool (frame)");
+    f.pool = UniqueCommandPool(d, command_pool);
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = command_pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    vk_check(vkAllocateCommandBuffers(d, &alloc, &f.commands), "vkAllocateCommandBuffers (frame)");
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    vk_check(vkCreateFence(d, &fence_info, nullptr, &fence), "vkCreateFence (frame)");
+    f.done = UniqueFence(d, fence);
+    f.light = make_buffer(device, sizeof(LightUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, "light uniforms");
+
+    const VkDescriptorSetLayout set_layout = impl_->pipeline.light_set_layout();
+    VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    set_alloc.descriptorPool = pool;
+    set_alloc.descriptorSetCount = 1;
+    set_alloc.pSetLayouts = &set_layout;
+    vk_check(vkAllocateDescriptorSets(d, &set_alloc, &f.light_set), "vkAllocateDescriptorSets (light)");
+    VkDescriptorBufferInfo buffer_info{f.light.get(), 0, sizeof(LightUniforms)};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = f.light_set;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    write.pBufferInfo = &buffer_info;
+    vkUpdateDescriptorSets(d, 1, &write, 0, nullptr);
+  }
+  impl_->scene = std::make_unique<GpuScene>();
+}
+
+Renderer::~Renderer() {
+  vkDeviceWaitIdle(device_.device());  // nothing to do with a failure here but go on freeing
+  deletion_.flush_all();
+}
+
+void Renderer::set_scene(const Scene& scene) {
+  check_scene(scene);
+  auto next = std::make_unique<GpuScene>();
+  for (size_t m = 0; m < scene.meshes.size(); ++m) next->meshes.push_back(upload(device_, scene.meshes[m], m));
+  next->materials = scene.materials;
+  next->instances = scene.instances;
+  next->light = scene.light;
+  next->clear_color = scene.clear_color;
+  // The frame now recorded last may still draw the old scene: free it after that frame.
+  std::shared_ptr<GpuScene> old(std::move(impl_->scene));
+  deletion_.defer([old]() mutable { old.reset(); });
+  impl_->scene = std::move(next);
+}
+
+VkResult Renderer::render(std::span<const ViewTarget> views) {
+  try {
+    frame_slot_ = (frame_slot_ + 1) % frames_in_flight;
+    Frame& f = impl_->frames[frame_slot_];
+    const VkDevice d = device_.device();
+    const VkFence done = f.done.get();
+    if (f.submitted) {
+      vk_check(vkWaitForFences(d, 1, &done, VK_TRUE, UINT64_MAX), "vkWaitForFences (frame)");
+      vk_check(vkResetFences(d, 1, &done), "vkResetFences (frame)");
+      f.submitted = false;
+    }
+    deletion_.begin_frame(frame_slot_);
+
+    const DirectionalLight& light = impl_->scene->light;
+    const LightUniforms uniforms{glm::vec4(light.direction_world, 0.0f), glm::vec4(light.color, 0.0f),
+                                 glm::vec4(light.ambient, 0.0f)};
+    std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
+    flush_host_writes(device_, f.light);
+
+    vk_check(vkResetCommandPool(d, f.pool.get(), 0), "vkResetCommandPool (frame)");
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vk_check(vkBeginCommandBuffer(f.commands, &begin), "vkBeginCommandBuffer (frame)");
+    record(f.commands, views, f.light_set);
+    vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
+
+    VkCommandBufferSubmitInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    command_info.commandBuffer = f.commands;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &command_info;
+    vk_check(vkQueueSubmit2(device_.queue(), 1, &submit, done), "vkQueueSubmit2 (frame)");
+    f.submitted = true;
+    return VK_SUCCESS;
+  } catch (const VulkanError& e) {
+    last_error_ = e.what();
+    return e.result;
+  } catch (const std::exception& e) {  // a view without a target
+    last_error_ = e.what();
+    return VK_ERROR_UNKNOWN;
+  }
+}
+
+VkResult Renderer::finish() {
+  for (Frame& f : impl_->frames) {
+    if (!f.submitted) continue;
+    const VkFence done = f.done.get();
+    const VkResult r = vkWaitForFences(device_.device(), 1, &done, VK_TRUE, UINT64_MAX);
+    if (r != VK_SUCCESS) {
+      last_error_ = "vkWaitForFences (finish): " + result_name(r);
+      return r;
+    }
+    vkResetFences(device_.device(), 1, &done);
+    f.submitted = false;
+  }
+  deletion_.flush_all();
+  return VK_SUCCESS;
+}
+
+void Renderer::record(VkCommandBuffer commands, std::span<const ViewTarget> views, VkDescriptorSet light_set) {
+  const GpuScene& scene = *impl_->scene;
+  for (const ViewTarget& vt : views) {
+    if (vt.target == nullptr) throw std::invalid_argument("Renderer::render: a view has no target");
+    const OffscreenTarget& target = *vt.target;
+    const TargetDesc& desc = target.desc();
+    target.begin_rendering(commands, scene.clear_color);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.pipeline(desc.samples));
+    const VkViewport viewport{0.0f, 0.0f, float(desc.width_px), float(desc.height_px), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, {desc.width_px, desc.height_px}};
+    vkCmdSetViewport(commands, 0, 1, &viewport);
+    vkCmdSetScissor(commands, 0, 1, &scissor);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &light_set, 0,
+                            nullptr);
+    const glm::mat4 clip_from_world =
+        clip_from_view(vt.view.fov, vt.view.near_m, vt.view.far_m) * view_from_world(vt.view.world_from_view);
+    for (const MeshInstance& instance : scene.instances) {
+      const GpuMesh& mesh = scene.meshes[instance.mesh];
+      if (mesh.index_count == 0) continue;
+      DrawConstants c{};
+      c.clip_from_object = clip_from_world * instance.world_from_object;
+      const glm::mat3 normals = glm::transpose(glm::inverse(glm::mat3(instance.world_from_object)));
+      for (int i = 0; i < 3; ++i) c.world_from_object_normals[i] = glm::vec4(normals[i], 0.0f);
+      c.base_color = scene.materials[instance.material].base_color;
+      vkCmdPushConstants(commands, impl_->pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof c, &c);
+      const VkBuffer buffers[3] = {mesh.buffer.get(), mesh.buffer.get(), mesh.buffer.get()};
+      const VkDeviceSize offsets[3] = {0, mesh.normals_offset, mesh.colors_offset};
+      vkCmdBindVertexBuffers(commands, 0, 3, buffers, offsets);
+      vkCmdBindIndexBuffer(commands, mesh.buffer.get(), mesh.indices_offset, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(commands, mesh.index_count, 1, 0, 0, 0);
+    }
+    target.end_rendering(commands);
+  }
+}
+
+}  // namespace mesen::render

@@ -1,0 +1,25 @@
+# The renderer's tests. render_unit_tests: the CPU-only parts (sub-allocation offsets, device
+# choice, deletion queue, projection), fast, label unit. render_gpu_tests: rendering on lavapipe
+# under the Khronos validation layer, compared with golden images (README: regenerating
+# goldens), label render.
+mesen_test(render_unit_tests unit
+  block_space_test.cpp
+  device_choice_test.cpp
+  deletion_queue_test.cpp
+  view_test.cpp
+)
+target_link_libraries(render_unit_tests PRIVATE mesen_render)
+
+mesen_test(render_gpu_tests render
+  golden_image.cpp
+  test_scenes.cpp
+  device_test.cpp
+  render_pixels_test.cpp
+  render_golden_test.cpp
+)
+target_link_libraries(render_gpu_tests PRIVATE mesen_render)
+target_compile_definitions(render_gpu_tests PRIVATE
+  "MESEN_RENDER_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\""
+  "MESEN_RENDER_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
+# `VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};` is the Vulkan idiom.
+target_compile_options(render_gpu_tests PRIVATE -Wno-missing-field-initializers)
