@@ -8,6 +8,7 @@ endfunction()
 
 add_subdirectory(gaze)
 add_subdirectory(speech)
+add_subdirectory(avatar)
 add_subdirectory(app)
 add_subdirectory(simxr)
 add_subdirectory(render)

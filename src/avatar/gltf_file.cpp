@@ -91,7 +91,8 @@ std::span<const std::uint8_t> glb_json_chunk(std::span<const std::uint8_t> bytes
 
 }  // namespace
 
-tinygltf::Model parse_gltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::string& base_dir) {
+tinygltf::Model parse_gltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::string& base_dir,
+                           nlohmann::json& json) {
   if (bytes.empty()) ctx.fail("the file is empty");
   if (bytes.size() > 0xffffffffu) ctx.fail("the file is over 4 GiB (glTF's limit)");
   const bool glb = is_glb(bytes);
@@ -127,6 +128,7 @@ tinygltf::Model parse_gltf(LoadContext& ctx, std::span<const std::uint8_t> bytes
     ctx.fail(problem);
   }
   if (!err.empty()) ctx.warn("tinygltf: " + one_line(err));
+  json = check_gltf_json_types(ctx, glb ? glb_json_chunk(bytes) : bytes);
   return model;
 }
 

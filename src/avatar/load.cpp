@@ -21,19 +21,21 @@ void check_required_extensions(detail::LoadContext& ctx, const tinygltf::Model& 
 AvatarModel convert(std::span<const std::uint8_t> bytes, const std::string& source, const std::string& base_dir,
                     const LoadOptions& options) {
   detail::LoadContext ctx{source, options, {}, 0};
-  const tinygltf::Model in = detail::parse_gltf(ctx, bytes, base_dir);
+  nlohmann::json json;
+  const tinygltf::Model in = detail::parse_gltf(ctx, bytes, base_dir, json);
   check_required_extensions(ctx, in);
   AvatarModel out;
   out.source = source;
   detail::convert_nodes(ctx, in, out);
   detail::convert_textures(ctx, in, out);
-  detail::convert_materials(ctx, in, out);
+  detail::convert_materials(ctx, in, json, out);
   detail::convert_meshes(ctx, in, out);
   detail::convert_skins(ctx, in, out);
-  if (const auto v1 = in.extensions.find("VRMC_vrm"); v1 != in.extensions.end()) {
-    detail::convert_vrm1(ctx, v1->second, in, out);
-  } else if (const auto v0 = in.extensions.find("VRM"); v0 != in.extensions.end()) {
-    detail::convert_vrm0(ctx, v0->second, in, out);
+  const auto ext = json.find("extensions");  // an object, if there (gltf_schema.cpp)
+  if (ext != json.end() && ext->contains("VRMC_vrm")) {
+    detail::convert_vrm1(ctx, (*ext)["VRMC_vrm"], out);
+  } else if (ext != json.end() && ext->contains("VRM")) {
+    detail::convert_vrm0(ctx, (*ext)["VRM"], out);
   } else {
     out.format = AvatarFormat::gltf;
     out.meta.name = in.asset.generator;

@@ -48,7 +48,7 @@ MToon read_mtoon(const JsonObject& o, std::size_t textures) {
 
 }  // namespace
 
-void convert_materials(LoadContext& ctx, const tinygltf::Model& in, AvatarModel& out) {
+void convert_materials(LoadContext& ctx, const tinygltf::Model& in, const nlohmann::json& json, AvatarModel& out) {
   out.materials.resize(in.materials.size());
   for (std::size_t i = 0; i < in.materials.size(); ++i) {
     const tinygltf::Material& src = in.materials[i];
@@ -79,8 +79,11 @@ void convert_materials(LoadContext& ctx, const tinygltf::Model& in, AvatarModel&
     mat.alpha_cutoff = static_cast<float>(src.alphaCutoff);
     mat.double_sided = src.doubleSided;
     mat.unlit = src.extensions.count("KHR_materials_unlit") > 0;
-    if (const auto it = src.extensions.find("VRMC_materials_mtoon"); it != src.extensions.end())
-      mat.mtoon = read_mtoon(JsonObject(ctx, it->second, what + " VRMC_materials_mtoon"), in.textures.size());
+    // From the JSON itself, as the VRM extensions (steps.hpp); its types were checked there.
+    const nlohmann::json& raw = json.at("materials").at(i);
+    if (raw.contains("extensions") && raw["extensions"].contains("VRMC_materials_mtoon"))
+      mat.mtoon = read_mtoon(JsonObject(ctx, raw["extensions"]["VRMC_materials_mtoon"], what + " VRMC_materials_mtoon"),
+                             in.textures.size());
   }
 }
 

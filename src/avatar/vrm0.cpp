@@ -90,7 +90,7 @@ void turn_to_face_plus_z(AvatarModel& out) {
 
 }  // namespace
 
-void convert_vrm0(LoadContext& ctx, const tinygltf::Value& value, const tinygltf::Model&, AvatarModel& out) {
+void convert_vrm0(LoadContext& ctx, const nlohmann::json& value, AvatarModel& out) {
   const JsonObject vrm(ctx, value, "VRM");
   out.format = AvatarFormat::vrm0;
   out.vrm_spec_version = vrm.string("specVersion", "0.0");

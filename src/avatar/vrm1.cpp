@@ -68,10 +68,10 @@ Expression read_expression(LoadContext& ctx, const JsonObject& o, const std::str
     TextureTransformBind bind;
     bind.material = b.integer("material", -1);
     const auto scale = b.array("scale"), offset = b.array("offset");
-    if (scale.size() == 2 && scale[0]->IsNumber() && scale[1]->IsNumber())
-      bind.scale = {scale[0]->GetNumberAsDouble(), scale[1]->GetNumberAsDouble()};
-    if (offset.size() == 2 && offset[0]->IsNumber() && offset[1]->IsNumber())
-      bind.offset = {offset[0]->GetNumberAsDouble(), offset[1]->GetNumberAsDouble()};
+    if (scale.size() == 2 && scale[0]->is_number() && scale[1]->is_number())
+      bind.scale = {scale[0]->get<double>(), scale[1]->get<double>()};
+    if (offset.size() == 2 && offset[0]->is_number() && offset[1]->is_number())
+      bind.offset = {offset[0]->get<double>(), offset[1]->get<double>()};
     if (bind.material < 0 || static_cast<std::size_t>(bind.material) >= out.materials.size()) {
       ctx.warn(b.path() + " names material " + std::to_string(bind.material) + ", which does not exist; dropped");
       continue;
@@ -92,14 +92,14 @@ RangeMap read_range_map(const JsonObject& o, const std::string& key, float defau
 
 }  // namespace
 
-void convert_vrm1(LoadContext& ctx, const tinygltf::Value& value, const tinygltf::Model&, AvatarModel& out) {
+void convert_vrm1(LoadContext& ctx, const nlohmann::json& value, AvatarModel& out) {
   const JsonObject vrm(ctx, value, "VRMC_vrm");
   out.format = AvatarFormat::vrm1;
   out.vrm_spec_version = vrm.string("specVersion", "");
   if (const auto meta = vrm.object("meta")) {
     out.meta.name = meta->string("name");
-    for (const tinygltf::Value* a : meta->array("authors"))
-      if (a->IsString()) out.meta.authors.push_back(a->Get<std::string>());
+    for (const nlohmann::json* a : meta->array("authors"))
+      if (a->is_string()) out.meta.authors.push_back(a->get<std::string>());
     out.meta.license = meta->string("licenseUrl");
   }
 
@@ -145,7 +145,7 @@ void convert_vrm1(LoadContext& ctx, const tinygltf::Value& value, const tinygltf
     la.offset_from_head_bone_m = look->vec3("offsetFromHeadBone", glm::vec3(0.0f));
   }
   const float out_default = la.type == LookAtType::bone ? 10.0f : 1.0f;  // the spec's defaults
-  const tinygltf::Value no_fields{tinygltf::Value::Object{}};
+  const nlohmann::json no_fields = nlohmann::json::object();
   const JsonObject empty(ctx, no_fields, "VRMC_vrm.lookAt");
   const JsonObject& l = look ? *look : empty;
   la.horizontal_inner = read_range_map(l, "rangeMapHorizontalInner", out_default);

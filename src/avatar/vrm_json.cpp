@@ -5,32 +5,43 @@
 
 namespace mesen::avatar::detail {
 
-const char* json_type_name(const tinygltf::Value& v) {
-  if (v.IsBool()) return "a boolean";
-  if (v.IsNumber()) return "a number";
-  if (v.IsString()) return "a string";
-  if (v.IsArray()) return "an array";
-  if (v.IsObject()) return "an object";
+const char* json_type_name(const Json& v) {
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
   return "null";
 }
 
-std::optional<int> as_integer(const tinygltf::Value& v) {
-  if (v.IsInt()) return v.Get<int>();
-  if (v.IsReal()) {
-    const double d = v.Get<double>();
+std::optional<int> as_integer(const Json& v) {
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u <= 2147483647u) return static_cast<int>(u);
+    return std::nullopt;
+  }
+  if (v.is_number_integer()) {
+    const auto i = v.get<std::int64_t>();
+    if (i >= -2147483647 && i <= 2147483647) return static_cast<int>(i);
+    return std::nullopt;
+  }
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
     if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 2147483647.0) return static_cast<int>(d);
   }
   return std::nullopt;
 }
 
-JsonObject::JsonObject(LoadContext& ctx, const tinygltf::Value& value, std::string path)
+JsonObject::JsonObject(LoadContext& ctx, const Json& value, std::string path)
     : ctx_(&ctx), value_(&value), path_(std::move(path)) {
-  if (!value.IsObject()) ctx.fail(path_ + " is " + json_type_name(value) + ", expected an object");
+  if (!value.is_object()) ctx.fail(path_ + " is " + json_type_name(value) + ", expected an object");
 }
 
-bool JsonObject::has(const std::string& key) const { return value_->Has(key); }
-
-std::vector<std::string> JsonObject::keys() const { return value_->Keys(); }
+std::vector<std::string> JsonObject::keys() const {
+  std::vector<std::string> out;
+  for (const auto& item : value_->items()) out.push_back(item.key());
+  return out;
+}
 
 void JsonObject::fail_field(const std::string& key, const std::string& problem) const {
   ctx_->fail(path_ + "." + key + " " + problem);
@@ -41,58 +52,58 @@ std::optional<JsonObject> JsonObject::object(const std::string& key) const {
   return JsonObject(*ctx_, get(key), path_ + "." + key);
 }
 
-std::vector<const tinygltf::Value*> JsonObject::array(const std::string& key) const {
-  std::vector<const tinygltf::Value*> out;
+std::vector<const Json*> JsonObject::array(const std::string& key) const {
+  std::vector<const Json*> out;
   if (!has(key)) return out;
-  const tinygltf::Value& v = get(key);
-  if (!v.IsArray()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected an array");
-  for (std::size_t i = 0; i < v.ArrayLen(); ++i) out.push_back(&v.Get(static_cast<int>(i)));
+  const Json& v = get(key);
+  if (!v.is_array()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected an array");
+  for (const Json& item : v) out.push_back(&item);
   return out;
 }
 
 double JsonObject::number(const std::string& key, double fallback) const {
   if (!has(key)) return fallback;
-  const tinygltf::Value& v = get(key);
-  if (!v.IsNumber()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected a number");
-  const double d = v.GetNumberAsDouble();
+  const Json& v = get(key);
+  if (!v.is_number()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected a number");
+  const double d = v.get<double>();
   if (!std::isfinite(d)) fail_field(key, "is not finite");
   return d;
 }
 
 int JsonObject::integer(const std::string& key, int fallback) const {
   if (!has(key)) return fallback;
-  const tinygltf::Value& v = get(key);
+  const Json& v = get(key);
   const auto i = as_integer(v);
-  if (!i) fail_field(key, std::string("is ") + (v.IsNumber() ? "not a whole number" : json_type_name(v)) + ", expected an integer");
+  if (!i) fail_field(key, std::string("is ") + (v.is_number() ? "not a whole number of int range" : json_type_name(v)) + ", expected an integer");
   return *i;
 }
 
 bool JsonObject::boolean(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
-  const tinygltf::Value& v = get(key);
-  if (!v.IsBool()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected a boolean");
-  return v.Get<bool>();
+  const Json& v = get(key);
+  if (!v.is_boolean()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected a boolean");
+  return v.get<bool>();
 }
 
 std::string JsonObject::string(const std::string& key, const std::string& fallback) const {
   if (!has(key)) return fallback;
-  const tinygltf::Value& v = get(key);
-  if (!v.IsString()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected a string");
-  return v.Get<std::string>();
+  const Json& v = get(key);
+  if (!v.is_string()) fail_field(key, std::string("is ") + json_type_name(v) + ", expected a string");
+  return v.get<std::string>();
 }
 
 namespace {
 template <int N>
-glm::vec<N, float> read_vec(const JsonObject& o, const std::vector<const tinygltf::Value*>& items, const std::string& key) {
+glm::vec<N, float> read_vec(const JsonObject& o, const std::vector<const Json*>& items, const std::string& key) {
   // Fewer than N numbers is wrong; more is tolerated (some exporters write RGBA for RGB).
   if (items.size() < static_cast<std::size_t>(N))
     o.fail_field(key, "has " + std::to_string(items.size()) + " numbers, expected " + std::to_string(N));
   glm::vec<N, float> out;
   for (int i = 0; i < N; ++i) {
-    const tinygltf::Value& v = *items[static_cast<std::size_t>(i)];
-    if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble()))
+    const Json& v = *items[static_cast<std::size_t>(i)];
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
       o.fail_field(key, "[" + std::to_string(i) + "] is " + json_type_name(v) + ", expected a finite number");
-    out[i] = static_cast<float>(v.GetNumberAsDouble());
+    out[i] = static_cast<float>(v.get<double>());
   }
   return out;
 }

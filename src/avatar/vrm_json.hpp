@@ -1,6 +1,7 @@
-// Typed reads from the VRM extensions' JSON (tinygltf Values): a field of the wrong type is an
-// error that names its path ("VRMC_vrm.humanoid.humanBones.hips.node is a string, expected an
-// integer"), so a damaged file never turns into a wrong avatar silently.
+// Typed reads from the VRM extensions' JSON: a field of the wrong type is an error that names
+// its path ("VRMC_vrm.humanoid.humanBones.hips.node is a string, expected an integer"), so a
+// damaged file never turns into a wrong avatar silently. Reads nlohmann::json, not tinygltf's
+// Values, which drop nulls and empty containers and wrap integers past 2^31.
 #pragma once
 
 #include <optional>
@@ -8,23 +9,25 @@
 #include <vector>
 
 #include <glm/glm.hpp>
-#include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include "load_context.hpp"
 #include "mesen/avatar/model.hpp"
 
 namespace mesen::avatar::detail {
 
+using Json = nlohmann::json;
+
 class JsonObject {
  public:
-  JsonObject(LoadContext& ctx, const tinygltf::Value& value, std::string path);  // fails unless an object
+  JsonObject(LoadContext& ctx, const Json& value, std::string path);  // fails unless an object
 
   const std::string& path() const { return path_; }
-  bool has(const std::string& key) const;
+  bool has(const std::string& key) const { return value_->contains(key); }
   std::vector<std::string> keys() const;
   std::optional<JsonObject> object(const std::string& key) const;  // nullopt when absent
   // The elements of an array field (empty when absent); fails when not an array.
-  std::vector<const tinygltf::Value*> array(const std::string& key) const;
+  std::vector<const Json*> array(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
   float real(const std::string& key, float fallback) const { return static_cast<float>(number(key, fallback)); }
   int integer(const std::string& key, int fallback) const;
@@ -39,17 +42,16 @@ class JsonObject {
   TextureRef texture(const std::string& key, std::size_t texture_count) const;
 
   [[noreturn]] void fail_field(const std::string& key, const std::string& problem) const;
-  LoadContext& ctx() const { return *ctx_; }
 
  private:
-  const tinygltf::Value& get(const std::string& key) const { return value_->Get(key); }
+  const Json& get(const std::string& key) const { return (*value_)[key]; }
   LoadContext* ctx_;
-  const tinygltf::Value* value_;
+  const Json* value_;
   std::string path_;
 };
 
-const char* json_type_name(const tinygltf::Value& v);
-// A number that is an integer (JSON 3 or 3.0); nullopt otherwise.
-std::optional<int> as_integer(const tinygltf::Value& v);
+const char* json_type_name(const Json& v);
+// A number that is an integer (JSON 3 or 3.0) that fits an int; nullopt otherwise.
+std::optional<int> as_integer(const Json& v);
 
 }  // namespace mesen::avatar::detail

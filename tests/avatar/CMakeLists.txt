@@ -1,0 +1,18 @@
+# The avatar layer's tests: loading (made-up files and Debian's assimp-testmodels, good and
+# broken), many seeded mutations of valid files, pose evaluation, expressions, lookAt, IK.
+add_library(mesen_avatar_test_files STATIC gltf_builder.cpp test_files.cpp)
+target_link_libraries(mesen_avatar_test_files PUBLIC fmt::fmt PRIVATE mesen_warnings)
+
+mesen_test(avatar_unit_tests unit
+  loader_test.cpp
+  vrm_test.cpp
+  bad_files_test.cpp
+  assimp_models_test.cpp
+  mutation_test.cpp
+  humanoid_names_test.cpp
+  pose_test.cpp
+  two_bone_ik_test.cpp
+)
+target_link_libraries(avatar_unit_tests PRIVATE mesen_avatar mesen_avatar_test_files)
+# Debian's assimp-testmodels (valid samples and the broken glTF2 files); tests skip without it.
+target_compile_definitions(avatar_unit_tests PRIVATE MESEN_ASSIMP_GLTF2_DIR="/usr/share/assimp/models/glTF2")
