@@ -1,7 +1,10 @@
 # The renderer's tests. render_unit_tests: the CPU-only parts (sub-allocation offsets, device
 # choice, deletion queue, projection), fast, label unit. render_gpu_tests: rendering on lavapipe
 # under the Khronos validation layer, compared with golden images (README: regenerating
-# goldens), label render.
+# goldens), label render. They are not `unit`, so ./dev's ASan run (-L unit) leaves them out: they
+# pass under ASan (build-debug, ~8 s), but LeakSanitizer then reports ~800 bytes of lavapipe's own
+# indirect leaks from allocations whose stacks lie in the unloaded driver ("<unknown module>"),
+# which no suppression can name.
 mesen_test(render_unit_tests unit
   block_space_test.cpp
   device_choice_test.cpp
