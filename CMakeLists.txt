@@ -10,6 +10,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(MESEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESEN_BUILD_TESTS "Build the tests" ON)
 option(MESEN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(MESEN_FUZZ "Build the libFuzzer targets (clang only; a build folder of its own)" OFF)
 
 # Warnings for our own code only (third-party headers come in as SYSTEM).
 add_library(mesen_warnings INTERFACE)
@@ -17,6 +18,15 @@ target_compile_options(mesen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
                                                 -Wno-sign-conversion)
 if(MESEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Fuzzing: everything instrumented for coverage and ASan/UBSan; fuzz/ links libFuzzer's main.
+if(MESEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MESEN_FUZZ needs clang: cmake -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DMESEN_FUZZ=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -38,6 +48,9 @@ if(MESEN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(MESEN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(MESEN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -83,3 +83,36 @@ mesen_cli_test(make_conversation_unknown_voice FAILS ${MESEN} make-conversation 
 mesen_cli_test(make_conversation_short OK ${MESEN} make-conversation --minutes 0.1 --seed 3 --snr-db 25
                --out-audio ${CMAKE_CURRENT_BINARY_DIR}/mc.wav --out-labels ${CMAKE_CURRENT_BINARY_DIR}/mc.rttm
                MATCH "^6.0 s of conversation .*crosstalk -12.0 dB .*SNR 25.0 dB")
+
+# avatar-info: the test avatars (written by tests/avatar's write_test_avatars), assimp-testmodels'
+# samples and broken files (Debian package), and bad input: one clear line naming the file.
+set(AVATARS ${MESEN_TEST_AVATAR_DIR})
+set(GLTF2 /usr/share/assimp/models/glTF2)
+mesen_cli_test(avatar_info_help OK ${MESEN} avatar-info --help MATCH "--bone-map")
+mesen_cli_test(avatar_info_vrm1 OK ${MESEN} avatar-info ${AVATARS}/test_vrm1.vrm
+               MATCH "VRM 1.0 \\(spec 1.0\\), 'Test' by mesen\n.*humanoid \\(VRM 1.0 humanoid\\): 17 of 55 bones, eyes: yes\n.*  happy +preset, morph binds 0, colour binds 1.*overrides blink=block.*lookAt: bone, offset from head \\(0.000, 0.060, 0.050\\) m. horizontal inner 90°→8°")
+mesen_cli_test(avatar_info_vrm0 OK ${MESEN} avatar-info ${AVATARS}/test_vrm0.vrm
+               MATCH "VRM 0.x .*turned 180° about \\+Y to face \\+Z.*  aa +preset, morph binds 2.*lookAt: expression")
+mesen_cli_test(avatar_info_plain OK ${MESEN} avatar-info ${AVATARS}/test_plain.glb
+               MATCH "humanoid \\(bone names\\): 17 of 55 bones.*  leftLowerArm +node 13 'LeftLowerArm'")
+mesen_cli_test(avatar_info_bone_map OK ${MESEN} avatar-info ${AVATARS}/test_plain.glb --bone-map ${DATA}/bone_map.txt
+               MATCH "humanoid \\(mapping file\\): 3 of 55 bones.*leftUpperLeg +MISSING \\(required\\)")
+mesen_cli_test(avatar_info_bad_bone_map FAILS ${MESEN} avatar-info ${AVATARS}/test_plain.glb --bone-map ${DATA}/bad_bone_map.txt
+               MATCH "^mesen: bone map '.*bad_bone_map.txt', line 2: expected 'bone = node name'\n$")
+mesen_cli_test(avatar_info_missing FAILS ${MESEN} avatar-info /nonexistent.vrm
+               MATCH "^mesen: avatar file '/nonexistent.vrm': cannot open it")
+mesen_cli_test(avatar_info_not_gltf FAILS ${MESEN} avatar-info ${DATA}/short.rttm MATCH "avatar file '.*short.rttm': ")
+if(EXISTS ${GLTF2})
+  mesen_cli_test(avatar_info_skin OK ${MESEN} avatar-info ${GLTF2}/simple_skin/simple_skin.gltf
+                 MATCH "1 skins \\(2 joints")
+  mesen_cli_test(avatar_info_textured OK ${MESEN} avatar-info ${GLTF2}/BoxTextured-glTF-Binary/BoxTextured.glb
+                 MATCH "1 images \\(1 decoded\\).*lookAt: none \\(no eyes")
+  mesen_cli_test(avatar_info_bad_array FAILS ${MESEN} avatar-info ${GLTF2}/wrongTypes/badArray.gltf
+                 MATCH "^mesen: avatar file '.*badArray.gltf': glTF JSON: meshes\\[0\\].primitives is an object, expected an array\n$")
+  mesen_cli_test(avatar_info_index_out_of_range FAILS ${MESEN} avatar-info ${GLTF2}/IndexOutOfRange/IndexOutOfRange.gltf
+                 MATCH "IndexOutOfRange.gltf': mesh 0 'Mesh' primitive 0 index 0 is 255, past its 24 vertices")
+  mesen_cli_test(avatar_info_missing_bin FAILS ${MESEN} avatar-info ${GLTF2}/MissingBin/BoxTextured.gltf
+                 MATCH "BoxTextured.gltf': File not found : BoxTextured0.bin")
+  mesen_cli_test(avatar_info_recursive FAILS ${MESEN} avatar-info ${GLTF2}/RecursiveNodes/RecursiveNodes.gltf
+                 MATCH "RecursiveNodes.gltf': its nodes form a cycle")
+endif()

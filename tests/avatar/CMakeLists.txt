@@ -16,3 +16,14 @@ mesen_test(avatar_unit_tests unit
 target_link_libraries(avatar_unit_tests PRIVATE mesen_avatar mesen_avatar_test_files)
 # Debian's assimp-testmodels (valid samples and the broken glTF2 files); tests skip without it.
 target_compile_definitions(avatar_unit_tests PRIVATE MESEN_ASSIMP_GLTF2_DIR="/usr/share/assimp/models/glTF2")
+
+# The test avatars as files, for the CLI tests (tests/app).
+add_executable(write_test_avatars write_test_avatars.cpp)
+target_link_libraries(write_test_avatars PRIVATE mesen_avatar_test_files mesen_warnings)
+set(MESEN_TEST_AVATARS ${CMAKE_CURRENT_BINARY_DIR}/test_vrm1.vrm ${CMAKE_CURRENT_BINARY_DIR}/test_vrm0.vrm
+                       ${CMAKE_CURRENT_BINARY_DIR}/test_plain.glb)
+add_custom_command(OUTPUT ${MESEN_TEST_AVATARS}
+                   COMMAND write_test_avatars ${CMAKE_CURRENT_BINARY_DIR}
+                   DEPENDS write_test_avatars COMMENT "Writing the test avatars")
+add_custom_target(test_avatars ALL DEPENDS ${MESEN_TEST_AVATARS})
+set(MESEN_TEST_AVATAR_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)
