@@ -3,10 +3,49 @@
 #include <png.h>
 
 #include <cerrno>
+#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 
 namespace mesen::simxr {
+namespace {
+
+// libpng reports errors by longjmp; the message is kept for the caller.
+void on_png_error(png_structp png, png_const_charp message) {
+  auto* error = static_cast<std::string*>(png_get_error_ptr(png));
+  *error = message;
+  png_longjmp(png, 1);
+}
+void on_png_warning(png_structp, png_const_charp) {}
+
+// Captured frames are large (3024×1680 for two Vive eyes) and written inside xrEndFrame: the
+// fastest deflate level and the Sub filter keep that to tens of milliseconds, not hundreds, at
+// a file about a third larger than the default's.
+bool encode(FILE* file, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba, std::string& error) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
+  if (png == nullptr) {
+    error = "out of memory";
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png)) != 0) {
+    if (error.empty()) error = "out of memory";
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_write_info(png, info);
+  for (uint32_t y = 0; y < height; ++y) png_write_row(png, rgba.data() + size_t{y} * width * 4);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
 
 bool write_png_rgba(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba,
                     std::string& error) {
@@ -14,15 +53,17 @@ bool write_png_rgba(const std::string& path, uint32_t width, uint32_t height, co
     error = path + ": pixel buffer does not match the image size";
     return false;
   }
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  image.width = width;
-  image.height = height;
-  image.format = PNG_FORMAT_RGBA;
   const std::string partial = path + ".partial";
-  if (png_image_write_to_file(&image, partial.c_str(), 0, rgba.data(), 0, nullptr) == 0) {
-    error = partial + ": " + image.message;
-    png_image_free(&image);
+  FILE* file = std::fopen(partial.c_str(), "wb");
+  if (file == nullptr) {
+    error = partial + ": " + std::strerror(errno);
+    return false;
+  }
+  std::string png_error;
+  const bool encoded = encode(file, width, height, rgba, png_error);
+  const bool closed = std::fclose(file) == 0;
+  if (!encoded || !closed) {
+    error = partial + ": " + (encoded ? std::string(std::strerror(errno)) : png_error);
     std::remove(partial.c_str());
     return false;
   }

@@ -121,6 +121,35 @@ void capture_both_eyes(int64_t format) {
   EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
 }
 
+// A capture that cannot be written is reported on stderr; the app's frame still counts.
+TEST(SimxrFrameCapture, UnwritableDirectoryLeavesTheFrameAlone) {
+  setenv("MESEN_SIMXR_CAPTURE_DIR", "/nonexistent/simxr/frames", 1);
+  {
+    Client client(vulkan2_extensions);
+    VulkanApp app(client);
+    ASSERT_EQ(app.error, "");
+    VulkanSession session(client, app);
+    ASSERT_EQ(session.create_result, XR_SUCCESS);
+    ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
+    XrReferenceSpaceCreateInfo space_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+    space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
+    space_info.poseInReferenceSpace.orientation.w = 1.0f;
+    XrSpace local = XR_NULL_HANDLE;
+    ASSERT_EQ(xrCreateReferenceSpace(session.session, &space_info, &local), XR_SUCCESS);
+    ColourSwapchain left(session.session, 16, 8);
+    ColourSwapchain right(session.session, 16, 8);
+    ColourSwapchain* eyes[2] = {&left, &right};
+    ::testing::internal::CaptureStderr();
+    run_frames(session.session, app, local, eyes, 90, {{1.0f, 0.0f, 0.0f, 1.0f}}, {{0.0f, 0.0f, 1.0f, 1.0f}});
+    const std::string stderr_text = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(stderr_text.find("frame capture 90: /nonexistent/simxr/frames/frame_000090.png.partial"),
+              std::string::npos)
+        << stderr_text;
+    EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
+  }
+  unsetenv("MESEN_SIMXR_CAPTURE_DIR");
+}
+
 TEST(SimxrFrameCapture, WritesBothEyesOfTheNthFrameInRgbaOrder) { capture_both_eyes(VK_FORMAT_R8G8B8A8_SRGB); }
 
 TEST(SimxrFrameCapture, SwapsBlueAndRedOfBgraSwapchains) { capture_both_eyes(VK_FORMAT_B8G8R8A8_UNORM); }
