@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "vulkan_client.hpp"
@@ -82,29 +83,49 @@ void run_frames(XrSession session, VulkanApp& app, XrSpace space, ColourSwapchai
   }
 }
 
+// A running Vulkan session with a LOCAL space and one swapchain per eye.
+struct StereoApp {
+  Client client{vulkan2_extensions};
+  VulkanApp app{client};
+  VulkanSession session{client, app};
+  XrSpace local = XR_NULL_HANDLE;
+  std::unique_ptr<ColourSwapchain> left, right;
+
+  // False (with a test failure) when any step fails.
+  bool start(uint32_t width, uint32_t height, int64_t format) {
+    EXPECT_EQ(app.error, "");
+    EXPECT_EQ(session.create_result, XR_SUCCESS);
+    if (!app.error.empty() || session.create_result != XR_SUCCESS) return false;
+    EXPECT_EQ(begin_stereo(session.session), XR_SUCCESS);
+    XrReferenceSpaceCreateInfo space_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+    space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
+    space_info.poseInReferenceSpace.orientation.w = 1.0f;
+    EXPECT_EQ(xrCreateReferenceSpace(session.session, &space_info, &local), XR_SUCCESS);
+    left = std::make_unique<ColourSwapchain>(session.session, width, height, format);
+    right = std::make_unique<ColourSwapchain>(session.session, width, height, format);
+    EXPECT_EQ(left->create_result, XR_SUCCESS);
+    EXPECT_EQ(right->create_result, XR_SUCCESS);
+    return left->create_result == XR_SUCCESS && right->create_result == XR_SUCCESS;
+  }
+  void run(int frames, VkClearColorValue left_colour, VkClearColorValue right_colour) {
+    ColourSwapchain* eyes[2] = {left.get(), right.get()};
+    run_frames(session.session, app, local, eyes, frames, left_colour, right_colour);
+  }
+  ~StereoApp() {
+    left.reset();
+    right.reset();
+  }
+};
+
 void capture_both_eyes(int64_t format) {
   CaptureDir dir;
-  Client client(vulkan2_extensions);
-  VulkanApp app(client);
-  ASSERT_EQ(app.error, "");
-  VulkanSession session(client, app);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
-  XrReferenceSpaceCreateInfo space_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-  space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
-  space_info.poseInReferenceSpace.orientation.w = 1.0f;
-  XrSpace local = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateReferenceSpace(session.session, &space_info, &local), XR_SUCCESS);
-  ColourSwapchain left(session.session, 40, 24, format);
-  ColourSwapchain right(session.session, 40, 24, format);
-  ASSERT_EQ(left.create_result, XR_SUCCESS);
-  ASSERT_EQ(right.create_result, XR_SUCCESS);
-  ColourSwapchain* eyes[2] = {&left, &right};
+  StereoApp stereo;
+  ASSERT_TRUE(stereo.start(40, 24, format));
   // With a directory and no scenario, one frame a second: frame 90 at 90 Hz, and none before.
-  run_frames(session.session, app, local, eyes, 89, {{1.0f, 1.0f, 1.0f, 1.0f}}, {{1.0f, 1.0f, 1.0f, 1.0f}});
+  stereo.run(89, {{1.0f, 1.0f, 1.0f, 1.0f}}, {{1.0f, 1.0f, 1.0f, 1.0f}});
   EXPECT_FALSE(fs::exists(dir.path / "frame_000089.png"));
   EXPECT_TRUE(fs::is_empty(dir.path));
-  run_frames(session.session, app, local, eyes, 1, {{1.0f, 0.0f, 0.0f, 1.0f}}, {{0.0f, 0.0f, 1.0f, 1.0f}});
+  stereo.run(1, {{1.0f, 0.0f, 0.0f, 1.0f}}, {{0.0f, 0.0f, 1.0f, 1.0f}});
   const fs::path frame = dir.path / "frame_000090.png";
   ASSERT_TRUE(fs::exists(frame));
   const Png png = read_png(frame);
@@ -118,34 +139,22 @@ void capture_both_eyes(int64_t format) {
     const uint8_t* p = png.at(x, y);
     EXPECT_EQ((std::vector<int>{p[0], p[1], p[2], p[3]}), (std::vector<int>{0, 0, 255, 255})) << x << "," << y;
   }
-  EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
+  EXPECT_TRUE(stereo.app.validation_messages.empty()) << stereo.app.validation_messages.front();
 }
 
 // A capture that cannot be written is reported on stderr; the app's frame still counts.
 TEST(SimxrFrameCapture, UnwritableDirectoryLeavesTheFrameAlone) {
   setenv("MESEN_SIMXR_CAPTURE_DIR", "/nonexistent/simxr/frames", 1);
   {
-    Client client(vulkan2_extensions);
-    VulkanApp app(client);
-    ASSERT_EQ(app.error, "");
-    VulkanSession session(client, app);
-    ASSERT_EQ(session.create_result, XR_SUCCESS);
-    ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
-    XrReferenceSpaceCreateInfo space_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-    space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
-    space_info.poseInReferenceSpace.orientation.w = 1.0f;
-    XrSpace local = XR_NULL_HANDLE;
-    ASSERT_EQ(xrCreateReferenceSpace(session.session, &space_info, &local), XR_SUCCESS);
-    ColourSwapchain left(session.session, 16, 8);
-    ColourSwapchain right(session.session, 16, 8);
-    ColourSwapchain* eyes[2] = {&left, &right};
+    StereoApp stereo;
+    ASSERT_TRUE(stereo.start(16, 8, VK_FORMAT_R8G8B8A8_SRGB));
     ::testing::internal::CaptureStderr();
-    run_frames(session.session, app, local, eyes, 90, {{1.0f, 0.0f, 0.0f, 1.0f}}, {{0.0f, 0.0f, 1.0f, 1.0f}});
+    stereo.run(90, {{1.0f, 0.0f, 0.0f, 1.0f}}, {{0.0f, 0.0f, 1.0f, 1.0f}});
     const std::string stderr_text = ::testing::internal::GetCapturedStderr();
     EXPECT_NE(stderr_text.find("frame capture 90: /nonexistent/simxr/frames/frame_000090.png.partial"),
               std::string::npos)
         << stderr_text;
-    EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
+    EXPECT_TRUE(stereo.app.validation_messages.empty()) << stereo.app.validation_messages.front();
   }
   unsetenv("MESEN_SIMXR_CAPTURE_DIR");
 }
