@@ -42,6 +42,7 @@ add_subdirectory(src/avatar)
 add_subdirectory(src/render)
 add_subdirectory(src/simxr)
 add_subdirectory(src/app)
+add_subdirectory(tools/asset_generator)
 
 if(MESEN_BUILD_TESTS)
   enable_testing()
