@@ -6,23 +6,10 @@
 #include "shader_code.hpp"
 
 namespace mesen::render {
-namespace {
-
-UniqueShaderModule make_module(VkDevice device, std::span<const uint32_t> spirv, const char* what) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = spirv.size_bytes();
-  info.pCode = spirv.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  vk_check(vkCreateShaderModule(device, &info, nullptr, &module), what);
-  return UniqueShaderModule(device, module);
-}
-
-}  // namespace
-
 MeshPipeline::MeshPipeline(Device& device) : device_(device) {
   const VkDevice d = device.device();
-  vertex_ = make_module(d, mesh_vert_spirv(), "vkCreateShaderModule (mesh.vert)");
-  fragment_ = make_module(d, lit_frag_spirv(), "vkCreateShaderModule (lit.frag)");
+  vertex_ = make_shader_module(d, mesh_vert_spirv(), "vkCreateShaderModule (mesh.vert)");
+  fragment_ = make_shader_module(d, lit_frag_spirv(), "vkCreateShaderModule (lit.frag)");
 
   VkDescriptorSetLayoutBinding light{};
   light.binding = 0;

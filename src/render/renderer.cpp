@@ -1,6 +1,9 @@
 // Scene upload, per-frame resources and command recording (renderer.hpp).
 #include "mesen/render/renderer.hpp"
 
+#include "avatar_frame.hpp"
+#include "avatar_pipeline.hpp"
+#include "gpu_avatar.hpp"
 #include "mesen/render/resources.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "mesh_pipeline.hpp"
@@ -27,6 +30,7 @@ struct Renderer::GpuScene {
   std::vector<GpuMesh> meshes;
   std::vector<Material> materials;
   std::vector<MeshInstance> instances;
+  std::vector<AvatarInstance> avatars;
   DirectionalLight light;
   glm::vec4 clear_color{0.0f};
 };
@@ -38,17 +42,30 @@ struct Renderer::Frame {
   bool submitted = false;
   Buffer light;  // host-visible LightUniforms
   VkDescriptorSet light_set = VK_NULL_HANDLE;  // freed with the pool below
+  AvatarFrameBuffers avatar;                    // its set too
+  std::vector<AvatarDraw> avatar_draws;         // this frame's, for every view
 };
 
 struct Renderer::Impl {
-  explicit Impl(Device& device) : pipeline(device) {}
+  explicit Impl(Device& device) : pipeline(device), avatar_pipeline(device) {}
   MeshPipeline pipeline;
+  AvatarPipeline avatar_pipeline;
+  std::vector<std::unique_ptr<GpuAvatar>> avatars;  // by handle; after the pipeline that laid out their sets
   UniqueDescriptorPool descriptor_pool;
   std::array<Frame, frames_in_flight> frames;
   std::unique_ptr<GpuScene> scene;
 };
 
 namespace {
+
+// "" when every instance names an avatar the renderer holds, else what is wrong.
+std::string check_avatars(std::span<const AvatarInstance> instances, size_t avatar_count) {
+  for (size_t i = 0; i < instances.size(); ++i)
+    if (instances[i].avatar >= avatar_count)
+      return "avatar instance " + std::to_string(i) + " names avatar " + std::to_string(instances[i].avatar) + " of " +
+             std::to_string(avatar_count);
+  return "";
+}
 
 void check_scene(const Scene& scene) {
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -112,11 +129,13 @@ GpuMesh upload(Device& device, const Mesh& mesh, size_t index) {
 
 Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Impl>(device)) {
   const VkDevice d = device.device();
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frames_in_flight};
+  // Per frame: the light set (one uniform buffer) and the avatar set (it again, three storage buffers).
+  const VkDescriptorPoolSize pool_sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * frames_in_flight},
+                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames_in_flight}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.maxSets = frames_in_flight;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &pool_size;
+  pool_info.maxSets = 2 * frames_in_flight;
+  pool_info.poolSizeCount = 2;
+  pool_info.pPoolSizes = pool_sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   vk_check(vkCreateDescriptorPool(d, &pool_info, nullptr, &pool), "vkCreateDescriptorPool (frames)");
   impl_->descriptor_pool = UniqueDescriptorPool(d, pool);
@@ -154,6 +173,10 @@ Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Imp
     write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     write.pBufferInfo = &buffer_info;
     vkUpdateDescriptorSets(d, 1, &write, 0, nullptr);
+
+    const VkDescriptorSetLayout avatar_layout = impl_->avatar_pipeline.frame_set_layout();
+    set_alloc.pSetLayouts = &avatar_layout;
+    vk_check(vkAllocateDescriptorSets(d, &set_alloc, &f.avatar.set), "vkAllocateDescriptorSets (avatar frame)");
   }
   impl_->scene = std::make_unique<GpuScene>();
 }
@@ -165,16 +188,33 @@ Renderer::~Renderer() {
 
 void Renderer::set_scene(const Scene& scene) {
   check_scene(scene);
+  if (const std::string problem = check_avatars(scene.avatars, impl_->avatars.size()); !problem.empty())
+    throw std::invalid_argument("scene " + problem);
   auto next = std::make_unique<GpuScene>();
   for (size_t m = 0; m < scene.meshes.size(); ++m) next->meshes.push_back(upload(device_, scene.meshes[m], m));
   next->materials = scene.materials;
   next->instances = scene.instances;
+  next->avatars = scene.avatars;
   next->light = scene.light;
   next->clear_color = scene.clear_color;
   // The frame now recorded last may still draw the old scene: free it after that frame.
   std::shared_ptr<GpuScene> old(std::move(impl_->scene));
   deletion_.defer([old]() mutable { old.reset(); });
   impl_->scene = std::move(next);
+}
+
+uint32_t Renderer::add_avatar(const avatar::AvatarModel& model) {
+  impl_->avatars.push_back(upload_avatar(device_, impl_->avatar_pipeline, model));
+  return static_cast<uint32_t>(impl_->avatars.size() - 1);
+}
+
+bool Renderer::set_avatars(std::span<const AvatarInstance> avatars) {
+  if (std::string problem = check_avatars(avatars, impl_->avatars.size()); !problem.empty()) {
+    last_error_ = "Renderer::set_avatars: " + problem;
+    return false;
+  }
+  impl_->scene->avatars.assign(avatars.begin(), avatars.end());
+  return true;
 }
 
 VkResult Renderer::render(std::span<const ViewTarget> views) {
@@ -195,12 +235,13 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
                                  glm::vec4(light.ambient, 0.0f)};
     std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
     flush_host_writes(device_, f.light);
+    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, f.light, impl_->scene->avatars, impl_->avatars);
 
     vk_check(vkResetCommandPool(d, f.pool.get(), 0), "vkResetCommandPool (frame)");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vk_check(vkBeginCommandBuffer(f.commands, &begin), "vkBeginCommandBuffer (frame)");
-    record(f.commands, views, f.light_set);
+    record(f.commands, views, f);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 
     VkCommandBufferSubmitInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -236,8 +277,9 @@ VkResult Renderer::finish() {
   return VK_SUCCESS;
 }
 
-void Renderer::record(VkCommandBuffer commands, std::span<const ViewTarget> views, VkDescriptorSet light_set) {
+void Renderer::record(VkCommandBuffer commands, std::span<const ViewTarget> views, const Frame& frame) {
   const GpuScene& scene = *impl_->scene;
+  const VkDescriptorSet light_set = frame.light_set;
   for (const ViewTarget& vt : views) {
     if (vt.target == nullptr) throw std::invalid_argument("Renderer::render: a view has no target");
     const OffscreenTarget& target = *vt.target;
@@ -267,6 +309,7 @@ void Renderer::record(VkCommandBuffer commands, std::span<const ViewTarget> view
       vkCmdBindIndexBuffer(commands, mesh.buffer.get(), mesh.indices_offset, VK_INDEX_TYPE_UINT32);
       vkCmdDrawIndexed(commands, mesh.index_count, 1, 0, 0, 0);
     }
+    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, vt.view, desc);
     target.end_rendering(commands);
   }
 }

@@ -19,8 +19,13 @@ mesen_test(render_gpu_tests render
   device_test.cpp
   render_pixels_test.cpp
   render_golden_test.cpp
+  test_avatar.cpp
+  avatar_pixels_test.cpp
+  avatar_golden_test.cpp
 )
-target_link_libraries(render_gpu_tests PRIVATE mesen_render)
+# The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
+target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_avatar mesen_avatar_test_files)
+target_include_directories(render_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/avatar)
 target_compile_definitions(render_gpu_tests PRIVATE
   "MESEN_RENDER_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\""
   "MESEN_RENDER_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")

@@ -92,6 +92,13 @@ RgbaImage RenderTest::render(const Scene& scene, const View& view, uint32_t widt
   return read_rgba8(*device, target);
 }
 
+glm::ivec2 pixel_of(const View& view, const glm::vec3& p_world, uint32_t width_px, uint32_t height_px) {
+  const glm::vec4 clip = clip_from_view(view.fov, view.near_m, view.far_m) * view_from_world(view.world_from_view) *
+                         glm::vec4(p_world, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  return glm::ivec2((ndc.x * 0.5f + 0.5f) * float(width_px), (ndc.y * 0.5f + 0.5f) * float(height_px));
+}
+
 int srgb_code(float linear) {
   const float l = std::clamp(linear, 0.0f, 1.0f);
   const float encoded = l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;

@@ -8,6 +8,8 @@
 #include "mesen/render/scene.hpp"
 #include "mesen/render/view.hpp"
 
+#include <glm/vec2.hpp>
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -40,6 +42,10 @@ class RenderTest : public ::testing::Test {
   std::unique_ptr<Device> device;
   std::unique_ptr<Renderer> renderer;
 };
+
+// The pixel (column, row) where a world point lands in a width × height image of this view, from
+// the view's matrices (tested against trigonometry in view_test.cpp).
+glm::ivec2 pixel_of(const View& view, const glm::vec3& p_world, uint32_t width_px, uint32_t height_px);
 
 // The sRGB encoding of a linear value in 0..1 as an 8-bit code (IEC 61966-2-1, the formula the
 // Vulkan spec's "sRGB transfer functions" section gives).

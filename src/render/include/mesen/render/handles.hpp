@@ -51,5 +51,6 @@ using UniqueDescriptorSetLayout = DeviceHandle<VkDescriptorSetLayout, &vkDestroy
 using UniqueDescriptorPool = DeviceHandle<VkDescriptorPool, &vkDestroyDescriptorPool>;
 using UniqueCommandPool = DeviceHandle<VkCommandPool, &vkDestroyCommandPool>;
 using UniqueFence = DeviceHandle<VkFence, &vkDestroyFence>;
+using UniqueSampler = DeviceHandle<VkSampler, &vkDestroySampler>;
 
 }  // namespace mesen::render

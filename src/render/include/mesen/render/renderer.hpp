@@ -1,5 +1,6 @@
 // Draws a Scene from any number of views, each into its own offscreen target, in one submission
-// per frame, with up to frames_in_flight frames on the GPU at once.
+// per frame, with up to frames_in_flight frames on the GPU at once. Avatars are uploaded once
+// (add_avatar) and posed every frame (set_avatars, or the scene's avatars).
 #pragma once
 
 #include "mesen/render/deletion_queue.hpp"
@@ -31,6 +32,12 @@ class Renderer {
   // Checks and uploads the scene (setup: throws naming what is wrong). The previous scene's
   // buffers go once the frames that draw them have finished.
   void set_scene(const Scene& scene);
+  // Uploads an avatar (setup: throws naming the avatar and the problem) and returns the handle
+  // AvatarInstance::avatar names. Avatars stay until the renderer goes.
+  uint32_t add_avatar(const avatar::AvatarModel& model);
+  // Per frame: replaces the scene's avatar instances (their poses for the next render). False,
+  // with last_error() saying which, when an instance names an avatar this renderer does not hold.
+  bool set_avatars(std::span<const AvatarInstance> avatars);
   // Records and submits one frame. Per frame, so no exceptions: VK_SUCCESS, or the failing
   // call's result with last_error() saying which call.
   VkResult render(std::span<const ViewTarget> views);
@@ -41,7 +48,7 @@ class Renderer {
  private:
   struct Frame;
   struct GpuScene;
-  void record(VkCommandBuffer commands, std::span<const ViewTarget> views, VkDescriptorSet light_set);
+  void record(VkCommandBuffer commands, std::span<const ViewTarget> views, const Frame& frame);
 
   Device& device_;
   struct Impl;

@@ -1,8 +1,11 @@
 // What the renderer draws: plain data (value semantics), no Vulkan. glTF's frame: right-handed,
 // +Y up, metres; colours linear. Meshes are geometry in their own frame; instances place them.
-// Skinned and morphed meshes will add vertex streams (joints, weights, morph deltas) to Mesh and
-// a skin to MeshInstance; nothing here assumes a mesh is rigid beyond world_from_object.
+// Avatars are skinned and morphed on the GPU: the renderer holds their models (Renderer::add_avatar)
+// and a scene places and poses them with src/avatar's AvatarPose, the one thing of the show the
+// renderer consumes (DESIGN.md).
 #pragma once
+
+#include "mesen/avatar/pose.hpp"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -30,6 +33,12 @@ struct MeshInstance {
   glm::mat4 world_from_object{1.0f};
 };
 
+// An avatar the renderer holds, placed and posed for this frame.
+struct AvatarInstance {
+  uint32_t avatar = 0;      // a handle from Renderer::add_avatar
+  avatar::AvatarPose pose;  // pose.world_from_model places the avatar's root in the world
+};
+
 struct DirectionalLight {
   glm::vec3 direction_world{0.0f, -1.0f, 0.0f};  // the way the light travels (unit length)
   glm::vec3 color{1.0f};                         // linear, at a surface facing the light
@@ -40,6 +49,7 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<MeshInstance> instances;
+  std::vector<AvatarInstance> avatars;
   DirectionalLight light;
   glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  // linear RGBA behind everything
 };

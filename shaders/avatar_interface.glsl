@@ -1,0 +1,48 @@
+// What avatar.vert, mtoon.frag and pbr.frag share: the per-frame set (light, joint matrices,
+// active morph targets, materials), the avatar's morph deltas and the per-draw push constants.
+// Mirrored on the CPU by src/render/avatar_pipeline.hpp (std430 / std140 layouts).
+
+layout(set = 0, binding = 0) uniform Light {
+  vec4 direction_world;  // the way the light travels, unit length
+  vec4 color;            // linear RGB
+  vec4 ambient;          // linear RGB
+} light;
+
+// world_from_bind per joint of every skin of every avatar this frame (the avatar's root
+// transform folded in on the CPU); a rigid mesh node takes one slot with world_from_node.
+layout(std430, set = 0, binding = 1) readonly buffer Joints { mat4 world_from_bind[]; };
+
+// The morph targets with non-zero weight, per mesh node: only these cost anything.
+struct ActiveMorph {
+  uint target;
+  float weight;
+};
+layout(std430, set = 0, binding = 2) readonly buffer Morphs { ActiveMorph active_morphs[]; };
+
+struct Material {
+  vec4 base_color;     // linear RGBA (after expressions' colour binds)
+  vec4 shade_color;    // rgb: MToon shade colour
+  vec4 emissive;       // rgb, linear
+  vec4 rim;            // rgb: parametric rim colour; a: fresnel power
+  vec4 outline;        // rgb: outline colour; a: outline lighting mix
+  vec4 shading;        // x: shading shift, y: shading toony, z: rim lift, w: rim lighting mix
+  vec4 surface;        // x: metallic, y: roughness, z: alpha cutoff (< 0: no mask), w: 1 = unlit
+  vec4 outline_width;  // x: width (metres, or a share of the screen height), y: mode (0 none, 1 world,
+                       // 2 screen), z: 1 = alphaMode BLEND (else the output is opaque)
+};
+layout(std430, set = 0, binding = 3) readonly buffer Materials { Material materials[]; };
+
+// Per primitive, per target, per vertex: position delta then normal delta (w unused).
+layout(std430, set = 1, binding = 0) readonly buffer Deltas { vec4 morph_deltas[]; };
+
+layout(push_constant) uniform Draw {
+  mat4 clip_from_world;
+  vec4 camera_position_world;
+  uint joint_base;    // this draw's first joint slot in world_from_bind
+  uint morph_base;    // this primitive's first vec4 in morph_deltas
+  uint vertex_count;  // this primitive's vertices (the stride between targets)
+  uint active_base;   // this mesh node's first entry in active_morphs
+  uint active_count;
+  uint material;      // into materials
+  vec2 viewport_px;
+} draw;

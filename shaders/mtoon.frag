@@ -1,0 +1,53 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// An approximation of MToon (VRMC_materials_mtoon 1.0): the shade ramp between the shade and
+// the lit colour ("Lighting": shading = linearstep(−1 + toony, 1 − toony, N·L + shift)), a
+// uniform ambient as the global illumination, the parametric rim ("Rim Lighting"), emission;
+// as the outline pass (constant `outline`) the outline colour mixed with that lighting
+// ("Outline": outlineLightingMixFactor). Matcap, UV animation and the shading-shift texture are
+// left out. Linear colour throughout; the sRGB target encodes on write.
+
+#include "avatar_interface.glsl"
+
+layout(constant_id = 0) const bool outline = false;
+
+layout(set = 2, binding = 0) uniform sampler2D base_color_texture;     // sRGB view: reads linear
+layout(set = 2, binding = 1) uniform sampler2D shade_multiply_texture;  // sRGB view
+layout(set = 2, binding = 3) uniform sampler2D emissive_texture;        // sRGB view
+
+layout(location = 0) in vec3 position_world;
+layout(location = 1) in vec3 normal_world;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 vertex_color;
+
+layout(location = 0) out vec4 color;
+
+float linearstep(float a, float b, float t) { return clamp((t - a) / max(b - a, 1e-5), 0.0, 1.0); }
+
+void main() {
+  const Material m = materials[draw.material];
+  const vec4 lit = m.base_color * texture(base_color_texture, uv) * vertex_color;
+  if (m.surface.z >= 0.0 && lit.a < m.surface.z) discard;  // alphaMode MASK
+  // Double-sided materials light their back faces from the back; the outline's hull keeps the
+  // surface's outward normal.
+  vec3 n = normalize(normal_world);
+  if (!outline && !gl_FrontFacing) n = -n;
+  const vec3 to_light = -light.direction_world.xyz;
+  const vec3 to_eye = normalize(draw.camera_position_world.xyz - position_world);
+
+  const vec3 shade = m.shade_color.rgb * texture(shade_multiply_texture, uv).rgb;
+  const float shading = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x);
+  const vec3 direct = mix(shade, lit.rgb, shading) * light.color.rgb;
+  const vec3 gi = lit.rgb * light.ambient.rgb;
+  const vec3 lighting = direct + gi;
+
+  vec3 rgb;
+  if (outline) {
+    rgb = m.outline.rgb * mix(vec3(1.0), lighting, m.outline.a);
+  } else {
+    const float fresnel = pow(clamp(1.0 - dot(n, to_eye) + m.shading.z, 0.0, 1.0), max(m.rim.a, 1e-3));
+    const vec3 rim = m.rim.rgb * fresnel * mix(vec3(1.0), light.color.rgb + light.ambient.rgb, m.shading.w);
+    rgb = lighting + rim + m.emissive.rgb * texture(emissive_texture, uv).rgb;
+  }
+  color = vec4(rgb, m.outline_width.z > 0.5 ? lit.a : 1.0);
+}

@@ -1,0 +1,199 @@
+// Pose evaluation into storage buffers and avatar draw recording (avatar_frame.hpp).
+#include "avatar_frame.hpp"
+
+#include "mesen/render/vk_check.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace mesen::render {
+namespace {
+
+// Grows a host-visible storage buffer to hold `bytes` (doubling, so sizes settle quickly). The
+// frame slot's previous submission has finished, so the old buffer can go at once.
+bool reserve(Device& device, Buffer& buffer, VkDeviceSize bytes, const char* what) {
+  bytes = std::max<VkDeviceSize>(bytes, 256);
+  if (buffer.buffer && buffer.size_bytes >= bytes) return false;
+  const VkDeviceSize grown = std::max(bytes, 2 * buffer.size_bytes);
+  buffer = Buffer{};  // the old one goes before the new one is made
+  buffer = make_buffer(device, grown, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, what);
+  return true;
+}
+
+template <typename T>
+void write(Device& device, const Buffer& buffer, const std::vector<T>& values) {
+  if (!values.empty()) std::memcpy(buffer.memory.mapped(), values.data(), values.size() * sizeof(T));
+  flush_host_writes(device, buffer);
+}
+
+void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const Buffer& light) {
+  const VkDescriptorBufferInfo infos[4] = {{light.get(), 0, VK_WHOLE_SIZE},
+                                           {frame.joints.get(), 0, VK_WHOLE_SIZE},
+                                           {frame.morphs.get(), 0, VK_WHOLE_SIZE},
+                                           {frame.materials.get(), 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[4];
+  for (uint32_t b = 0; b < 4; ++b) {
+    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[b].dstSet = frame.set;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+    writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].pBufferInfo = &infos[b];
+  }
+  vkUpdateDescriptorSets(device.device(), 4, writes, 0, nullptr);
+}
+
+bool has_outline(const avatar::Material& m) {
+  return m.mtoon && m.mtoon->outline_width_mode != avatar::MToon::OutlineWidthMode::none &&
+         m.mtoon->outline_width_factor > 0.0f;
+}
+
+}  // namespace
+
+GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors& colors) {
+  GpuMaterial g;
+  g.base_color = colors.color;
+  g.shade_color = glm::vec4(colors.shade_color, 0.0f);
+  g.emissive = glm::vec4(colors.emission_color, 0.0f);
+  g.surface = {m.metallic_factor, m.roughness_factor, m.alpha_mode == avatar::AlphaMode::mask ? m.alpha_cutoff : -1.0f,
+               m.unlit ? 1.0f : 0.0f};
+  g.outline_width.z = m.alpha_mode == avatar::AlphaMode::blend ? 1.0f : 0.0f;
+  if (m.mtoon) {
+    const avatar::MToon& t = *m.mtoon;
+    g.rim = glm::vec4(colors.rim_color, t.parametric_rim_fresnel_power_factor);
+    g.outline = glm::vec4(colors.outline_color, t.outline_lighting_mix_factor);
+    g.shading = {t.shading_shift_factor, t.shading_toony_factor, t.parametric_rim_lift_factor,
+                 t.rim_lighting_mix_factor};
+    g.outline_width.x = t.outline_width_factor;
+    g.outline_width.y = t.outline_width_mode == avatar::MToon::OutlineWidthMode::world_coordinates    ? 1.0f
+                        : t.outline_width_mode == avatar::MToon::OutlineWidthMode::screen_coordinates ? 2.0f
+                                                                                                        : 0.0f;
+  }
+  return g;
+}
+
+std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Buffer& light,
+                                             std::span<const AvatarInstance> instances,
+                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars) {
+  std::vector<glm::mat4> joints;
+  std::vector<ActiveMorph> morphs;
+  std::vector<GpuMaterial> materials;
+  std::vector<AvatarDraw> opaque, outlines, blended;
+  for (const AvatarInstance& instance : instances) {
+    const GpuAvatar& gpu = *avatars[instance.avatar];
+    const avatar::AvatarModel& model = gpu.model;
+    const avatar::EvaluatedPose pose = avatar::evaluate_pose(model, instance.pose);
+    const glm::mat4& world_from_model = instance.pose.world_from_model;
+
+    std::vector<uint32_t> skin_base(model.skins.size());
+    for (size_t s = 0; s < model.skins.size(); ++s) {
+      skin_base[s] = static_cast<uint32_t>(joints.size());
+      for (const glm::mat4& model_from_bind : pose.model_from_bind[s]) joints.push_back(world_from_model * model_from_bind);
+    }
+    const auto material_base = static_cast<uint32_t>(materials.size());
+    for (size_t m = 0; m < model.materials.size(); ++m)
+      materials.push_back(gpu_material(model.materials[m], pose.material_colors[m]));
+    materials.push_back(gpu_material(avatar::Material{}, avatar::MaterialColors{glm::vec4(1.0f), {}, {}, {}, {}, {}}));
+
+    for (const int n : gpu.mesh_nodes) {
+      const avatar::Node& node = model.nodes[static_cast<size_t>(n)];
+      uint32_t joint_base;
+      if (node.skin >= 0) {
+        joint_base = skin_base[static_cast<size_t>(node.skin)];
+      } else {  // rigid: one slot, joint 0 of every vertex
+        joint_base = static_cast<uint32_t>(joints.size());
+        joints.push_back(world_from_model * pose.model_from_node[static_cast<size_t>(n)]);
+      }
+      const auto active_base = static_cast<uint32_t>(morphs.size());
+      const std::vector<float>& weights = pose.morph_weights_by_node[static_cast<size_t>(n)];
+      const auto target_count = static_cast<size_t>(model.meshes[static_cast<size_t>(node.mesh)].morph_target_count);
+      for (size_t t = 0; t < weights.size() && t < target_count; ++t)
+        if (weights[t] != 0.0f) morphs.push_back({static_cast<uint32_t>(t), weights[t]});
+      const auto active_count = static_cast<uint32_t>(morphs.size()) - active_base;
+
+      for (const GpuPrimitive& prim : gpu.meshes[static_cast<size_t>(node.mesh)]) {
+        if (prim.index_count == 0) continue;
+        const bool default_material = prim.material >= model.materials.size();
+        const avatar::Material fallback{};
+        const avatar::Material& material = default_material ? fallback : model.materials[prim.material];
+        AvatarDraw d;
+        d.avatar = &gpu;
+        d.primitive = &prim;
+        d.joint_base = joint_base;
+        d.active_base = active_base;
+        d.active_count = active_count;
+        d.material = material_base + prim.material;
+        d.shading = material.mtoon ? AvatarShading::mtoon : AvatarShading::pbr;
+        d.double_sided = material.double_sided;
+        if (material.alpha_mode == avatar::AlphaMode::blend) {
+          d.blend = true;
+          d.depth_write = material.mtoon && material.mtoon->transparent_with_z_write;
+          blended.push_back(d);
+          continue;
+        }
+        opaque.push_back(d);
+        if (has_outline(material)) {
+          d.shading = AvatarShading::outline;
+          d.double_sided = false;
+          outlines.push_back(d);
+        }
+      }
+    }
+  }
+  bool grown = reserve(device, frame.joints, joints.size() * sizeof(glm::mat4), "avatar joint matrices");
+  grown |= reserve(device, frame.morphs, morphs.size() * sizeof(ActiveMorph), "avatar active morphs");
+  grown |= reserve(device, frame.materials, materials.size() * sizeof(GpuMaterial), "avatar materials");
+  write(device, frame.joints, joints);
+  write(device, frame.morphs, morphs);
+  write(device, frame.materials, materials);
+  if (grown || !frame.set_written) {
+    write_frame_set(device, frame, light);
+    frame.set_written = true;
+  }
+  // Blended surfaces last, over everything opaque (glTF 2.0 §3.9.5); among themselves in
+  // instance and primitive order (no depth sort yet).
+  opaque.insert(opaque.end(), outlines.begin(), outlines.end());
+  opaque.insert(opaque.end(), blended.begin(), blended.end());
+  return opaque;
+}
+
+void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                         const std::vector<AvatarDraw>& draws, const View& view, const TargetDesc& target) {
+  if (draws.empty()) return;
+  const VkPipelineLayout layout = pipeline.layout();
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 0, nullptr);
+  AvatarDrawConstants c{};
+  c.clip_from_world = clip_from_view(view.fov, view.near_m, view.far_m) * view_from_world(view.world_from_view);
+  c.camera_position_world = glm::vec4(view.world_from_view.position_m, 1.0f);
+  c.viewport_px = {float(target.width_px), float(target.height_px)};
+  VkPipeline bound = VK_NULL_HANDLE;
+  for (const AvatarDraw& d : draws) {
+    const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend);
+    if (p != bound) {
+      vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+      bound = p;
+    }
+    // The outline is the hull's inside: its front faces culled (MToon's inverted hull).
+    vkCmdSetCullMode(commands, d.shading == AvatarShading::outline ? VK_CULL_MODE_FRONT_BIT
+                               : d.double_sided                    ? VK_CULL_MODE_NONE
+                                                                   : VK_CULL_MODE_BACK_BIT);
+    vkCmdSetDepthWriteEnable(commands, d.depth_write ? VK_TRUE : VK_FALSE);
+    const GpuPrimitive& prim = *d.primitive;
+    const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
+    c.joint_base = d.joint_base;
+    c.morph_base = prim.morph_base;
+    c.vertex_count = prim.vertex_count;
+    c.active_base = d.active_base;
+    c.active_count = d.active_count;
+    c.material = d.material;
+    vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
+    const VkBuffer buffers[6] = {prim.buffer.get(), prim.buffer.get(), prim.buffer.get(),
+                                 prim.buffer.get(), prim.buffer.get(), prim.buffer.get()};
+    vkCmdBindVertexBuffers(commands, 0, 6, buffers, prim.offsets);
+    vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
+  }
+}
+
+}  // namespace mesen::render

@@ -1,0 +1,55 @@
+// Avatars in one frame: their poses evaluated on the CPU by src/avatar (skinning matrices,
+// morph weights, expression colours), written into the frame's storage buffers, and the draws
+// that read them, in the order they must be recorded (opaque and masked, outlines, blended).
+#pragma once
+
+#include "avatar_pipeline.hpp"
+#include "gpu_avatar.hpp"
+#include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/scene.hpp"
+#include "mesen/render/view.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace mesen::render {
+
+// One frame slot's avatar data: host-visible storage buffers that grow when a frame needs more,
+// and the set 0 that binds them with the frame's light uniforms.
+struct AvatarFrameBuffers {
+  Buffer joints;     // mat4 world_from_bind per joint slot
+  Buffer morphs;     // ActiveMorph per active target
+  Buffer materials;  // GpuMaterial per material of every instance
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  bool set_written = false;
+};
+
+struct AvatarDraw {
+  const GpuAvatar* avatar = nullptr;
+  const GpuPrimitive* primitive = nullptr;
+  uint32_t joint_base = 0;
+  uint32_t active_base = 0;
+  uint32_t active_count = 0;
+  uint32_t material = 0;  // into this frame's materials
+  AvatarShading shading = AvatarShading::pbr;
+  bool blend = false;
+  bool double_sided = false;
+  bool depth_write = true;
+};
+
+// The GpuMaterial of a material with the pose's colours (expressions' material colour binds).
+GpuMaterial gpu_material(const avatar::Material& material, const avatar::MaterialColors& colors);
+
+// Per frame, so nothing throws past a VkResult: every instance must name an avatar in `avatars`
+// (the renderer checks that when the instances are set). Throws VulkanError when a buffer
+// cannot grow.
+std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Buffer& light,
+                                             std::span<const AvatarInstance> instances,
+                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars);
+
+// Records the draws for one view inside its target's rendering (viewport and scissor set).
+void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                         const std::vector<AvatarDraw>& draws, const View& view, const TargetDesc& target);
+
+}  // namespace mesen::render

@@ -1,0 +1,153 @@
+// Layouts and pipeline variants for avatars (avatar_pipeline.hpp).
+#include "avatar_pipeline.hpp"
+
+#include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/vk_check.hpp"
+#include "shader_code.hpp"
+
+#include <vector>
+
+namespace mesen::render {
+namespace {
+
+UniqueDescriptorSetLayout make_set_layout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                          const char* what) {
+  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.bindingCount = static_cast<uint32_t>(bindings.size());
+  info.pBindings = bindings.data();
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  vk_check(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout), what);
+  return UniqueDescriptorSetLayout(device, layout);
+}
+
+}  // namespace
+
+AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
+  const VkDevice d = device.device();
+  vertex_ = make_shader_module(d, avatar_vert_spirv(), "vkCreateShaderModule (avatar.vert)");
+  mtoon_ = make_shader_module(d, mtoon_frag_spirv(), "vkCreateShaderModule (mtoon.frag)");
+  pbr_ = make_shader_module(d, pbr_frag_spirv(), "vkCreateShaderModule (pbr.frag)");
+
+  const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  frame_set_layout_ = make_set_layout(d,
+                                      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+                                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+                                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+                                       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr}},
+                                      "vkCreateDescriptorSetLayout (avatar frame)");
+  avatar_set_layout_ =
+      make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
+                      "vkCreateDescriptorSetLayout (avatar morph deltas)");
+  std::vector<VkDescriptorSetLayoutBinding> textures;
+  for (uint32_t b = 0; b < material_texture_count; ++b)
+    textures.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+  material_set_layout_ = make_set_layout(d, textures, "vkCreateDescriptorSetLayout (avatar material)");
+
+  const VkDescriptorSetLayout sets[3] = {frame_set_layout_.get(), avatar_set_layout_.get(),
+                                         material_set_layout_.get()};
+  const VkPushConstantRange push{both, 0, sizeof(AvatarDrawConstants)};
+  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout_info.setLayoutCount = 3;
+  layout_info.pSetLayouts = sets;
+  layout_info.pushConstantRangeCount = 1;
+  layout_info.pPushConstantRanges = &push;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (avatars)");
+  layout_ = UniquePipelineLayout(d, layout);
+}
+
+VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend) {
+  const auto key = std::make_tuple(samples, shading, blend);
+  if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
+
+  const VkBool32 outline = shading == AvatarShading::outline ? VK_TRUE : VK_FALSE;
+  const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+  const VkSpecializationInfo specialization{1, &entry, sizeof outline, &outline};
+  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vertex_.get();
+  stages[0].pName = "main";
+  stages[0].pSpecializationInfo = &specialization;
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = shading == AvatarShading::pbr ? pbr_.get() : mtoon_.get();
+  stages[1].pName = "main";
+  stages[1].pSpecializationInfo = shading == AvatarShading::pbr ? nullptr : &specialization;
+
+  // One stream per attribute (upload_avatar writes them one after another in one buffer).
+  const VkVertexInputBindingDescription bindings[6] = {
+      {0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX},
+      {2, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}, {3, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
+      {4, sizeof(uint16_t) * 4, VK_VERTEX_INPUT_RATE_VERTEX}, {5, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX}};
+  const VkVertexInputAttributeDescription attributes[6] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},    {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
+      {2, 2, VK_FORMAT_R32G32_SFLOAT, 0},       {3, 3, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {4, 4, VK_FORMAT_R16G16B16A16_UINT, 0},   {5, 5, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertex_input.vertexBindingDescriptionCount = 6;
+  vertex_input.pVertexBindingDescriptions = bindings;
+  vertex_input.vertexAttributeDescriptionCount = 6;
+  vertex_input.pVertexAttributeDescriptions = attributes;
+  VkPipelineInputAssemblyStateCreateInfo input_assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  input_assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_BACK_BIT;  // dynamic: set per draw
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;  // as mesh_pipeline.cpp: clip_from_view flips y
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = samples;
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = VK_TRUE;
+  depth.depthWriteEnable = VK_TRUE;  // dynamic: set per draw
+  // LESS_OR_EQUAL: an outline hull coinciding with its surface at silhouettes stays behind it.
+  depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  VkPipelineColorBlendAttachmentState blend_attachment{};
+  blend_attachment.colorWriteMask =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (blend) {  // glTF alphaMode BLEND: "over", in linear colour (the sRGB attachment blends linearly)
+    blend_attachment.blendEnable = VK_TRUE;
+    blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend_attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend_attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    blend_attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend_state.attachmentCount = 1;
+  blend_state.pAttachments = &blend_attachment;
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                           VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 4;
+  dynamic.pDynamicStates = dynamic_states;
+
+  const VkFormat color_format = OffscreenTarget::color_format;
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &color_format;
+  rendering.depthAttachmentFormat = OffscreenTarget::depth_format;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vertex_input;
+  info.pInputAssemblyState = &input_assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &blend_state;
+  info.pDynamicState = &dynamic;
+  info.layout = layout_.get();
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  vk_check(vkCreateGraphicsPipelines(device_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+           "vkCreateGraphicsPipelines (avatars)");
+  return pipelines_.emplace(key, UniquePipeline(device_.device(), pipeline)).first->second.get();
+}
+
+}  // namespace mesen::render

@@ -1,0 +1,81 @@
+// The graphics pipelines that draw avatars (shaders/avatar.vert with mtoon.frag or pbr.frag),
+// their descriptor set layouts and the CPU mirrors of shaders/avatar_interface.glsl.
+// Variants: sample count × shading (PBR, MToon, MToon outline) × blending; cull mode and depth
+// writes are dynamic state (core in Vulkan 1.3), so double-sided and z-writing transparent
+// materials need no variants of their own.
+#pragma once
+
+#include "mesen/render/device.hpp"
+#include "mesen/render/handles.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <map>
+#include <tuple>
+
+namespace mesen::render {
+
+// avatar_interface.glsl's push constants.
+struct AvatarDrawConstants {
+  glm::mat4 clip_from_world;
+  glm::vec4 camera_position_world;
+  uint32_t joint_base = 0;
+  uint32_t morph_base = 0;
+  uint32_t vertex_count = 0;
+  uint32_t active_base = 0;
+  uint32_t active_count = 0;
+  uint32_t material = 0;
+  glm::vec2 viewport_px{1.0f};
+};
+static_assert(sizeof(AvatarDrawConstants) == 112, "push constants must fit the 128 bytes every device has");
+
+// avatar_interface.glsl's Material (std430: eight vec4s).
+struct GpuMaterial {
+  glm::vec4 base_color{1.0f};
+  glm::vec4 shade_color{0.0f};
+  glm::vec4 emissive{0.0f};
+  glm::vec4 rim{0.0f};            // rgb colour, a fresnel power
+  glm::vec4 outline{0.0f};        // rgb colour, a lighting mix
+  glm::vec4 shading{0.0f};        // shift, toony, rim lift, rim lighting mix
+  glm::vec4 surface{0.0f};        // metallic, roughness, alpha cutoff (< 0: none), unlit
+  glm::vec4 outline_width{0.0f};  // width, mode (0 none, 1 world, 2 screen), 1 = blended
+};
+static_assert(sizeof(GpuMaterial) == 128);
+
+struct ActiveMorph {
+  uint32_t target = 0;
+  float weight = 0.0f;
+};
+
+enum class AvatarShading { pbr, mtoon, outline };
+
+// Set 0 (per frame): 0 light uniforms, 1 joint matrices, 2 active morphs, 3 materials.
+// Set 1 (per avatar): 0 morph deltas. Set 2 (per material): 0 base colour, 1 shade multiply,
+// 2 metallic-roughness, 3 emissive textures.
+class AvatarPipeline {
+ public:
+  static constexpr uint32_t material_texture_count = 4;
+
+  explicit AvatarPipeline(Device& device);
+
+  VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend);  // made on first use
+  VkPipelineLayout layout() const { return layout_.get(); }
+  VkDescriptorSetLayout frame_set_layout() const { return frame_set_layout_.get(); }
+  VkDescriptorSetLayout avatar_set_layout() const { return avatar_set_layout_.get(); }
+  VkDescriptorSetLayout material_set_layout() const { return material_set_layout_.get(); }
+
+ private:
+  Device& device_;
+  UniqueShaderModule vertex_;
+  UniqueShaderModule mtoon_;
+  UniqueShaderModule pbr_;
+  UniqueDescriptorSetLayout frame_set_layout_;
+  UniqueDescriptorSetLayout avatar_set_layout_;
+  UniqueDescriptorSetLayout material_set_layout_;
+  UniquePipelineLayout layout_;
+  std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool>, UniquePipeline> pipelines_;
+};
+
+}  // namespace mesen::render

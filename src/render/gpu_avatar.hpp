@@ -1,0 +1,50 @@
+// An AvatarModel in GPU memory: vertex streams and indices per primitive, every primitive's
+// morph deltas in one storage buffer, textures as sRGB or linear images with a sampler per glTF
+// sampler, and the descriptor sets that bind them. The model itself is kept (without its
+// images) for evaluating poses each frame.
+#pragma once
+
+#include "avatar_pipeline.hpp"
+#include "mesen/avatar/model.hpp"
+#include "mesen/render/device.hpp"
+#include "mesen/render/resources.hpp"
+
+#include <vector>
+
+namespace mesen::render {
+
+// One primitive's streams in one buffer: positions | normals | uv0 | colours | joints | weights
+// | indices (offsets below; positions at 0).
+struct GpuPrimitive {
+  Buffer buffer;
+  VkDeviceSize offsets[6] = {};  // per vertex stream, in AvatarPipeline's binding order
+  VkDeviceSize indices_offset = 0;
+  uint32_t vertex_count = 0;
+  uint32_t index_count = 0;  // 0: not drawn (not triangles)
+  uint32_t morph_base = 0;   // first vec4 of its deltas in GpuAvatar::morph_deltas
+  uint32_t material = 0;     // into the avatar's materials; materials.size() is glTF's default
+};
+
+struct GpuTexture {
+  const Image* image = nullptr;  // into GpuAvatar::images, or the white image
+  VkSampler sampler = VK_NULL_HANDLE;
+};
+
+struct GpuAvatar {
+  avatar::AvatarModel model;  // images' pixels dropped once uploaded
+  std::vector<std::vector<GpuPrimitive>> meshes;  // [mesh][primitive]
+  std::vector<int> mesh_nodes;                    // nodes that show a mesh, in node order
+  Buffer morph_deltas;
+  std::vector<Image> images;  // glTF images that materials use, as sRGB or linear views
+  Image white;                // 1×1 white, for every texture a material does not have
+  std::vector<UniqueSampler> samplers;  // per glTF texture, then one default
+  UniqueDescriptorPool pool;
+  VkDescriptorSet avatar_set = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> material_sets;  // per material, then glTF's default material
+};
+
+// Setup: throws (VulkanError, std::invalid_argument) naming the avatar and what is wrong.
+std::unique_ptr<GpuAvatar> upload_avatar(Device& device, const AvatarPipeline& pipeline,
+                                         const avatar::AvatarModel& model);
+
+}  // namespace mesen::render

@@ -1,0 +1,85 @@
+// Staged and in-place uploads (upload.hpp).
+#include "upload.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace mesen::render {
+
+Buffer upload_buffer(Device& device, std::span<const std::byte> bytes, VkBufferUsageFlags usage,
+                     const std::string& what) {
+  const VkDeviceSize size = std::max<VkDeviceSize>(bytes.size(), 4);
+  Buffer buffer = make_buffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, what);
+  if (buffer.memory.mapped() != nullptr) {
+    if (!bytes.empty()) std::memcpy(buffer.memory.mapped(), bytes.data(), bytes.size());
+    flush_host_writes(device, buffer);
+    return buffer;
+  }
+  Buffer staging = make_buffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, what + " (staging)");
+  if (!bytes.empty()) std::memcpy(staging.memory.mapped(), bytes.data(), bytes.size());
+  flush_host_writes(device, staging);
+  device.submit_and_wait([&](VkCommandBuffer commands) {
+    const VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(commands, staging.get(), buffer.get(), 1, &region);
+    // Later submissions read it as vertices, indices and storage: a barrier here covers them
+    // (submission order carries it, spec 7.4 "Execution and Memory Dependencies").
+    VkMemoryBarrier2 to_readers{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    to_readers.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    to_readers.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    to_readers.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    to_readers.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
+                               VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.memoryBarrierCount = 1;
+    dependency.pMemoryBarriers = &to_readers;
+    vkCmdPipelineBarrier2(commands, &dependency);
+  });
+  return buffer;
+}
+
+Image upload_rgba8_image(Device& device, uint32_t width_px, uint32_t height_px, const uint8_t* rgba, VkFormat format,
+                         const std::string& what) {
+  Image image = make_image(device,
+                           {width_px, height_px, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                            VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT},
+                           what);
+  const VkDeviceSize bytes = VkDeviceSize(width_px) * height_px * 4;
+  Buffer staging = make_buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, what + " (staging)");
+  std::memcpy(staging.memory.mapped(), rgba, bytes);
+  flush_host_writes(device, staging);
+  device.submit_and_wait([&](VkCommandBuffer commands) {
+    VkImageMemoryBarrier2 to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    to_dst.srcStageMask = VK_PIPELINE_STAGE_2_NONE;
+    to_dst.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    to_dst.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    to_dst.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    to_dst.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    to_dst.image = image.get();
+    to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &to_dst;
+    vkCmdPipelineBarrier2(commands, &dependency);
+
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width_px, height_px, 1};
+    vkCmdCopyBufferToImage(commands, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+
+    VkImageMemoryBarrier2 to_read = to_dst;
+    to_read.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    to_read.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    to_read.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    to_read.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    to_read.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    to_read.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    dependency.pImageMemoryBarriers = &to_read;
+    vkCmdPipelineBarrier2(commands, &dependency);
+  });
+  return image;
+}
+
+}  // namespace mesen::render

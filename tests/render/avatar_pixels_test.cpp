@@ -1,0 +1,185 @@
+// What the test avatar's pictures must show, from its own numbers and hand-worked geometry (not
+// from the goldens): a bent elbow puts the forearm where skinning says (through a 300-joint
+// skin), a morph weight of 1 moves the mouth by its target, MToon's shade side is the shade
+// colour and its lit side the lit colour, the outline rings the silhouette, blended surfaces go
+// over opaque ones.
+#include "mesen/avatar/pose.hpp"
+#include "test_avatar.hpp"
+#include "test_scenes.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <gtest/gtest.h>
+
+namespace mesen::render::test {
+namespace {
+
+constexpr uint32_t width_px = 320;
+constexpr uint32_t height_px = 240;
+const glm::vec4 clear_linear{0.02f, 0.02f, 0.02f, 1.0f};
+
+class AvatarPixels : public RenderTest {
+ protected:
+  void SetUp() override {
+    RenderTest::SetUp();
+    handle = renderer->add_avatar(model);
+  }
+  // One avatar at the origin, lit from the camera's side (light travels −Z) unless told.
+  Scene scene_with(const avatar::AvatarPose& pose, glm::vec3 light_travel = {0, 0, -1}, float ambient = 0.2f) const {
+    Scene scene;
+    scene.avatars.push_back({handle, pose});
+    scene.light.direction_world = glm::normalize(light_travel);
+    scene.light.color = glm::vec3(1.0f);
+    scene.light.ambient = glm::vec3(ambient);
+    scene.clear_color = clear_linear;
+    return scene;
+  }
+  static View front_on(const glm::vec3& target_m, float distance_m) {
+    View v;
+    v.world_from_view = look_at(target_m + glm::vec3(0.0f, 0.0f, distance_m), target_m);
+    v.fov = symmetric_fov(glm::radians(40.0f), float(width_px) / float(height_px));
+    return v;
+  }
+  static const uint8_t* at(const RgbaImage& image, const View& view, const glm::vec3& p_world) {
+    const glm::ivec2 p = pixel_of(view, p_world, width_px, height_px);
+    EXPECT_TRUE(p.x >= 0 && p.y >= 0 && p.x < int(width_px) && p.y < int(height_px)) << p.x << "," << p.y;
+    return image.pixel(uint32_t(std::clamp(p.x, 0, int(width_px) - 1)), uint32_t(std::clamp(p.y, 0, int(height_px) - 1)));
+  }
+  static ::testing::AssertionResult has_linear_color(const uint8_t* p, const glm::vec3& linear, int tolerance) {
+    const int want[3] = {srgb_code(linear.r), srgb_code(linear.g), srgb_code(linear.b)};
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(p[c]) - want[c]) > tolerance)
+        return ::testing::AssertionFailure() << "pixel (" << int(p[0]) << ", " << int(p[1]) << ", " << int(p[2])
+                                             << "), expected (" << want[0] << ", " << want[1] << ", " << want[2]
+                                             << ") ±" << tolerance;
+    return ::testing::AssertionSuccess();
+  }
+  static bool is_background(const uint8_t* p) {
+    return std::abs(int(p[0]) - srgb_code(clear_linear.r)) <= 1 && std::abs(int(p[1]) - srgb_code(clear_linear.g)) <= 1 &&
+           std::abs(int(p[2]) - srgb_code(clear_linear.b)) <= 1;
+  }
+
+  avatar::AvatarModel model = load_test_avatar();
+  uint32_t handle = 0;
+};
+
+TEST_F(AvatarPixels, BentElbowPutsTheForearmWhereCpuSkinningDoes) {
+  avatar::AvatarPose pose;
+  pose.set_rotation(avatar::HumanoidBone::leftLowerArm, glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1)));
+  // By hand: 90° about +Z at the elbow (0.45, 1.5) turns a forearm point d metres past the elbow
+  // to d metres above it; the front of the tube (z = r) stays in front.
+  struct Probe {
+    float rest_x_m;
+    glm::vec3 bent_m;
+  };
+  const Probe probes[] = {{0.55f, {elbow_x_m, arm_y_m + 0.10f, arm_radius_m}},
+                          {0.625f, {elbow_x_m, arm_y_m + 0.175f, arm_radius_m}}};
+  // The pose code agrees on the skinned vertex (ring of x = 0.625, the front vertex): the skin's
+  // joints 298 and 299 carry it, past the 256 a byte could index.
+  const avatar::EvaluatedPose evaluated = avatar::evaluate_pose(model, pose);
+  const avatar::Primitive& tube = model.meshes[0].primitives[0];
+  const size_t front_vertex = 7 * 12;
+  const avatar::FourInfluences influences = avatar::four_strongest_influences(tube);
+  ASSERT_EQ(influences.joints[front_vertex][0], 299);
+  glm::vec4 skinned(0.0f);
+  for (int k = 0; k < 4; ++k)
+    skinned += influences.weights[front_vertex][k] *
+               (evaluated.model_from_bind[0][influences.joints[front_vertex][k]] * glm::vec4(tube.positions_m[front_vertex], 1.0f));
+  EXPECT_NEAR(glm::distance(glm::vec3(skinned), probes[1].bent_m), 0.0f, 1e-5f);
+
+  const View view = front_on({0.4f, 1.55f, 0.0f}, 1.5f);
+  const RgbaImage rest = render(scene_with({}), view, width_px, height_px);
+  const RgbaImage bent = render(scene_with(pose), view, width_px, height_px);
+  const glm::vec3 lit_front = arm_lit_color * 1.2f;  // N·L = 1: lit colour × (light + ambient GI)
+  for (const Probe& p : probes) {
+    const glm::vec3 rest_m(p.rest_x_m, arm_y_m, arm_radius_m);
+    EXPECT_TRUE(has_linear_color(at(rest, view, rest_m), lit_front, 3)) << "rest forearm at x " << p.rest_x_m;
+    EXPECT_TRUE(is_background(at(bent, view, rest_m))) << "the forearm left x " << p.rest_x_m;
+    EXPECT_TRUE(has_linear_color(at(bent, view, p.bent_m), lit_front, 3)) << "bent forearm from x " << p.rest_x_m;
+    EXPECT_TRUE(is_background(at(rest, view, p.bent_m)));
+  }
+  // The upper arm does not move.
+  EXPECT_TRUE(has_linear_color(at(bent, view, {0.3f, arm_y_m, arm_radius_m}), lit_front, 3));
+}
+
+TEST_F(AvatarPixels, AaMorphMovesTheMouthByItsTarget) {
+  avatar::AvatarPose aa;
+  aa.expression_weights["aa"] = 1.0f;
+  ASSERT_EQ(avatar::evaluate_pose(model, aa).morph_weights_by_node[18], std::vector<float>{1.0f});
+  const View view = front_on({0.0f, 1.5f, 0.0f}, 1.2f);
+  const RgbaImage rest = render(scene_with({}), view, width_px, height_px);
+  const RgbaImage open = render(scene_with(aa), view, width_px, height_px);
+  // The mouth's front face, at rest and moved down by the target's delta (the face box ends at
+  // y = 1.5, so there the mouth stands against the background).
+  const glm::vec3 front(0.0f, 0.0f, 0.5f * mouth_size_m.z);
+  const glm::vec3 dropped = mouth_centre_m + front - glm::vec3(0.0f, mouth_drop_m, 0.0f);
+  EXPECT_TRUE(is_background(at(rest, view, dropped)));
+  const uint8_t* p = at(open, view, dropped);
+  EXPECT_FALSE(is_background(p));
+  EXPECT_GT(p[0], p[2] + 60) << "face yellow, not " << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
+  EXPECT_GT(p[1], p[2] + 40);
+  // The face itself stays where it was.
+  EXPECT_EQ(at(rest, view, head_m + glm::vec3(0.05f, 0.05f, 0.05f))[0], at(open, view, head_m + glm::vec3(0.05f, 0.05f, 0.05f))[0]);
+}
+
+TEST_F(AvatarPixels, MToonShadeSideIsTheShadeColourAndTheLitSideTheLitColour) {
+  // No ambient and no rim, so MToon's lighting (VRMC_materials_mtoon 1.0, "Lighting") is all:
+  // facing away from the light (N·L = −1) the ramp gives 0, the shade colour × the light; facing
+  // it (N·L = 1), 1: the lit colour. Toony 0.95 makes the ramp N·L ∈ [−0.05, 0.05].
+  const View view = front_on({0.3f, arm_y_m, 0.0f}, 1.0f);
+  const glm::vec3 front_m(0.3f, arm_y_m, arm_radius_m);
+  const RgbaImage from_behind = render(scene_with({}, {0, 0, 1}, 0.0f), view, width_px, height_px);
+  EXPECT_TRUE(has_linear_color(at(from_behind, view, front_m), arm_shade_color, 2));
+  const RgbaImage from_front = render(scene_with({}, {0, 0, -1}, 0.0f), view, width_px, height_px);
+  EXPECT_TRUE(has_linear_color(at(from_front, view, front_m), arm_lit_color, 2));
+}
+
+TEST_F(AvatarPixels, OutlineRingsTheSilhouetteAtItsWorldWidth) {
+  // Seen front-on the tube's top edge is at y = 1.5 + r; the outline adds outline_width_m around
+  // it (world coordinates), in its colour as it is (outlineLightingMixFactor 0).
+  const View view = front_on({0.3f, arm_y_m, 0.0f}, 1.0f);
+  const RgbaImage image = render(scene_with({}), view, width_px, height_px);
+  for (const float x : {0.3f, 0.4f, 0.6f}) {
+    const float top = arm_y_m + arm_radius_m;
+    EXPECT_TRUE(has_linear_color(at(image, view, {x, top + 0.5f * outline_width_m, 0.0f}), arm_outline_color, 2))
+        << "just above the arm at x " << x;
+    EXPECT_TRUE(has_linear_color(at(image, view, {x, 2.0f * arm_y_m - top - 0.5f * outline_width_m, 0.0f}),
+                                 arm_outline_color, 2))
+        << "just below the arm at x " << x;
+    EXPECT_TRUE(is_background(at(image, view, {x, top + outline_width_m + 0.01f, 0.0f}))) << "outside at x " << x;
+    EXPECT_FALSE(has_linear_color(at(image, view, {x, arm_y_m, arm_radius_m}), arm_outline_color, 20))
+        << "the outline hides nothing of the arm at x " << x;
+  }
+}
+
+TEST_F(AvatarPixels, BlendedSurfacesGoOverEveryOpaqueOne) {
+  // The first avatar's face half transparent and unlit (so its colour is exact), a second
+  // avatar behind it with its arm across the face: drawn after every opaque surface, the face
+  // must show the arm through it, 50/50 in linear colour, whatever the instance order.
+  model.materials[1].alpha_mode = avatar::AlphaMode::blend;
+  model.materials[1].base_color_factor.a = 0.5f;
+  model.materials[1].unlit = true;
+  const uint32_t glassy = renderer->add_avatar(model);
+  Scene scene = scene_with({});
+  scene.avatars[0].avatar = glassy;
+  avatar::AvatarPose behind;
+  behind.world_from_model = glm::translate(glm::mat4(1.0f), {-0.3f, 0.1f, -0.5f});  // its arm at y = 1.6
+  scene.avatars.push_back({handle, behind});
+  const View view = front_on({0.0f, 1.6f, 0.0f}, 1.5f);
+  const RgbaImage image = render(scene, view, width_px, height_px);
+  const glm::vec3 arm_behind = arm_lit_color * 1.2f;
+  EXPECT_TRUE(has_linear_color(at(image, view, {0.0f, 1.6f, 0.05f}), 0.5f * face_color + 0.5f * arm_behind, 3));
+  EXPECT_TRUE(has_linear_color(at(image, view, {0.0f, 1.67f, 0.05f}), 0.5f * face_color + 0.5f * glm::vec3(clear_linear), 3));
+}
+
+TEST_F(AvatarPixels, InstancesOfAvatarsItDoesNotHoldAreRefused) {
+  const AvatarInstance bad{handle + 1, {}};
+  EXPECT_FALSE(renderer->set_avatars({&bad, 1}));
+  EXPECT_EQ(renderer->last_error(), "Renderer::set_avatars: avatar instance 0 names avatar 1 of 1");
+  Scene scene = scene_with({});
+  scene.avatars.push_back(bad);
+  EXPECT_THROW(renderer->set_scene(scene), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mesen::render::test
