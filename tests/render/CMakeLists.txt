@@ -22,12 +22,14 @@ mesen_test(render_gpu_tests render
   test_avatar.cpp
   avatar_pixels_test.cpp
   avatar_golden_test.cpp
+  host_avatar_test.cpp
 )
 # The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
 target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_avatar mesen_avatar_test_files)
 target_include_directories(render_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/avatar)
 target_compile_definitions(render_gpu_tests PRIVATE
   "MESEN_RENDER_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\""
-  "MESEN_RENDER_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
+  "MESEN_RENDER_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\""
+  "MESEN_ASSETS_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 # `VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};` is the Vulkan idiom.
 target_compile_options(render_gpu_tests PRIVATE -Wno-missing-field-initializers)
