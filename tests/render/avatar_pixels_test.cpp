@@ -172,6 +172,77 @@ TEST_F(AvatarPixels, BlendedSurfacesGoOverEveryOpaqueOne) {
   EXPECT_TRUE(has_linear_color(at(image, view, {0.0f, 1.67f, 0.05f}), 0.5f * face_color + 0.5f * glm::vec3(clear_linear), 3));
 }
 
+TEST_F(AvatarPixels, UnlitTextureShowsItsSrgbCodesThroughANearestSampler) {
+  // A 2×1 texture on the face, u = 0.25 on its left half and 0.75 on its right: an sRGB image
+  // decodes to linear and the sRGB target encodes back, so an unlit surface shows the texels'
+  // own codes; glTF's NEAREST (9728) keeps the two apart where LINEAR would mix them.
+  avatar::Image texels;
+  texels.width = 2;
+  texels.height = 1;
+  texels.rgba8 = {200, 100, 50, 255, 30, 160, 220, 255};
+  model.images.push_back(texels);
+  avatar::Texture texture;
+  texture.image = 0;
+  texture.mag_filter = texture.min_filter = 9728;
+  texture.wrap_s = texture.wrap_t = 33071;
+  model.textures.push_back(texture);
+  model.materials[1].base_color_texture.texture = 0;
+  model.materials[1].base_color_factor = glm::vec4(1.0f);
+  model.materials[1].unlit = true;
+  avatar::Primitive& face = model.meshes[1].primitives[0];
+  face.uv0.clear();
+  for (const glm::vec3& p : face.positions_m) face.uv0.emplace_back(p.x > 0.0f ? 0.75f : 0.25f, 0.5f);
+  const uint32_t textured = renderer->add_avatar(model);
+  Scene scene = scene_with({});
+  scene.avatars[0].avatar = textured;
+  const View view = front_on(head_m, 1.0f);
+  const RgbaImage image = render(scene, view, width_px, height_px);
+  const uint8_t* left = at(image, view, head_m + glm::vec3(-0.04f, 0.05f, 0.05f));
+  const uint8_t* right = at(image, view, head_m + glm::vec3(0.04f, 0.05f, 0.05f));
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(left[c], texels.rgba8[size_t(c)], 1) << "channel " << c;
+    EXPECT_NEAR(right[c], texels.rgba8[size_t(4 + c)], 1) << "channel " << c;
+  }
+}
+
+TEST_F(AvatarPixels, MaskedTexelsBelowTheCutoffAreNotDrawn) {
+  // glTF alphaMode MASK (§3.9.4): alpha 0.3 under a cutoff of 0.5 leaves the face out; 0.7 over
+  // it draws the face opaque (alpha 1 in the target).
+  model.materials[1].alpha_mode = avatar::AlphaMode::mask;
+  model.materials[1].alpha_cutoff = 0.5f;
+  model.materials[1].base_color_factor.a = 0.3f;
+  const uint32_t cut = renderer->add_avatar(model);
+  model.materials[1].base_color_factor.a = 0.7f;
+  const uint32_t kept = renderer->add_avatar(model);
+  const View view = front_on(head_m, 1.0f);
+  const glm::vec3 face_front = head_m + glm::vec3(0.05f, 0.05f, 0.05f);
+  Scene scene = scene_with({});
+  scene.avatars[0].avatar = cut;
+  EXPECT_TRUE(is_background(at(render(scene, view, width_px, height_px), view, face_front)));
+  scene.avatars[0].avatar = kept;
+  const uint8_t* p = at(render(scene, view, width_px, height_px), view, face_front);
+  EXPECT_FALSE(is_background(p));
+  EXPECT_EQ(p[3], 255);
+}
+
+TEST_F(AvatarPixels, ScreenOutlineIsAShareOfTheScreenHeight) {
+  // outlineWidthMode screenCoordinates: the width is a share of the screen height, here 0.02 of
+  // 240 px = 4.8 px, whatever the distance.
+  model.materials[0].mtoon->outline_width_mode = avatar::MToon::OutlineWidthMode::screen_coordinates;
+  model.materials[0].mtoon->outline_width_factor = 0.02f;
+  const uint32_t screen = renderer->add_avatar(model);
+  Scene scene = scene_with({});
+  scene.avatars[0].avatar = screen;
+  for (const float distance_m : {1.0f, 2.0f}) {
+    const View view = front_on({0.4f, arm_y_m, 0.0f}, distance_m);
+    const RgbaImage image = render(scene, view, width_px, height_px);
+    const glm::ivec2 top = pixel_of(view, {0.4f, arm_y_m + arm_radius_m, 0.0f}, width_px, height_px);
+    EXPECT_TRUE(has_linear_color(image.pixel(uint32_t(top.x), uint32_t(top.y - 2)), arm_outline_color, 2))
+        << "2 px above the arm at " << distance_m << " m";
+    EXPECT_TRUE(is_background(image.pixel(uint32_t(top.x), uint32_t(top.y - 7)))) << "7 px above at " << distance_m << " m";
+  }
+}
+
 TEST_F(AvatarPixels, InstancesOfAvatarsItDoesNotHoldAreRefused) {
   const AvatarInstance bad{handle + 1, {}};
   EXPECT_FALSE(renderer->set_avatars({&bad, 1}));
