@@ -1,4 +1,5 @@
 #version 450
+#extension GL_EXT_multiview : require
 #extension GL_GOOGLE_include_directive : require
 // Avatars: morph targets (only the active ones), then linear blend skinning with four joints
 // (glTF 2.0 §3.7.3.3), all on the GPU. As the outline pass (constant `outline`) the skinned
@@ -42,14 +43,14 @@ void main() {
 
   const Material material = materials[draw.material];
   if (outline && material.outline_width.y == 1.0) position_world += normal_world * material.outline_width.x;
-  gl_Position = draw.clip_from_world * vec4(position_world, 1.0);
+  gl_Position = views.clip_from_world[gl_ViewIndex] * vec4(position_world, 1.0);
   if (outline && material.outline_width.y == 2.0) {
     // Screen mode: the width is a share of the screen height, so offset in NDC (× w to undo
     // the divide), x scaled by height/width to keep the width the same in pixels both ways.
-    vec2 dir = (draw.clip_from_world * vec4(normal_world, 0.0)).xy;
+    vec2 dir = (views.clip_from_world[gl_ViewIndex] * vec4(normal_world, 0.0)).xy;
     if (dot(dir, dir) > 1e-12) {
       dir = normalize(dir);
-      dir.x *= draw.viewport_px.y / draw.viewport_px.x;
+      dir.x *= views.viewport_px.y / views.viewport_px.x;
       gl_Position.xy += dir * material.outline_width.x * 2.0 * gl_Position.w;
     }
   }

@@ -1,6 +1,10 @@
 // What avatar.vert, mtoon.frag and pbr.frag share: the per-frame set (light, joint matrices,
-// active morph targets, materials), the avatar's morph deltas and the per-draw push constants.
+// active morph targets, materials, the pass's views), the avatar's morph deltas and the per-draw
+// push constants. The including shader enables GL_EXT_multiview (views.glsl).
 // Mirrored on the CPU by src/render/avatar_pipeline.hpp (std430 / std140 layouts).
+
+#define VIEWS_BINDING 4
+#include "views.glsl"
 
 layout(set = 0, binding = 0) uniform Light {
   vec4 direction_world;  // the way the light travels, unit length
@@ -36,13 +40,10 @@ layout(std430, set = 0, binding = 3) readonly buffer Materials { Material materi
 layout(std430, set = 1, binding = 0) readonly buffer Deltas { vec4 morph_deltas[]; };
 
 layout(push_constant) uniform Draw {
-  mat4 clip_from_world;
-  vec4 camera_position_world;
   uint joint_base;    // this draw's first joint slot in world_from_bind
   uint morph_base;    // this primitive's first vec4 in morph_deltas
   uint vertex_count;  // this primitive's vertices (the stride between targets)
   uint active_base;   // this mesh node's first entry in active_morphs
   uint active_count;
   uint material;      // into materials
-  vec2 viewport_px;
 } draw;

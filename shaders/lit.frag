@@ -10,6 +10,7 @@ layout(set = 0, binding = 0) uniform Light {
 
 layout(location = 0) in vec3 normal_world;
 layout(location = 1) in vec4 albedo;
+layout(location = 2) in vec3 position_world;
 
 layout(location = 0) out vec4 color;
 

@@ -1,4 +1,5 @@
 #version 450
+#extension GL_EXT_multiview : require
 #extension GL_GOOGLE_include_directive : require
 // An approximation of MToon (VRMC_materials_mtoon 1.0): the shade ramp between the shade and
 // the lit colour ("Lighting": shading = linearstep(−1 + toony, 1 − toony, N·L + shift)), a
@@ -33,7 +34,7 @@ void main() {
   vec3 n = normalize(normal_world);
   if (!outline && !gl_FrontFacing) n = -n;
   const vec3 to_light = -light.direction_world.xyz;
-  const vec3 to_eye = normalize(draw.camera_position_world.xyz - position_world);
+  const vec3 to_eye = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
 
   const vec3 shade = m.shade_color.rgb * texture(shade_multiply_texture, uv).rgb;
   const float shading = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x);

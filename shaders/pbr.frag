@@ -1,4 +1,5 @@
 #version 450
+#extension GL_EXT_multiview : require
 #extension GL_GOOGLE_include_directive : require
 // glTF metallic-roughness materials, approximately (glTF 2.0 Appendix B, simplified): Lambert
 // diffuse for the dielectric part, a normalised Blinn-Phong lobe whose exponent comes from the
@@ -33,7 +34,7 @@ void main() {
   vec3 n = normalize(normal_world);
   if (!gl_FrontFacing) n = -n;
   const vec3 l = -light.direction_world.xyz;
-  const vec3 v = normalize(draw.camera_position_world.xyz - position_world);
+  const vec3 v = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
   const vec3 h = normalize(l + v);
   const float n_dot_l = max(dot(n, l), 0.0);
   const vec3 f0 = mix(vec3(0.04), base.rgb, metallic);

@@ -26,21 +26,25 @@ void write(Device& device, const Buffer& buffer, const std::vector<T>& values) {
   flush_host_writes(device, buffer);
 }
 
-void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const Buffer& light) {
-  const VkDescriptorBufferInfo infos[4] = {{light.get(), 0, VK_WHOLE_SIZE},
+void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const Buffer& light, const Buffer& views,
+                     VkDeviceSize views_range) {
+  const VkDescriptorBufferInfo infos[5] = {{light.get(), 0, VK_WHOLE_SIZE},
                                            {frame.joints.get(), 0, VK_WHOLE_SIZE},
                                            {frame.morphs.get(), 0, VK_WHOLE_SIZE},
-                                           {frame.materials.get(), 0, VK_WHOLE_SIZE}};
-  VkWriteDescriptorSet writes[4];
-  for (uint32_t b = 0; b < 4; ++b) {
+                                           {frame.materials.get(), 0, VK_WHOLE_SIZE},
+                                           {views.get(), 0, views_range}};
+  VkWriteDescriptorSet writes[5];
+  for (uint32_t b = 0; b < 5; ++b) {
     writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[b].dstSet = frame.set;
     writes[b].dstBinding = b;
     writes[b].descriptorCount = 1;
-    writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].descriptorType = b == 0   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                               : b == 4 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC
+                                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[b].pBufferInfo = &infos[b];
   }
-  vkUpdateDescriptorSets(device.device(), 4, writes, 0, nullptr);
+  vkUpdateDescriptorSets(device.device(), 5, writes, 0, nullptr);
 }
 
 bool has_outline(const avatar::Material& m) {
@@ -73,6 +77,7 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
 }
 
 std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Buffer& light,
+                                             const Buffer& views, VkDeviceSize views_range,
                                              std::span<const AvatarInstance> instances,
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars) {
   std::vector<glm::mat4> joints;
@@ -147,7 +152,7 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
   write(device, frame.morphs, morphs);
   write(device, frame.materials, materials);
   if (grown || !frame.set_written) {
-    write_frame_set(device, frame, light);
+    write_frame_set(device, frame, light, views, views_range);
     frame.set_written = true;
   }
   // Blended surfaces last, over everything opaque (glTF 2.0 §3.9.5); among themselves in
@@ -158,17 +163,15 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
 }
 
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                         const std::vector<AvatarDraw>& draws, const View& view, const TargetDesc& target) {
+                         const std::vector<AvatarDraw>& draws, uint32_t views_offset, const TargetDesc& target,
+                         uint32_t view_mask) {
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 0, nullptr);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
   AvatarDrawConstants c{};
-  c.clip_from_world = clip_from_view(view.fov, view.near_m, view.far_m) * view_from_world(view.world_from_view);
-  c.camera_position_world = glm::vec4(view.world_from_view.position_m, 1.0f);
-  c.viewport_px = {float(target.width_px), float(target.height_px)};
   VkPipeline bound = VK_NULL_HANDLE;
   for (const AvatarDraw& d : draws) {
-    const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend);
+    const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend, view_mask);
     if (p != bound) {
       vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
       bound = p;

@@ -44,12 +44,16 @@ GpuMaterial gpu_material(const avatar::Material& material, const avatar::Materia
 // Per frame, so nothing throws past a VkResult: every instance must name an avatar in `avatars`
 // (the renderer checks that when the instances are set). Throws VulkanError when a buffer
 // cannot grow.
+// `views` is the frame's view blocks (set 0 binding 4, a dynamic uniform buffer of views_range).
 std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Buffer& light,
+                                             const Buffer& views, VkDeviceSize views_range,
                                              std::span<const AvatarInstance> instances,
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars);
 
-// Records the draws for one view inside its target's rendering (viewport and scissor set).
+// Records the draws for one pass inside its target's rendering (viewport and scissor set),
+// reading its views at views_offset (ViewSlots::write).
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                         const std::vector<AvatarDraw>& draws, const View& view, const TargetDesc& target);
+                         const std::vector<AvatarDraw>& draws, uint32_t views_offset, const TargetDesc& target,
+                         uint32_t view_mask);
 
 }  // namespace mesen::render

@@ -33,7 +33,8 @@ AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
                                       {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
                                        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-                                       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr}},
+                                       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr},
+                                       {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr}},
                                       "vkCreateDescriptorSetLayout (avatar frame)");
   avatar_set_layout_ =
       make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
@@ -56,8 +57,9 @@ AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
   layout_ = UniquePipelineLayout(d, layout);
 }
 
-VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend) {
-  const auto key = std::make_tuple(samples, shading, blend);
+VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
+                                    uint32_t view_mask) {
+  const auto key = std::make_tuple(samples, shading, blend, view_mask);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
   const VkBool32 outline = shading == AvatarShading::outline ? VK_TRUE : VK_FALSE;
@@ -128,6 +130,7 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
 
   const VkFormat color_format = OffscreenTarget::color_format;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.viewMask = view_mask;  // must equal the pass's (OffscreenTarget::view_mask)
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachmentFormats = &color_format;
   rendering.depthAttachmentFormat = OffscreenTarget::depth_format;

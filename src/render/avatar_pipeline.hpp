@@ -1,6 +1,7 @@
 // The graphics pipelines that draw avatars (shaders/avatar.vert with mtoon.frag or pbr.frag),
 // their descriptor set layouts and the CPU mirrors of shaders/avatar_interface.glsl.
-// Variants: sample count × shading (PBR, MToon, MToon outline) × blending; cull mode and depth
+// Variants: sample count × shading (PBR, MToon, MToon outline) × blending × view mask (mono or
+// multiview stereo); cull mode and depth
 // writes are dynamic state (core in Vulkan 1.3), so double-sided and z-writing transparent
 // materials need no variants of their own.
 #pragma once
@@ -19,17 +20,14 @@ namespace mesen::render {
 
 // avatar_interface.glsl's push constants.
 struct AvatarDrawConstants {
-  glm::mat4 clip_from_world;
-  glm::vec4 camera_position_world;
   uint32_t joint_base = 0;
   uint32_t morph_base = 0;
   uint32_t vertex_count = 0;
   uint32_t active_base = 0;
   uint32_t active_count = 0;
   uint32_t material = 0;
-  glm::vec2 viewport_px{1.0f};
 };
-static_assert(sizeof(AvatarDrawConstants) == 112, "push constants must fit the 128 bytes every device has");
+static_assert(sizeof(AvatarDrawConstants) == 24, "push constants must fit the 128 bytes every device has");
 
 // avatar_interface.glsl's Material (std430: eight vec4s).
 struct GpuMaterial {
@@ -51,7 +49,8 @@ struct ActiveMorph {
 
 enum class AvatarShading { pbr, mtoon, outline };
 
-// Set 0 (per frame): 0 light uniforms, 1 joint matrices, 2 active morphs, 3 materials.
+// Set 0 (per frame): 0 light uniforms, 1 joint matrices, 2 active morphs, 3 materials, 4 the
+// pass's views (dynamic uniform buffer, view_slots.hpp).
 // Set 1 (per avatar): 0 morph deltas. Set 2 (per material): 0 base colour, 1 shade multiply,
 // 2 metallic-roughness, 3 emissive textures.
 class AvatarPipeline {
@@ -60,7 +59,8 @@ class AvatarPipeline {
 
   explicit AvatarPipeline(Device& device);
 
-  VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend);  // made on first use
+  // Made on first use.
+  VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask);
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frame_set_layout() const { return frame_set_layout_.get(); }
   VkDescriptorSetLayout avatar_set_layout() const { return avatar_set_layout_.get(); }
@@ -75,7 +75,7 @@ class AvatarPipeline {
   UniqueDescriptorSetLayout avatar_set_layout_;
   UniqueDescriptorSetLayout material_set_layout_;
   UniquePipelineLayout layout_;
-  std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool>, UniquePipeline> pipelines_;
+  std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t>, UniquePipeline> pipelines_;
 };
 
 }  // namespace mesen::render

@@ -123,6 +123,11 @@ Device::Device(const DeviceOptions& options) {
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    // Multiview (stereo targets, gl_ViewIndex in the shaders) is core in Vulkan 1.1 and every
+    // 1.1 device must support the feature (spec, "Feature Requirements"), so no check is needed.
+    VkPhysicalDeviceVulkan11Features features11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+    features11.multiview = VK_TRUE;
+    features13.pNext = &features11;
     VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features13};
     device_info.queueCreateInfoCount = 1;
     device_info.pQueueCreateInfos = &queue_info;

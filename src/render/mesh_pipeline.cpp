@@ -11,14 +11,13 @@ MeshPipeline::MeshPipeline(Device& device) : device_(device) {
   vertex_ = make_shader_module(d, mesh_vert_spirv(), "vkCreateShaderModule (mesh.vert)");
   fragment_ = make_shader_module(d, lit_frag_spirv(), "vkCreateShaderModule (lit.frag)");
 
-  VkDescriptorSetLayoutBinding light{};
-  light.binding = 0;
-  light.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  light.descriptorCount = 1;
-  light.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkDescriptorSetLayoutBinding bindings[2] = {
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr}};
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 1;
-  set_info.pBindings = &light;
+  set_info.bindingCount = 2;
+  set_info.pBindings = bindings;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   vk_check(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout (light)");
   set_layout_ = UniqueDescriptorSetLayout(d, set_layout);
@@ -34,8 +33,9 @@ MeshPipeline::MeshPipeline(Device& device) : device_(device) {
   layout_ = UniquePipelineLayout(d, layout);
 }
 
-VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples) {
-  if (auto it = pipelines_.find(samples); it != pipelines_.end()) return it->second.get();
+VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_mask) {
+  const auto key = std::make_pair(samples, view_mask);
+  if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -88,6 +88,7 @@ VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples) {
 
   const VkFormat color_format = OffscreenTarget::color_format;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.viewMask = view_mask;  // must equal the pass's (OffscreenTarget::view_mask)
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachmentFormats = &color_format;
   rendering.depthAttachmentFormat = OffscreenTarget::depth_format;
@@ -107,7 +108,7 @@ VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples) {
   VkPipeline pipeline = VK_NULL_HANDLE;
   vk_check(vkCreateGraphicsPipelines(device_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
            "vkCreateGraphicsPipelines (meshes)");
-  return pipelines_.emplace(samples, UniquePipeline(device_.device(), pipeline)).first->second.get();
+  return pipelines_.emplace(key, UniquePipeline(device_.device(), pipeline)).first->second.get();
 }
 
 }  // namespace mesen::render

@@ -1,5 +1,6 @@
 // The graphics pipeline for lit meshes (shaders/mesh.vert, shaders/lit.frag) for dynamic
-// rendering into OffscreenTarget's formats, one per sample count, and the layouts its draws use.
+// rendering into OffscreenTarget's formats, one per sample count and view mask (mono or
+// multiview stereo), and the layouts its draws use.
 #pragma once
 
 #include "mesen/render/device.hpp"
@@ -14,13 +15,14 @@ namespace mesen::render {
 
 // shaders/mesh.vert's push constants (std430: a mat3 is three vec4 columns).
 struct DrawConstants {
-  glm::mat4 clip_from_object;
+  glm::mat4 world_from_object;
   glm::vec4 world_from_object_normals[3];
   glm::vec4 base_color;
 };
 static_assert(sizeof(DrawConstants) == 128, "push constants must fit the 128 bytes every device has");
 
-// shaders/lit.frag's uniform block (set 0, binding 0).
+// shaders/lit.frag's uniform block (set 0, binding 0); binding 1 is the pass's views
+// (view_slots.hpp, a dynamic uniform buffer).
 struct LightUniforms {
   glm::vec4 direction_world;
   glm::vec4 color;
@@ -32,7 +34,7 @@ class MeshPipeline {
  public:
   explicit MeshPipeline(Device& device);
 
-  VkPipeline pipeline(VkSampleCountFlagBits samples);  // made on first use
+  VkPipeline pipeline(VkSampleCountFlagBits samples, uint32_t view_mask);  // made on first use
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout light_set_layout() const { return set_layout_.get(); }
 
@@ -42,7 +44,7 @@ class MeshPipeline {
   UniqueShaderModule fragment_;
   UniqueDescriptorSetLayout set_layout_;
   UniquePipelineLayout layout_;
-  std::map<VkSampleCountFlagBits, UniquePipeline> pipelines_;
+  std::map<std::pair<VkSampleCountFlagBits, uint32_t>, UniquePipeline> pipelines_;
 };
 
 }  // namespace mesen::render

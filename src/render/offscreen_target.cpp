@@ -12,17 +12,19 @@ namespace mesen::render {
 namespace {
 
 std::string size_text(const TargetDesc& d) {
-  return std::to_string(d.width_px) + "x" + std::to_string(d.height_px) + " x" + std::to_string(d.samples);
+  return std::to_string(d.width_px) + "x" + std::to_string(d.height_px) + " x" + std::to_string(d.samples) +
+         (d.layers > 1 ? " (" + std::to_string(d.layers) + " layers)" : "");
 }
 
-VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to) {
+VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                                    uint32_t first_layer, uint32_t layers) {
   VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   b.oldLayout = from;
   b.newLayout = to;
   b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  b.subresourceRange = {aspect, 0, 1, first_layer, layers};
   return b;
 }
 
@@ -35,7 +37,7 @@ void record_barriers(VkCommandBuffer commands, const VkImageMemoryBarrier2* barr
 
 }  // namespace
 
-OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_(desc) {
+OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_(desc), device_(&device) {
   const VkPhysicalDeviceLimits& limits = device.properties().limits;
   if (desc.width_px == 0 || desc.height_px == 0 || desc.width_px > limits.maxFramebufferWidth ||
       desc.height_px > limits.maxFramebufferHeight)
@@ -47,26 +49,68 @@ OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_
     throw std::runtime_error("offscreen target " + size_text(desc) + ": " + device.name() +
                              " cannot render with this sample count (1 or 4 it supports: mask 0x" +
                              std::to_string(counts) + ")");
+  if (desc.layers != 1 && desc.layers != 2)
+    throw std::runtime_error("offscreen target " + size_text(desc) + ": 1 layer, or 2 for stereo, not " +
+                             std::to_string(desc.layers));
   const bool msaa = desc.samples != VK_SAMPLE_COUNT_1_BIT;
+  // TRANSFER_DST: a stereo target's layers drawn one by one are copied in (begin_rendering_layer).
   const VkImageUsageFlags output_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                         VK_IMAGE_USAGE_SAMPLED_BIT;
+                                         VK_IMAGE_USAGE_SAMPLED_BIT |
+                                         (desc.layers > 1 ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_DST_BIT) : 0u);
   color_ = make_image(device,
                       {desc.width_px, desc.height_px, color_format,
                        msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) : output_usage, desc.samples,
-                       VK_IMAGE_ASPECT_COLOR_BIT},
+                       VK_IMAGE_ASPECT_COLOR_BIT, desc.layers},
                       "colour target " + size_text(desc));
   if (msaa)
     resolve_ = make_image(device,
                           {desc.width_px, desc.height_px, color_format, output_usage, VK_SAMPLE_COUNT_1_BIT,
-                           VK_IMAGE_ASPECT_COLOR_BIT},
+                           VK_IMAGE_ASPECT_COLOR_BIT, desc.layers},
                           "resolve target " + size_text(desc));
   depth_ = make_image(device,
                       {desc.width_px, desc.height_px, depth_format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                       desc.samples, VK_IMAGE_ASPECT_DEPTH_BIT},
+                       desc.samples, VK_IMAGE_ASPECT_DEPTH_BIT, desc.layers},
                       "depth target " + size_text(desc));
 }
 
+void OffscreenTarget::begin_rendering_layer(VkCommandBuffer commands, const glm::vec4& clear_linear,
+                                            uint32_t layer) const {
+  (void)layer;
+  if (!layer_scratch_)
+    layer_scratch_ = std::make_unique<OffscreenTarget>(*device_, TargetDesc{desc_.width_px, desc_.height_px,
+                                                                            desc_.samples, 1});
+  layer_scratch_->begin_rendering(commands, clear_linear);
+}
+
+void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t layer) const {
+  layer_scratch_->end_rendering(commands);  // its output now TRANSFER_SRC, writes visible to transfers
+  // The layer's earlier contents are replaced whole: wait for transfers that read it (readback).
+  VkImageMemoryBarrier2 to_dst = image_barrier(output().get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, layer, 1);
+  to_dst.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  to_dst.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  to_dst.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  record_barriers(commands, &to_dst, 1);
+  VkImageCopy region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
+  region.extent = {desc_.width_px, desc_.height_px, 1};
+  vkCmdCopyImage(commands, layer_scratch_->output().get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output().get(),
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  // As end_rendering leaves a target: TRANSFER_SRC_OPTIMAL, the copy visible to transfers.
+  VkImageMemoryBarrier2 to_src = image_barrier(output().get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layer, 1);
+  to_src.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  to_src.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  to_src.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  to_src.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+  record_barriers(commands, &to_src, 1);
+}
+
 void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4& clear_linear) const {
+  const uint32_t first_layer = 0;
+  const uint32_t layer_count = desc_.layers;
   // Contents from earlier frames are discarded (UNDEFINED) and cleared; wait for the transfers
   // that read the last frame's output (write after read) and the last depth writes.
   VkImageMemoryBarrier2 barriers[3];
@@ -74,14 +118,14 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   for (const Image* image : {&color_, resolve_ ? &*resolve_ : nullptr}) {
     if (image == nullptr) continue;
     VkImageMemoryBarrier2 b = image_barrier(image->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+                                            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, first_layer, layer_count);
     b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     b.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
     b.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
     barriers[count++] = b;
   }
   VkImageMemoryBarrier2 d = image_barrier(depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+                                          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, first_layer, layer_count);
   d.srcStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   d.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   d.dstStageMask = d.srcStageMask;
@@ -109,7 +153,8 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, {desc_.width_px, desc_.height_px}};
-  rendering.layerCount = 1;
+  rendering.layerCount = 1;          // used only without multiview
+  rendering.viewMask = view_mask();  // multiview: view i into layer i of every attachment
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachments = &color;
   rendering.pDepthAttachment = &depth;
@@ -117,10 +162,13 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
 }
 
 void OffscreenTarget::end_rendering(VkCommandBuffer commands) const {
+  const uint32_t first_layer = 0;
+  const uint32_t layer_count = desc_.layers;
   vkCmdEndRendering(commands);
   // Resolves count as colour attachment writes in the colour output stage (spec 8.8).
   VkImageMemoryBarrier2 b = image_barrier(output().get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                          first_layer, layer_count);
   b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   b.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
   b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
@@ -128,13 +176,16 @@ void OffscreenTarget::end_rendering(VkCommandBuffer commands) const {
   record_barriers(commands, &b, 1);
 }
 
-RgbaImage read_rgba8(Device& device, const OffscreenTarget& target) {
+RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32_t layer) {
   const TargetDesc& desc = target.desc();
+  if (layer >= desc.layers)
+    throw std::out_of_range("read_rgba8_layer: layer " + std::to_string(layer) + " of a target with " +
+                            std::to_string(desc.layers));
   const VkDeviceSize bytes = VkDeviceSize(desc.width_px) * desc.height_px * 4;
   Buffer staging = make_buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "readback buffer");
   device.submit_and_wait([&](VkCommandBuffer commands) {
     VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
     region.imageExtent = {desc.width_px, desc.height_px, 1};
     vkCmdCopyImageToBuffer(commands, target.output().get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1,
                            &region);
@@ -155,6 +206,23 @@ RgbaImage read_rgba8(Device& device, const OffscreenTarget& target) {
   image.rgba.resize(bytes);
   std::memcpy(image.rgba.data(), staging.memory.mapped(), bytes);  // tightly packed: bufferRowLength 0
   return image;
+}
+
+RgbaImage read_rgba8(Device& device, const OffscreenTarget& target) {
+  const TargetDesc& desc = target.desc();
+  if (desc.layers == 1) return read_rgba8_layer(device, target, 0);
+  RgbaImage side_by_side;
+  side_by_side.width_px = desc.width_px * desc.layers;
+  side_by_side.height_px = desc.height_px;
+  side_by_side.rgba.resize(std::size_t(side_by_side.width_px) * desc.height_px * 4);
+  const std::size_t row_bytes = std::size_t(desc.width_px) * 4;
+  for (uint32_t layer = 0; layer < desc.layers; ++layer) {
+    const RgbaImage one = read_rgba8_layer(device, target, layer);
+    for (uint32_t y = 0; y < desc.height_px; ++y)
+      std::memcpy(&side_by_side.rgba[(std::size_t(y) * side_by_side.width_px + std::size_t(layer) * desc.width_px) * 4],
+                  &one.rgba[y * row_bytes], row_bytes);
+  }
+  return side_by_side;
 }
 
 }  // namespace mesen::render

@@ -7,12 +7,15 @@
 #include "mesen/render/resources.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "mesh_pipeline.hpp"
+#include "render_passes.hpp"
+#include "view_slots.hpp"
 
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
 #include <array>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 namespace mesen::render {
@@ -41,6 +44,7 @@ struct Renderer::Frame {
   UniqueFence done;                           // signalled when the frame last submitted here ends
   bool submitted = false;
   Buffer light;  // host-visible LightUniforms
+  std::optional<ViewSlots> views;  // one view block per pass
   VkDescriptorSet light_set = VK_NULL_HANDLE;  // freed with the pool below
   AvatarFrameBuffers avatar;                    // its set too
   std::vector<AvatarDraw> avatar_draws;         // this frame's, for every view
@@ -129,12 +133,14 @@ GpuMesh upload(Device& device, const Mesh& mesh, size_t index) {
 
 Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Impl>(device)) {
   const VkDevice d = device.device();
-  // Per frame: the light set (one uniform buffer) and the avatar set (it again, three storage buffers).
-  const VkDescriptorPoolSize pool_sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * frames_in_flight},
+  // Per frame: the light set (light uniforms, views) and the avatar set (them again, three
+  // storage buffers).
+  const VkDescriptorPoolSize pool_sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * frames_in_flight},
+                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * frames_in_flight},
                                               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames_in_flight}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 2 * frames_in_flight;
-  pool_info.poolSizeCount = 2;
+  pool_info.poolSizeCount = 3;
   pool_info.pPoolSizes = pool_sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   vk_check(vkCreateDescriptorPool(d, &pool_info, nullptr, &pool), "vkCreateDescriptorPool (frames)");
@@ -158,6 +164,7 @@ Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Imp
     vk_check(vkCreateFence(d, &fence_info, nullptr, &fence), "vkCreateFence (frame)");
     f.done = UniqueFence(d, fence);
     f.light = make_buffer(device, sizeof(LightUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, "light uniforms");
+    f.views.emplace(device);
 
     const VkDescriptorSetLayout set_layout = impl_->pipeline.light_set_layout();
     VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -165,20 +172,35 @@ Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Imp
     set_alloc.descriptorSetCount = 1;
     set_alloc.pSetLayouts = &set_layout;
     vk_check(vkAllocateDescriptorSets(d, &set_alloc, &f.light_set), "vkAllocateDescriptorSets (light)");
-    VkDescriptorBufferInfo buffer_info{f.light.get(), 0, sizeof(LightUniforms)};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = f.light_set;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    write.pBufferInfo = &buffer_info;
-    vkUpdateDescriptorSets(d, 1, &write, 0, nullptr);
+    const VkDescriptorBufferInfo buffer_infos[2] = {{f.light.get(), 0, sizeof(LightUniforms)},
+                                                    {f.views->buffer().get(), 0, f.views->slot_bytes()}};
+    VkWriteDescriptorSet writes[2];
+    for (uint32_t b = 0; b < 2; ++b) {
+      writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      writes[b].dstSet = f.light_set;
+      writes[b].dstBinding = b;
+      writes[b].descriptorCount = 1;
+      writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+      writes[b].pBufferInfo = &buffer_infos[b];
+    }
+    vkUpdateDescriptorSets(d, 2, writes, 0, nullptr);
 
     const VkDescriptorSetLayout avatar_layout = impl_->avatar_pipeline.frame_set_layout();
     set_alloc.pSetLayouts = &avatar_layout;
     vk_check(vkAllocateDescriptorSets(d, &set_alloc, &f.avatar.set), "vkAllocateDescriptorSets (avatar frame)");
   }
   impl_->scene = std::make_unique<GpuScene>();
+  set_stereo_mode(StereoMode::automatic);
+}
+
+void Renderer::set_stereo_mode(StereoMode mode) {
+  if (mode == StereoMode::automatic) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(device_.physical_device(), &properties);
+    mode = driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE ? StereoMode::layer_by_layer : StereoMode::multiview;
+  }
+  stereo_mode_ = mode;
 }
 
 Renderer::~Renderer() {
@@ -217,8 +239,17 @@ bool Renderer::set_avatars(std::span<const AvatarInstance> avatars) {
   return true;
 }
 
+VkResult Renderer::render_stereo(const View& left, const View& right, const OffscreenTarget& target) {
+  ViewTarget eyes[2] = {{left, &target}, {right, &target}};
+  eyes[0].view.target_layer = 0;
+  eyes[1].view.target_layer = 1;
+  return render(eyes);
+}
+
 VkResult Renderer::render(std::span<const ViewTarget> views) {
   try {
+    std::vector<RenderPassViews> passes = group_into_passes(views);
+    if (stereo_mode_ == StereoMode::layer_by_layer) passes = split_into_layers(passes);
     frame_slot_ = (frame_slot_ + 1) % frames_in_flight;
     Frame& f = impl_->frames[frame_slot_];
     const VkDevice d = device_.device();
@@ -235,13 +266,22 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
                                  glm::vec4(light.ambient, 0.0f)};
     std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
     flush_host_writes(device_, f.light);
-    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, f.light, impl_->scene->avatars, impl_->avatars);
+    std::vector<uint32_t> views_offsets;
+    for (size_t p = 0; p < passes.size(); ++p) {
+      const TargetDesc& desc = passes[p].target->desc();
+      views_offsets.push_back(f.views->write(static_cast<uint32_t>(p),
+                                             gpu_views({passes[p].views.data(), passes[p].view_count}, desc.width_px,
+                                                       desc.height_px)));
+    }
+    f.views->flush(device_);
+    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, f.light, f.views->buffer(), f.views->slot_bytes(),
+                                          impl_->scene->avatars, impl_->avatars);
 
     vk_check(vkResetCommandPool(d, f.pool.get(), 0), "vkResetCommandPool (frame)");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vk_check(vkBeginCommandBuffer(f.commands, &begin), "vkBeginCommandBuffer (frame)");
-    record(f.commands, views, f);
+    record(f.commands, passes, views_offsets, f);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 
     VkCommandBufferSubmitInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -255,7 +295,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
   } catch (const VulkanError& e) {
     last_error_ = e.what();
     return e.result;
-  } catch (const std::exception& e) {  // a view without a target
+  } catch (const std::exception& e) {  // views that do not fit their targets, too many passes
     last_error_ = e.what();
     return VK_ERROR_UNKNOWN;
   }
@@ -277,28 +317,31 @@ VkResult Renderer::finish() {
   return VK_SUCCESS;
 }
 
-void Renderer::record(VkCommandBuffer commands, std::span<const ViewTarget> views, const Frame& frame) {
+void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
+                      std::span<const uint32_t> views_offsets, const Frame& frame) {
   const GpuScene& scene = *impl_->scene;
   const VkDescriptorSet light_set = frame.light_set;
-  for (const ViewTarget& vt : views) {
-    if (vt.target == nullptr) throw std::invalid_argument("Renderer::render: a view has no target");
-    const OffscreenTarget& target = *vt.target;
+  for (size_t p = 0; p < passes.size(); ++p) {
+    const OffscreenTarget& target = *passes[p].target;
     const TargetDesc& desc = target.desc();
-    target.begin_rendering(commands, scene.clear_color);
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.pipeline(desc.samples));
+    const int layer = passes[p].layer;
+    const uint32_t view_mask = layer < 0 ? target.view_mask() : 0u;
+    if (layer < 0)
+      target.begin_rendering(commands, scene.clear_color);
+    else
+      target.begin_rendering_layer(commands, scene.clear_color, uint32_t(layer));
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.pipeline(desc.samples, view_mask));
     const VkViewport viewport{0.0f, 0.0f, float(desc.width_px), float(desc.height_px), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {desc.width_px, desc.height_px}};
     vkCmdSetViewport(commands, 0, 1, &viewport);
     vkCmdSetScissor(commands, 0, 1, &scissor);
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &light_set, 0,
-                            nullptr);
-    const glm::mat4 clip_from_world =
-        clip_from_view(vt.view.fov, vt.view.near_m, vt.view.far_m) * view_from_world(vt.view.world_from_view);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &light_set, 1,
+                            &views_offsets[p]);
     for (const MeshInstance& instance : scene.instances) {
       const GpuMesh& mesh = scene.meshes[instance.mesh];
       if (mesh.index_count == 0) continue;
       DrawConstants c{};
-      c.clip_from_object = clip_from_world * instance.world_from_object;
+      c.world_from_object = instance.world_from_object;
       const glm::mat3 normals = glm::transpose(glm::inverse(glm::mat3(instance.world_from_object)));
       for (int i = 0; i < 3; ++i) c.world_from_object_normals[i] = glm::vec4(normals[i], 0.0f);
       c.base_color = scene.materials[instance.material].base_color;
@@ -309,8 +352,12 @@ void Renderer::record(VkCommandBuffer commands, std::span<const ViewTarget> view
       vkCmdBindIndexBuffer(commands, mesh.buffer.get(), mesh.indices_offset, VK_INDEX_TYPE_UINT32);
       vkCmdDrawIndexed(commands, mesh.index_count, 1, 0, 0, 0);
     }
-    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, vt.view, desc);
-    target.end_rendering(commands);
+    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offsets[p], desc,
+                        view_mask);
+    if (layer < 0)
+      target.end_rendering(commands);
+    else
+      target.end_rendering_layer(commands, uint32_t(layer));
   }
 }
 

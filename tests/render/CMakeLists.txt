@@ -23,6 +23,7 @@ mesen_test(render_gpu_tests render
   avatar_pixels_test.cpp
   avatar_golden_test.cpp
   host_avatar_test.cpp
+  stereo_test.cpp
 )
 # The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
 target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_avatar mesen_avatar_test_files)

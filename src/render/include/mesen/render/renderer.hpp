@@ -1,5 +1,6 @@
-// Draws a Scene from any number of views, each into its own offscreen target, in one submission
-// per frame, with up to frames_in_flight frames on the GPU at once. Avatars are uploaded once
+// Draws a Scene from any number of views, each into its own offscreen target (a stereo target
+// takes two, one per layer, drawn in one multiview pass), in one submission per frame, with up
+// to frames_in_flight frames on the GPU at once. Avatars are uploaded once
 // (add_avatar) and posed every frame (set_avatars, or the scene's avatars).
 #pragma once
 
@@ -15,10 +16,19 @@
 
 namespace mesen::render {
 
+// A view and where it goes: a one-layer target, or layer view.target_layer of a stereo one.
 struct ViewTarget {
   View view;
   const OffscreenTarget* target = nullptr;
 };
+
+struct RenderPassViews;
+
+// How a stereo target is drawn: one multiview pass (viewMask 0b11, gl_ViewIndex picks the eye),
+// or one pass per layer. automatic is multiview except on Mesa's lavapipe, whose multiview
+// (bookworm's Mesa 22.3) clips triangles that cross the sides of the view frustum wrongly: a
+// floor larger than the picture vanishes from one eye (tests/render/stereo_test.cpp shows it).
+enum class StereoMode { automatic, multiview, layer_by_layer };
 
 class Renderer {
  public:
@@ -40,21 +50,30 @@ class Renderer {
   bool set_avatars(std::span<const AvatarInstance> avatars);
   // Records and submits one frame. Per frame, so no exceptions: VK_SUCCESS, or the failing
   // call's result with last_error() saying which call.
+  // A stereo target needs exactly one view per layer; views that break that fail the frame
+  // (VK_ERROR_UNKNOWN, last_error() naming the view) before anything is recorded.
   VkResult render(std::span<const ViewTarget> views);
+  // One frame of one stereo target (two layers): left into layer 0, right into layer 1.
+  VkResult render_stereo(const View& left, const View& right, const OffscreenTarget& target);
   // Waits for every submitted frame (before reading a target back).
   VkResult finish();
   const std::string& last_error() const { return last_error_; }
+  // From the next render on; stereo_mode() says what automatic chose on this device.
+  void set_stereo_mode(StereoMode mode);
+  StereoMode stereo_mode() const { return stereo_mode_; }
 
  private:
   struct Frame;
   struct GpuScene;
-  void record(VkCommandBuffer commands, std::span<const ViewTarget> views, const Frame& frame);
+  void record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
+              std::span<const uint32_t> views_offsets, const Frame& frame);
 
   Device& device_;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   DeletionQueue deletion_{frames_in_flight};
   uint32_t frame_slot_ = 0;
+  StereoMode stereo_mode_ = StereoMode::multiview;
   std::string last_error_;
 };
 

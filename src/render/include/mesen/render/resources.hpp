@@ -32,6 +32,7 @@ struct ImageDesc {
   VkImageUsageFlags usage = 0;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  uint32_t layers = 1;  // array layers; more than 1 gets a 2D_ARRAY view of all of them
 };
 
 struct Image {
@@ -43,7 +44,7 @@ struct Image {
   VkImage get() const { return image.get(); }
 };
 
-// A 2D, one-level, one-layer, optimal-tiling image in device-local memory with a view.
+// A 2D, one-level, optimal-tiling image (desc.layers layers) in device-local memory with a view.
 Image make_image(Device& device, const ImageDesc& desc, const std::string& what);
 
 }  // namespace mesen::render
