@@ -14,6 +14,15 @@ target_sources(mesen_gazesim PRIVATE
 )
 target_link_libraries(mesen_gazesim PRIVATE PkgConfig::CAIRO)
 
+# The talk show as a picture (set, seated avatars, cameras) for render, render-bench and tests.
+add_library(mesen_showrender
+  showrender/show_scene.cpp
+  showrender/render_args.cpp
+)
+target_include_directories(mesen_showrender PUBLIC .)
+target_link_libraries(mesen_showrender PUBLIC mesen_broadcast mesen_show mesen_render PRIVATE mesen_warnings)
+target_compile_definitions(mesen_showrender PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+
 add_executable(mesen
   main.cpp
   commands/gaze_split.cpp
@@ -23,8 +32,10 @@ add_executable(mesen
   commands/make_conversation.cpp
   commands/sim_runtime.cpp
   commands/avatar_info.cpp
+  commands/render.cpp
+  commands/render_bench.cpp
 )
-target_link_libraries(mesen PRIVATE mesen_gazesim mesen_avatar CLI11::CLI11 fmt::fmt mesen_warnings)
+target_link_libraries(mesen PRIVATE mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
 target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   mesen::app::add_make_conversation_command(app);
   mesen::app::add_sim_runtime_command(app);
   mesen::app::add_avatar_info_command(app);
+  mesen::app::add_render_command(app);
+  mesen::app::add_render_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

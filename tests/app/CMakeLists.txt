@@ -116,3 +116,54 @@ if(EXISTS ${GLTF2})
   mesen_cli_test(avatar_info_recursive FAILS ${MESEN} avatar-info ${GLTF2}/RecursiveNodes/RecursiveNodes.gltf
                  MATCH "RecursiveNodes.gltf': its nodes form a cycle")
 endif()
+
+# render and render-bench: every bad argument gives one line naming it, before any GPU work.
+set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR})
+mesen_cli_test(render_help OK ${MESEN} render --help MATCH "--time.*static for now.*--expression.*--look-yaw.*is replaced")
+mesen_cli_test(render_needs_out FAILS ${MESEN} render MATCH "--out is required")
+mesen_cli_test(render_bad_size FAILS ${MESEN} render --size 1280by720 --out ${OUTDIR}/x.png
+               MATCH "^mesen: --size '1280by720': expected WIDTHxHEIGHT in pixels, as in 1280x720\n$")
+mesen_cli_test(render_zero_size FAILS ${MESEN} render --size 0x720 --out ${OUTDIR}/x.png
+               MATCH "--size '0x720': the width must be 1…8192 px")
+mesen_cli_test(render_huge_size FAILS ${MESEN} render --size 1280x9000 --out ${OUTDIR}/x.png
+               MATCH "--size '1280x9000': the height must be 1…8192 px")
+mesen_cli_test(render_bad_weight FAILS ${MESEN} render --expression aa=1.5 --out ${OUTDIR}/x.png
+               MATCH "--expression 'aa=1.5': weight 1.5 of aa is outside 0…1")
+mesen_cli_test(render_weight_not_number FAILS ${MESEN} render --expression blink=lots --out ${OUTDIR}/x.png
+               MATCH "--expression 'blink=lots': weight 'lots' of blink is not a number")
+mesen_cli_test(render_expression_no_weight FAILS ${MESEN} render --expression aa,blink=1 --out ${OUTDIR}/x.png
+               MATCH "--expression 'aa,blink=1': 'aa' is not name=weight")
+mesen_cli_test(render_expression_twice FAILS ${MESEN} render --expression aa=1,aa=0 --out ${OUTDIR}/x.png
+               MATCH "aa is given twice")
+mesen_cli_test(render_unknown_expression FAILS ${MESEN} render --expression aa=1,wink=1 --out ${OUTDIR}/x.png
+               MATCH "--expression 'wink': avatar '.*host.vrm' has no such expression \\(it has: .*aa .*blink")
+mesen_cli_test(render_unknown_camera FAILS ${MESEN} render --camera crane --out ${OUTDIR}/x.png
+               MATCH "camera 'crane': the set has no such camera \\(it has: wide, twoshot, closeup-a, closeup-b\\)")
+mesen_cli_test(render_bad_look FAILS ${MESEN} render --look-yaw 120 --out ${OUTDIR}/x.png MATCH "--look-yaw: Value 120 not in range")
+mesen_cli_test(render_bad_time FAILS ${MESEN} render --time -1 --out ${OUTDIR}/x.png MATCH "--time")
+mesen_cli_test(render_out_folder_missing FAILS ${MESEN} render --out /nonexistent/dir/x.png
+               MATCH "--out '/nonexistent/dir/x.png': folder '/nonexistent/dir' does not exist")
+mesen_cli_test(render_out_not_png FAILS ${MESEN} render --out ${OUTDIR}/x.jpg MATCH "x.jpg': the picture is PNG")
+mesen_cli_test(render_missing_avatar FAILS ${MESEN} render --avatar /nonexistent.vrm --out ${OUTDIR}/x.png
+               MATCH "avatar file '/nonexistent.vrm': cannot open it")
+mesen_cli_test(render_three_avatars FAILS ${MESEN} render --avatar a.vrm --avatar b.vrm --avatar c.vrm --out ${OUTDIR}/x.png
+               MATCH "--avatar given 3 times: the set has 2 seats")
+# A glTF file without seat anchors (the test avatar) as the set.
+mesen_cli_test(render_set_without_seats FAILS ${MESEN} render --set ${AVATARS}/test_plain.glb --out ${OUTDIR}/x.png
+               MATCH "set file '.*test_plain.glb': no node 'seat_a'")
+mesen_cli_test(render_bench_help OK ${MESEN} render-bench --help MATCH "--stereo.*--frames.*multiview")
+mesen_cli_test(render_bench_bad_size FAILS ${MESEN} render-bench --size 12x MATCH "--size '12x': expected WIDTHxHEIGHT")
+
+# Rendering on lavapipe (label render): a PNG of the asked size; the picture's content is
+# checked against the set's anchors in tests/show.
+add_test(NAME cli.render_default
+         COMMAND ${CMAKE_COMMAND} -DMESEN=${MESEN} "-DRENDER_ARGS=--software|--size|200x120|--camera|twoshot"
+                 -DOUT=${OUTDIR}/render_default.png -DWIDTH=200 -DHEIGHT=120 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_png.cmake)
+add_test(NAME cli.render_one_avatar_expressions
+         COMMAND ${CMAKE_COMMAND} -DMESEN=${MESEN}
+                 "-DRENDER_ARGS=--software|--size|96x64|--camera|closeup-a|--avatar|${PROJECT_SOURCE_DIR}/assets/avatars/guest.vrm|--expression|aa=0.8,blink=1|--look-yaw|20|--time|1.5"
+                 -DOUT=${OUTDIR}/render_one.png -DWIDTH=96 -DHEIGHT=64 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_png.cmake)
+set_tests_properties(cli.render_default cli.render_one_avatar_expressions PROPERTIES LABELS "cli;render")
+mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x36 --frames 2
+               MATCH "render-bench on llvmpipe.*\n64x36 +[0-9.]+ +[0-9.]+ +[0-9.]+\n")
+set_tests_properties(cli.render_bench_small PROPERTIES LABELS "cli;render")

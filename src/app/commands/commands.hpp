@@ -12,5 +12,7 @@ void add_audio_devices_command(CLI::App& app);
 void add_make_conversation_command(CLI::App& app);
 void add_sim_runtime_command(CLI::App& app);
 void add_avatar_info_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_render_bench_command(CLI::App& app);
 
 }  // namespace mesen::app

@@ -1,0 +1,96 @@
+// `mesen render`: one picture of the talk show (the set and its seated avatars) from one of the
+// set's broadcast cameras, written as PNG.
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "commands/commands.hpp"
+#include "mesen/render/device.hpp"
+#include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/png_file.hpp"
+#include "mesen/render/renderer.hpp"
+#include "mesen/render/vk_check.hpp"
+#include "showrender/render_args.hpp"
+#include "showrender/show_scene.hpp"
+
+namespace mesen::app {
+namespace {
+
+struct Args {
+  std::vector<std::string> avatars;
+  std::string set = bundled_set_path();
+  std::string camera = "wide";
+  std::string expressions;
+  std::string size = "1280x720";
+  std::string out;
+  double time_s = 0.0;
+  float look_yaw_deg = 0.0f, look_pitch_deg = 0.0f;
+  bool software = false;
+};
+
+void check_out(const std::string& out) {
+  const std::filesystem::path path(out);
+  if (path.extension() != ".png") throw std::runtime_error(fmt::format("--out '{}': the picture is PNG: name it *.png", out));
+  const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  if (!std::filesystem::is_directory(folder))
+    throw std::runtime_error(fmt::format("--out '{}': folder '{}' does not exist (make it first)", out, folder.string()));
+}
+
+void run(const Args& args) {
+  // Every argument is checked before the GPU is touched: a typo costs no device start-up.
+  check_out(args.out);
+  const PictureSize size = parse_picture_size(args.size);
+  PoseOptions pose_options;
+  if (!args.expressions.empty()) pose_options.expressions = parse_expression_list(args.expressions);
+  pose_options.look = {args.look_yaw_deg, args.look_pitch_deg};
+  pose_options.time_s = args.time_s;
+
+  const ShowModels models = load_show_models(args.set, args.avatars.empty() ? bundled_avatar_paths() : args.avatars);
+  const broadcast::CameraPreset& camera = broadcast::find_preset(models.cameras, args.camera);
+  check_expressions(models, pose_options);
+
+  render::DeviceOptions device_options;
+  if (args.software) device_options.preference = render::DevicePreference::software_only;
+  render::Device device(device_options);
+  render::Renderer renderer(device);
+  renderer.set_scene(upload_show(renderer, models, seated_poses(models, pose_options)));
+  const render::OffscreenTarget target(device, {size.width_px, size.height_px, VK_SAMPLE_COUNT_4_BIT});
+  const render::ViewTarget view{broadcast::preset_view(camera, float(size.width_px) / float(size.height_px)), &target};
+  if (const VkResult r = renderer.render({&view, 1}); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
+  if (const VkResult r = renderer.finish(); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
+  render::write_png(args.out, render::read_rgba8(device, target));
+  fmt::print("wrote {} ({}x{}, camera {}, {} avatar{}) on {}\n", args.out, size.width_px, size.height_px, camera.name,
+             models.avatars.size(), models.avatars.size() == 1 ? "" : "s", device.name());
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("render", "Render one picture of the talk show from a broadcast camera to PNG");
+  cmd->footer(
+      "Without --avatar it seats the bundled host (seat a) and guest (seat b) on the bundled set; one --avatar\n"
+      "puts that avatar alone in seat a, a second one goes to seat b. Each sits with its hips on its seat's\n"
+      "hips anchor, facing its partner. --expression and --look-* apply to every avatar. Cameras are the\n"
+      "set's glTF camera nodes camera_<name> (closeup-a frames seat a). An existing --out file is replaced\n"
+      "(re-rendering a frame is the usual case).");
+  cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar; give it twice for two (seat a, then seat b)");
+  cmd->add_option("--set", args->set, "the set (glTF with seat_a, seat_b and camera nodes)")->capture_default_str();
+  cmd->add_option("--camera", args->camera, "wide, twoshot, closeup-a, closeup-b (the set's cameras)")->capture_default_str();
+  cmd->add_option("--time", args->time_s, "show time [s]; the pose is static for now (idle motion comes later)")
+      ->check(CLI::Range(0.0, 1e6))->capture_default_str();
+  cmd->add_option("--expression", args->expressions, "expression weights name=weight,… (0…1), as in aa=0.8,blink=1");
+  cmd->add_option("--look-yaw", args->look_yaw_deg, "eyes' yaw from the head [deg], + to the avatar's left (lookAt range maps apply)")
+      ->check(CLI::Range(-90.0f, 90.0f))->capture_default_str();
+  cmd->add_option("--look-pitch", args->look_pitch_deg, "eyes' pitch from the head [deg], + up")
+      ->check(CLI::Range(-90.0f, 90.0f))->capture_default_str();
+  cmd->add_option("--size", args->size, "picture size WIDTHxHEIGHT [px], each side 1…8192")->capture_default_str();
+  cmd->add_option("--out", args->out, "the PNG to write (its folder must exist; an existing file is replaced)")->required();
+  cmd->add_flag("--software", args->software, "render on the CPU (lavapipe), the device golden images are made on");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace mesen::app

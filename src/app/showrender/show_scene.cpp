@@ -1,0 +1,65 @@
+// Loading, seating and uploading the talk show.
+#include "show_scene.hpp"
+
+#include <stdexcept>
+
+#include "mesen/avatar/load.hpp"
+#include "mesen/show/seating.hpp"
+
+namespace mesen::app {
+
+std::string bundled_set_path() { return std::string(MESEN_ASSET_DIR) + "/set/studio.glb"; }
+std::vector<std::string> bundled_avatar_paths() {
+  return {std::string(MESEN_ASSET_DIR) + "/avatars/host.vrm", std::string(MESEN_ASSET_DIR) + "/avatars/guest.vrm"};
+}
+
+ShowModels load_show_models(const std::string& set_path, const std::vector<std::string>& avatar_paths) {
+  if (avatar_paths.size() > show::kSeatCount)
+    throw std::runtime_error("--avatar given " + std::to_string(avatar_paths.size()) + " times: the set has " +
+                             std::to_string(show::kSeatCount) + " seats");
+  ShowModels models{show::load_studio_set(set_path), {}, {}};
+  for (const std::string& path : avatar_paths) models.avatars.push_back(avatar::load_avatar(path));
+  models.cameras = broadcast::camera_presets(models.set);
+  return models;
+}
+
+void check_expressions(const ShowModels& models, const PoseOptions& options) {
+  for (const avatar::AvatarModel& model : models.avatars) {
+    for (const auto& [name, weight] : options.expressions) {
+      if (model.find_expression(name) >= 0) continue;
+      std::string known;
+      for (const avatar::Expression& e : model.expressions) known += (known.empty() ? "" : " ") + e.name;
+      throw std::runtime_error("--expression '" + name + "': avatar '" + model.source + "' has no such expression (it has: " +
+                               (known.empty() ? "none" : known) + ")");
+    }
+  }
+}
+
+std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const PoseOptions& options) {
+  std::vector<avatar::AvatarPose> poses;
+  for (size_t k = 0; k < models.avatars.size(); ++k) {
+    avatar::AvatarPose pose;
+    pose.world_from_model = show::world_from_model_at_seat(models.avatars[k], models.set.world_from_seat_hips[k]);
+    show::add_seated_pose(pose);
+    for (const auto& [name, weight] : options.expressions) pose.expression_weights[name] = weight;
+    pose.look = options.look;
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+render::Scene upload_show(render::Renderer& renderer, const ShowModels& models, const std::vector<avatar::AvatarPose>& poses) {
+  render::Scene scene;
+  scene.avatars.push_back({renderer.add_avatar(models.set.model), avatar::AvatarPose{}});
+  for (size_t k = 0; k < models.avatars.size(); ++k)
+    scene.avatars.push_back({renderer.add_avatar(models.avatars[k]), poses.at(k)});
+  scene.light.direction_world = models.set.light.travel_world;
+  scene.light.color = glm::vec3(1.0f);
+  // The set's spots and house light are not drawn one by one yet (one directional light): a
+  // studio-bright ambient stands in for them.
+  scene.light.ambient = glm::vec3(0.35f);
+  scene.clear_color = {0.01f, 0.01f, 0.015f, 1.0f};
+  return scene;
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,12 @@
+# The show layer's set and seating (CPU only, label unit) and the talk show drawn on lavapipe
+# under the Khronos validation layer (label render).
+mesen_test(show_unit_tests unit
+  studio_set_test.cpp
+  seating_test.cpp
+  camera_presets_test.cpp
+)
+target_link_libraries(show_unit_tests PRIVATE mesen_show mesen_broadcast)
+target_compile_definitions(show_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+mesen_test(show_render_tests render show_render_test.cpp)
+target_link_libraries(show_render_tests PRIVATE mesen_showrender)
