@@ -1,16 +1,13 @@
 // What avatar.vert, mtoon.frag and pbr.frag share: the per-frame set (light, joint matrices,
-// active morph targets, materials, the pass's views), the avatar's morph deltas and the per-draw
+// active morph targets, materials, the pass's views, the shadow map), the avatar's morph deltas and the per-draw
 // push constants. The including shader enables GL_EXT_multiview (views.glsl).
 // Mirrored on the CPU by src/render/avatar_pipeline.hpp (std430 / std140 layouts).
 
 #define VIEWS_BINDING 4
 #include "views.glsl"
 
-layout(set = 0, binding = 0) uniform Light {
-  vec4 direction_world;  // the way the light travels, unit length
-  vec4 color;            // linear RGB
-  vec4 ambient;          // linear RGB
-} light;
+#define SHADOW_BINDING 5
+#include "light.glsl"
 
 // world_from_bind per joint of every skin of every avatar this frame (the avatar's root
 // transform folded in on the CPU); a rigid mesh node takes one slot with world_from_node.

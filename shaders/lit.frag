@@ -1,12 +1,10 @@
 #version 450
-// One directional light: Lambert's cosine law plus a constant ambient term, in linear colour
-// (the sRGB target encodes on write).
+#extension GL_GOOGLE_include_directive : require
+// One directional light: Lambert's cosine law, times the light's visibility from the shadow
+// map, plus a constant ambient term, in linear colour (the sRGB target encodes on write).
 
-layout(set = 0, binding = 0) uniform Light {
-  vec4 direction_world;  // the way the light travels, unit length
-  vec4 color;            // linear RGB
-  vec4 ambient;          // linear RGB
-} light;
+#define SHADOW_BINDING 2
+#include "light.glsl"
 
 layout(location = 0) in vec3 normal_world;
 layout(location = 1) in vec4 albedo;
@@ -17,5 +15,6 @@ layout(location = 0) out vec4 color;
 void main() {
   const vec3 n = normalize(normal_world);
   const float lambert = max(dot(n, -light.direction_world.xyz), 0.0);
-  color = vec4(albedo.rgb * (light.ambient.rgb + light.color.rgb * lambert), albedo.a);
+  const float visibility = lambert > 0.0 ? light_visibility(position_world, n) : 0.0;
+  color = vec4(albedo.rgb * (light.ambient.rgb + light.color.rgb * lambert * visibility), albedo.a);
 }

@@ -37,7 +37,12 @@ void main() {
   const vec3 to_eye = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
 
   const vec3 shade = m.shade_color.rgb * texture(shade_multiply_texture, uv).rgb;
-  const float shading = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x);
+  // In the shadow the ramp goes to the shade colour (MToon's colour for where the light does not
+  // reach): the ramp is scaled by the light's visibility. The outline hull, outside the surface,
+  // is not looked up.
+  const float visibility = outline ? 1.0 : light_visibility(position_world, n);
+  const float shading =
+      linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x) * visibility;
   const vec3 direct = mix(shade, lit.rgb, shading) * light.color.rgb;
   const vec3 gi = lit.rgb * light.ambient.rgb;
   const vec3 lighting = direct + gi;

@@ -4,7 +4,7 @@
 // glTF metallic-roughness materials, approximately (glTF 2.0 Appendix B, simplified): Lambert
 // diffuse for the dielectric part, a normalised Blinn-Phong lobe whose exponent comes from the
 // roughness with Schlick's Fresnel from F0 = mix(0.04, base, metallic), one directional light
-// plus a uniform ambient; KHR_materials_unlit shows the base colour as it is. Linear colour.
+// (shadowed through its map) plus a uniform ambient; KHR_materials_unlit shows the base colour as it is. Linear colour.
 
 #include "avatar_interface.glsl"
 
@@ -46,7 +46,8 @@ void main() {
   const float shininess = max(2.0 / (alpha * alpha) - 2.0, 1.0);
   const float specular = (shininess + 8.0) / 8.0 * pow(max(dot(n, h), 0.0), shininess);
   const vec3 diffuse = (1.0 - fresnel) * (1.0 - metallic) * base.rgb;
-  const vec3 direct = (diffuse + fresnel * specular) * n_dot_l * light.color.rgb;
+  const float visibility = n_dot_l > 0.0 ? light_visibility(position_world, n) : 0.0;
+  const vec3 direct = (diffuse + fresnel * specular) * n_dot_l * visibility * light.color.rgb;
   const vec3 ambient = mix(base.rgb, f0, metallic) * light.ambient.rgb;
   color = vec4(direct + ambient + emissive, m.outline_width.z > 0.5 ? base.a : 1.0);
 }

@@ -8,7 +8,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED DOC "glslang-tools: com
 
 # shaders/*.{vert,frag} → SPIR-V words in a C header each (glslangValidator --vn), included by
 # shader_code.cpp: the shaders are part of the binary and never read at run time. Shaders
-# #include avatar_interface.glsl and views.glsl (GL_GOOGLE_include_directive), so every shader
+# #include avatar_interface.glsl, views.glsl and light.glsl (GL_GOOGLE_include_directive), so every shader
 # depends on them.
 set(MESEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(MESEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
@@ -20,7 +20,7 @@ foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag)
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 --quiet --vn ${symbol} -o ${header} ${MESEN_SHADER_DIR}/${shader}
-    DEPENDS ${MESEN_SHADER_DIR}/${shader} ${MESEN_SHADER_DIR}/avatar_interface.glsl ${MESEN_SHADER_DIR}/views.glsl
+    DEPENDS ${MESEN_SHADER_DIR}/${shader} ${MESEN_SHADER_DIR}/avatar_interface.glsl ${MESEN_SHADER_DIR}/views.glsl ${MESEN_SHADER_DIR}/light.glsl
     COMMENT "glslangValidator ${shader}"
     VERBATIM)
   list(APPEND MESEN_SHADER_HEADERS ${header})
@@ -46,6 +46,8 @@ add_library(mesen_render
   gpu_avatar_materials.cpp
   avatar_frame.cpp
   view_slots.cpp
+  shadow_fit.cpp
+  shadow_map.cpp
   render_passes.cpp
   renderer.cpp
   ${MESEN_SHADER_HEADERS}

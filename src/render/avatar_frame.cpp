@@ -2,6 +2,7 @@
 #include "avatar_frame.hpp"
 
 #include "mesen/render/vk_check.hpp"
+#include "shadow_map.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -26,14 +27,14 @@ void write(Device& device, const Buffer& buffer, const std::vector<T>& values) {
   flush_host_writes(device, buffer);
 }
 
-void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const Buffer& light, const Buffer& views,
-                     VkDeviceSize views_range) {
-  const VkDescriptorBufferInfo infos[5] = {{light.get(), 0, VK_WHOLE_SIZE},
+void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const FrameBindings& bindings) {
+  const VkDescriptorBufferInfo infos[5] = {{bindings.light->get(), 0, VK_WHOLE_SIZE},
                                            {frame.joints.get(), 0, VK_WHOLE_SIZE},
                                            {frame.morphs.get(), 0, VK_WHOLE_SIZE},
                                            {frame.materials.get(), 0, VK_WHOLE_SIZE},
-                                           {views.get(), 0, views_range}};
-  VkWriteDescriptorSet writes[5];
+                                           {bindings.views->get(), 0, bindings.views_range}};
+  const VkDescriptorImageInfo shadow{bindings.shadow_sampler, bindings.shadow_map, ShadowMap::read_layout};
+  VkWriteDescriptorSet writes[6];
   for (uint32_t b = 0; b < 5; ++b) {
     writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[b].dstSet = frame.set;
@@ -44,7 +45,13 @@ void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const Buff
                                         : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[b].pBufferInfo = &infos[b];
   }
-  vkUpdateDescriptorSets(device.device(), 5, writes, 0, nullptr);
+  writes[5] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  writes[5].dstSet = frame.set;
+  writes[5].dstBinding = 5;
+  writes[5].descriptorCount = 1;
+  writes[5].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[5].pImageInfo = &shadow;
+  vkUpdateDescriptorSets(device.device(), 6, writes, 0, nullptr);
 }
 
 bool has_outline(const avatar::Material& m) {
@@ -76,10 +83,10 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
   return g;
 }
 
-std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Buffer& light,
-                                             const Buffer& views, VkDeviceSize views_range,
+std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
                                              std::span<const AvatarInstance> instances,
-                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars) {
+                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
+                                             WorldBounds& bounds_world) {
   std::vector<glm::mat4> joints;
   std::vector<ActiveMorph> morphs;
   std::vector<GpuMaterial> materials;
@@ -89,6 +96,15 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
     const avatar::AvatarModel& model = gpu.model;
     const avatar::EvaluatedPose pose = avatar::evaluate_pose(model, instance.pose);
     const glm::mat4& world_from_model = instance.pose.world_from_model;
+    // Bones lie inside the body; 0.3 m round them covers a head, hair or a hand's fingertips.
+    WorldBounds nodes;
+    for (const glm::mat4& model_from_node : pose.model_from_node)
+      nodes.add(glm::vec3(world_from_model * model_from_node[3]));
+    if (!nodes.empty()) {
+      nodes.add(nodes.min_m - glm::vec3(0.3f));
+      nodes.add(nodes.max_m + glm::vec3(0.3f));
+      bounds_world.add(nodes);
+    }
 
     std::vector<uint32_t> skin_base(model.skins.size());
     for (size_t s = 0; s < model.skins.size(); ++s) {
@@ -152,7 +168,7 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
   write(device, frame.morphs, morphs);
   write(device, frame.materials, materials);
   if (grown || !frame.set_written) {
-    write_frame_set(device, frame, light, views, views_range);
+    write_frame_set(device, frame, bindings);
     frame.set_written = true;
   }
   // Blended surfaces last, over everything opaque (glTF 2.0 §3.9.5); among themselves in
@@ -181,6 +197,36 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                                : d.double_sided                    ? VK_CULL_MODE_NONE
                                                                    : VK_CULL_MODE_BACK_BIT);
     vkCmdSetDepthWriteEnable(commands, d.depth_write ? VK_TRUE : VK_FALSE);
+    const GpuPrimitive& prim = *d.primitive;
+    const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
+    c.joint_base = d.joint_base;
+    c.morph_base = prim.morph_base;
+    c.vertex_count = prim.vertex_count;
+    c.active_base = d.active_base;
+    c.active_count = d.active_count;
+    c.material = d.material;
+    vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
+    const VkBuffer buffers[6] = {prim.buffer.get(), prim.buffer.get(), prim.buffer.get(),
+                                 prim.buffer.get(), prim.buffer.get(), prim.buffer.get()};
+    vkCmdBindVertexBuffers(commands, 0, 6, buffers, prim.offsets);
+    vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
+  }
+}
+
+void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                                const std::vector<AvatarDraw>& draws, uint32_t views_offset) {
+  if (draws.empty()) return;
+  const VkPipelineLayout layout = pipeline.layout();
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.shadow_pipeline());
+  vkCmdSetDepthWriteEnable(commands, VK_TRUE);
+  AvatarDrawConstants c{};
+  for (const AvatarDraw& d : draws) {
+    if (d.blend || d.shading == AvatarShading::outline) continue;  // see-through, and the hull: no casters
+    // One-sided surfaces cast with their back faces (their lit fronts never shadow themselves).
+    vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_FRONT_BIT);
     const GpuPrimitive& prim = *d.primitive;
     const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);

@@ -5,6 +5,7 @@
 
 #include "avatar_pipeline.hpp"
 #include "gpu_avatar.hpp"
+#include "shadow_fit.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/scene.hpp"
 #include "mesen/render/view.hpp"
@@ -44,16 +45,30 @@ GpuMaterial gpu_material(const avatar::Material& material, const avatar::Materia
 // Per frame, so nothing throws past a VkResult: every instance must name an avatar in `avatars`
 // (the renderer checks that when the instances are set). Throws VulkanError when a buffer
 // cannot grow.
-// `views` is the frame's view blocks (set 0 binding 4, a dynamic uniform buffer of views_range).
-std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Buffer& light,
-                                             const Buffer& views, VkDeviceSize views_range,
+// What set 0 binds besides the avatars' own buffers.
+struct FrameBindings {
+  const Buffer* light = nullptr;
+  const Buffer* views = nullptr;  // binding 4, a dynamic uniform buffer of views_range bytes
+  VkDeviceSize views_range = 0;
+  VkImageView shadow_map = VK_NULL_HANDLE;  // binding 5, in ShadowMap::read_layout
+  VkSampler shadow_sampler = VK_NULL_HANDLE;
+};
+
+// bounds_world grows round every posed avatar (its nodes, padded for the flesh round them), for
+// fitting the shadow map.
+std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
                                              std::span<const AvatarInstance> instances,
-                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars);
+                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
+                                             WorldBounds& bounds_world);
 
 // Records the draws for one pass inside its target's rendering (viewport and scissor set),
 // reading its views at views_offset (ViewSlots::write).
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          const std::vector<AvatarDraw>& draws, uint32_t views_offset, const TargetDesc& target,
                          uint32_t view_mask);
+// Records the shadow casters among the draws (opaque and masked surfaces, not outlines) inside
+// the shadow map's rendering, reading the light's view at views_offset.
+void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                                const std::vector<AvatarDraw>& draws, uint32_t views_offset);
 
 }  // namespace mesen::render

@@ -4,6 +4,7 @@
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "shader_code.hpp"
+#include "shadow_map.hpp"
 
 #include <vector>
 
@@ -34,7 +35,9 @@ AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
                                        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
                                        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr},
-                                       {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr}},
+                                       {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr},
+                                       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
                                       "vkCreateDescriptorSetLayout (avatar frame)");
   avatar_set_layout_ =
       make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
@@ -61,6 +64,16 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
                                     uint32_t view_mask) {
   const auto key = std::make_tuple(samples, shading, blend, view_mask);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
+  return pipelines_.emplace(key, make(samples, shading, blend, view_mask, false)).first->second.get();
+}
+
+VkPipeline AvatarPipeline::shadow_pipeline() {
+  if (!shadow_) shadow_ = make(VK_SAMPLE_COUNT_1_BIT, AvatarShading::pbr, false, 0, true);
+  return shadow_.get();
+}
+
+UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
+                                    uint32_t view_mask, bool depth_only) {
 
   const VkBool32 outline = shading == AvatarShading::outline ? VK_TRUE : VK_FALSE;
   const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
@@ -100,6 +113,11 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
   raster.cullMode = VK_CULL_MODE_BACK_BIT;  // dynamic: set per draw
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;  // as mesh_pipeline.cpp: clip_from_view flips y
   raster.lineWidth = 1.0f;
+  if (depth_only) {  // shadow_pipeline(), as MeshPipeline's
+    raster.depthBiasEnable = VK_TRUE;
+    raster.depthBiasConstantFactor = 1.0f;
+    raster.depthBiasSlopeFactor = 1.5f;
+  }
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = samples;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
@@ -120,7 +138,7 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
     blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
   }
   VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend_state.attachmentCount = 1;
+  blend_state.attachmentCount = depth_only ? 0 : 1;
   blend_state.pAttachments = &blend_attachment;
   const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
                                            VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE};
@@ -131,12 +149,12 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
   const VkFormat color_format = OffscreenTarget::color_format;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.viewMask = view_mask;  // must equal the pass's (OffscreenTarget::view_mask)
-  rendering.colorAttachmentCount = 1;
+  rendering.colorAttachmentCount = depth_only ? 0 : 1;
   rendering.pColorAttachmentFormats = &color_format;
-  rendering.depthAttachmentFormat = OffscreenTarget::depth_format;
+  rendering.depthAttachmentFormat = depth_only ? ShadowMap::format : OffscreenTarget::depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = 2;
+  info.stageCount = depth_only ? 1 : 2;  // depth only: no fragment shader
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &input_assembly;
@@ -150,7 +168,7 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
   VkPipeline pipeline = VK_NULL_HANDLE;
   vk_check(vkCreateGraphicsPipelines(device_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
            "vkCreateGraphicsPipelines (avatars)");
-  return pipelines_.emplace(key, UniquePipeline(device_.device(), pipeline)).first->second.get();
+  return UniquePipeline(device_.device(), pipeline);
 }
 
 }  // namespace mesen::render

@@ -50,7 +50,7 @@ struct ActiveMorph {
 enum class AvatarShading { pbr, mtoon, outline };
 
 // Set 0 (per frame): 0 light uniforms, 1 joint matrices, 2 active morphs, 3 materials, 4 the
-// pass's views (dynamic uniform buffer, view_slots.hpp).
+// pass's views (dynamic uniform buffer, view_slots.hpp), 5 the shadow map.
 // Set 1 (per avatar): 0 morph deltas. Set 2 (per material): 0 base colour, 1 shade multiply,
 // 2 metallic-roughness, 3 emissive textures.
 class AvatarPipeline {
@@ -61,6 +61,9 @@ class AvatarPipeline {
 
   // Made on first use.
   VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask);
+  // Depth only into ShadowMap's format, skinned and morphed as the views see it, with a
+  // slope-scaled bias; cull mode per draw (back faces only for one-sided materials).
+  VkPipeline shadow_pipeline();
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frame_set_layout() const { return frame_set_layout_.get(); }
   VkDescriptorSetLayout avatar_set_layout() const { return avatar_set_layout_.get(); }
@@ -76,6 +79,10 @@ class AvatarPipeline {
   UniqueDescriptorSetLayout material_set_layout_;
   UniquePipelineLayout layout_;
   std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t>, UniquePipeline> pipelines_;
+  UniquePipeline shadow_;
+
+  UniquePipeline make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask,
+                      bool depth_only);
 };
 
 }  // namespace mesen::render

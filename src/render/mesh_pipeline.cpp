@@ -4,6 +4,7 @@
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "shader_code.hpp"
+#include "shadow_map.hpp"
 
 namespace mesen::render {
 MeshPipeline::MeshPipeline(Device& device) : device_(device) {
@@ -11,12 +12,13 @@ MeshPipeline::MeshPipeline(Device& device) : device_(device) {
   vertex_ = make_shader_module(d, mesh_vert_spirv(), "vkCreateShaderModule (mesh.vert)");
   fragment_ = make_shader_module(d, lit_frag_spirv(), "vkCreateShaderModule (lit.frag)");
 
-  const VkDescriptorSetLayoutBinding bindings[2] = {
+  const VkDescriptorSetLayoutBinding bindings[3] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-       nullptr}};
+       nullptr},
+      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 2;
+  set_info.bindingCount = 3;
   set_info.pBindings = bindings;
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   vk_check(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout (light)");
@@ -36,6 +38,15 @@ MeshPipeline::MeshPipeline(Device& device) : device_(device) {
 VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_mask) {
   const auto key = std::make_pair(samples, view_mask);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
+  return pipelines_.emplace(key, make(samples, view_mask, false)).first->second.get();
+}
+
+VkPipeline MeshPipeline::shadow_pipeline() {
+  if (!shadow_) shadow_ = make(VK_SAMPLE_COUNT_1_BIT, 0, true);
+  return shadow_.get();
+}
+
+UniquePipeline MeshPipeline::make(VkSampleCountFlagBits samples, uint32_t view_mask, bool depth_only) {
 
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -69,6 +80,12 @@ VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_m
   // because clip_from_view flips y (spec 28.7.1: the winding is taken in framebuffer coordinates).
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
+  if (depth_only) {  // shadow_pipeline(): see mesh_pipeline.hpp
+    raster.cullMode = VK_CULL_MODE_FRONT_BIT;
+    raster.depthBiasEnable = VK_TRUE;
+    raster.depthBiasConstantFactor = 1.0f;
+    raster.depthBiasSlopeFactor = 1.5f;
+  }
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = samples;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
@@ -79,7 +96,7 @@ VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_m
   blend_attachment.colorWriteMask =
       VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
+  blend.attachmentCount = depth_only ? 0 : 1;
   blend.pAttachments = &blend_attachment;
   const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
@@ -89,12 +106,12 @@ VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_m
   const VkFormat color_format = OffscreenTarget::color_format;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.viewMask = view_mask;  // must equal the pass's (OffscreenTarget::view_mask)
-  rendering.colorAttachmentCount = 1;
+  rendering.colorAttachmentCount = depth_only ? 0 : 1;
   rendering.pColorAttachmentFormats = &color_format;
-  rendering.depthAttachmentFormat = OffscreenTarget::depth_format;
+  rendering.depthAttachmentFormat = depth_only ? ShadowMap::format : OffscreenTarget::depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = 2;
+  info.stageCount = depth_only ? 1 : 2;  // depth only: no fragment shader
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &input_assembly;
@@ -108,7 +125,7 @@ VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_m
   VkPipeline pipeline = VK_NULL_HANDLE;
   vk_check(vkCreateGraphicsPipelines(device_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
            "vkCreateGraphicsPipelines (meshes)");
-  return pipelines_.emplace(key, UniquePipeline(device_.device(), pipeline)).first->second.get();
+  return UniquePipeline(device_.device(), pipeline);
 }
 
 }  // namespace mesen::render

@@ -21,12 +21,14 @@ struct DrawConstants {
 };
 static_assert(sizeof(DrawConstants) == 128, "push constants must fit the 128 bytes every device has");
 
-// shaders/lit.frag's uniform block (set 0, binding 0); binding 1 is the pass's views
-// (view_slots.hpp, a dynamic uniform buffer).
+// shaders/light.glsl's uniform block (set 0, binding 0); binding 1 is the pass's views
+// (view_slots.hpp, a dynamic uniform buffer), binding 2 the shadow map.
 struct LightUniforms {
   glm::vec4 direction_world;
   glm::vec4 color;
   glm::vec4 ambient;
+  glm::mat4 texture_from_world;  // shadow_fit.hpp
+  glm::vec4 shadow;              // normal offset (m), one texel in texture units, 1 = on
 };
 
 // Vertex streams: binding 0 positions (vec3), 1 normals (vec3), 2 colours (vec4).
@@ -35,6 +37,9 @@ class MeshPipeline {
   explicit MeshPipeline(Device& device);
 
   VkPipeline pipeline(VkSampleCountFlagBits samples, uint32_t view_mask);  // made on first use
+  // Depth only, into ShadowMap's format, back faces only (the lit fronts are never their own
+  // casters) with a slope-scaled bias; made on first use.
+  VkPipeline shadow_pipeline();
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout light_set_layout() const { return set_layout_.get(); }
 
@@ -45,6 +50,9 @@ class MeshPipeline {
   UniqueDescriptorSetLayout set_layout_;
   UniquePipelineLayout layout_;
   std::map<std::pair<VkSampleCountFlagBits, uint32_t>, UniquePipeline> pipelines_;
+  UniquePipeline shadow_;
+
+  UniquePipeline make(VkSampleCountFlagBits samples, uint32_t view_mask, bool depth_only);
 };
 
 }  // namespace mesen::render

@@ -8,6 +8,8 @@
 #include "mesen/render/vk_check.hpp"
 #include "mesh_pipeline.hpp"
 #include "render_passes.hpp"
+#include "shadow_fit.hpp"
+#include "shadow_map.hpp"
 #include "view_slots.hpp"
 
 #include <glm/mat3x3.hpp>
@@ -27,6 +29,7 @@ struct GpuMesh {
   VkDeviceSize colors_offset = 0;
   VkDeviceSize indices_offset = 0;
   uint32_t index_count = 0;
+  WorldBounds bounds_object;  // for fitting the shadow map
 };
 
 struct Renderer::GpuScene {
@@ -51,9 +54,10 @@ struct Renderer::Frame {
 };
 
 struct Renderer::Impl {
-  explicit Impl(Device& device) : pipeline(device), avatar_pipeline(device) {}
+  explicit Impl(Device& device) : pipeline(device), avatar_pipeline(device), shadow_map(device) {}
   MeshPipeline pipeline;
   AvatarPipeline avatar_pipeline;
+  ShadowMap shadow_map;  // one for every frame in flight: the queue runs their passes in order
   std::vector<std::unique_ptr<GpuAvatar>> avatars;  // by handle; after the pipeline that laid out their sets
   UniqueDescriptorPool descriptor_pool;
   std::array<Frame, frames_in_flight> frames;
@@ -110,6 +114,7 @@ GpuMesh upload(Device& device, const Mesh& mesh, size_t index) {
   g.colors_offset = g.normals_offset + n * sizeof(glm::vec3);
   g.indices_offset = g.colors_offset + n * sizeof(glm::vec4);
   g.index_count = static_cast<uint32_t>(mesh.indices.size());
+  for (const glm::vec3& p : mesh.positions_object) g.bounds_object.add(p);
   const VkDeviceSize bytes = std::max<VkDeviceSize>(g.indices_offset + mesh.indices.size() * sizeof(uint32_t), 4);
   // Host-visible for now (lavapipe's memory is all host memory); a staging copy into
   // device-local memory is the step for discrete GPUs.
@@ -133,14 +138,15 @@ GpuMesh upload(Device& device, const Mesh& mesh, size_t index) {
 
 Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Impl>(device)) {
   const VkDevice d = device.device();
-  // Per frame: the light set (light uniforms, views) and the avatar set (them again, three
-  // storage buffers).
-  const VkDescriptorPoolSize pool_sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * frames_in_flight},
+  // Per frame: the light set (light uniforms, views, shadow map) and the avatar set (them again,
+  // three storage buffers).
+  const VkDescriptorPoolSize pool_sizes[4] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * frames_in_flight},
                                               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * frames_in_flight},
-                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames_in_flight}};
+                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames_in_flight},
+                                              {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * frames_in_flight}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 2 * frames_in_flight;
-  pool_info.poolSizeCount = 3;
+  pool_info.poolSizeCount = 4;
   pool_info.pPoolSizes = pool_sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   vk_check(vkCreateDescriptorPool(d, &pool_info, nullptr, &pool), "vkCreateDescriptorPool (frames)");
@@ -174,7 +180,9 @@ Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Imp
     vk_check(vkAllocateDescriptorSets(d, &set_alloc, &f.light_set), "vkAllocateDescriptorSets (light)");
     const VkDescriptorBufferInfo buffer_infos[2] = {{f.light.get(), 0, sizeof(LightUniforms)},
                                                     {f.views->buffer().get(), 0, f.views->slot_bytes()}};
-    VkWriteDescriptorSet writes[2];
+    const VkDescriptorImageInfo shadow_info{impl_->shadow_map.sampler(), impl_->shadow_map.view(),
+                                            ShadowMap::read_layout};
+    VkWriteDescriptorSet writes[3];
     for (uint32_t b = 0; b < 2; ++b) {
       writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
       writes[b].dstSet = f.light_set;
@@ -183,7 +191,13 @@ Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Imp
       writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
       writes[b].pBufferInfo = &buffer_infos[b];
     }
-    vkUpdateDescriptorSets(d, 2, writes, 0, nullptr);
+    writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[2].dstSet = f.light_set;
+    writes[2].dstBinding = 2;
+    writes[2].descriptorCount = 1;
+    writes[2].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes[2].pImageInfo = &shadow_info;
+    vkUpdateDescriptorSets(d, 3, writes, 0, nullptr);
 
     const VkDescriptorSetLayout avatar_layout = impl_->avatar_pipeline.frame_set_layout();
     set_alloc.pSetLayouts = &avatar_layout;
@@ -261,11 +275,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     }
     deletion_.begin_frame(frame_slot_);
 
-    const DirectionalLight& light = impl_->scene->light;
-    const LightUniforms uniforms{glm::vec4(light.direction_world, 0.0f), glm::vec4(light.color, 0.0f),
-                                 glm::vec4(light.ambient, 0.0f)};
-    std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
-    flush_host_writes(device_, f.light);
+    const GpuScene& scene = *impl_->scene;
     std::vector<uint32_t> views_offsets;
     for (size_t p = 0; p < passes.size(); ++p) {
       const TargetDesc& desc = passes[p].target->desc();
@@ -273,14 +283,34 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
                                              gpu_views({passes[p].views.data(), passes[p].view_count}, desc.width_px,
                                                        desc.height_px)));
     }
+    const FrameBindings bindings{&f.light, &f.views->buffer(), f.views->slot_bytes(), impl_->shadow_map.view(),
+                                 impl_->shadow_map.sampler()};
+    WorldBounds bounds_world;
+    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, bindings, scene.avatars, impl_->avatars, bounds_world);
+    for (const MeshInstance& instance : scene.instances)
+      bounds_world.add_transformed(instance.world_from_object, scene.meshes[instance.mesh].bounds_object);
+
+    // The shadow pass's view block: the light's projection as eye 0, after the views' blocks.
+    const DirectionalLight& light = scene.light;
+    const ShadowProjection shadow = fit_shadow(light.direction_world, bounds_world, impl_->shadow_map.size_px());
+    GpuViews light_view{};
+    light_view.clip_from_world[0] = shadow.clip_from_world;
+    light_view.viewport_px = glm::vec4(float(impl_->shadow_map.size_px()));
+    const uint32_t shadow_offset = f.views->write(static_cast<uint32_t>(passes.size()), light_view);
     f.views->flush(device_);
-    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, f.light, f.views->buffer(), f.views->slot_bytes(),
-                                          impl_->scene->avatars, impl_->avatars);
+    // A texel and a half of normal offset (light.glsl) keeps a lit face clear of its own samples.
+    const LightUniforms uniforms{glm::vec4(light.direction_world, 0.0f), glm::vec4(light.color, 0.0f),
+                                 glm::vec4(light.ambient, 0.0f), shadow.texture_from_world,
+                                 glm::vec4(1.5f * shadow.texel_m, 1.0f / float(impl_->shadow_map.size_px()),
+                                           light.casts_shadows ? 1.0f : 0.0f, 0.0f)};
+    std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
+    flush_host_writes(device_, f.light);
 
     vk_check(vkResetCommandPool(d, f.pool.get(), 0), "vkResetCommandPool (frame)");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vk_check(vkBeginCommandBuffer(f.commands, &begin), "vkBeginCommandBuffer (frame)");
+    record_shadow(f.commands, light.casts_shadows, shadow_offset, f);
     record(f.commands, passes, views_offsets, f);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 
@@ -317,6 +347,38 @@ VkResult Renderer::finish() {
   return VK_SUCCESS;
 }
 
+void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame) {
+  // Cleared every frame even without shadows: the shaders' set binds the map in its read layout.
+  const ShadowMap& map = impl_->shadow_map;
+  map.begin_rendering(commands);
+  if (draw_casters) {
+    const GpuScene& scene = *impl_->scene;
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.shadow_pipeline());
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1,
+                            &frame.light_set, 1, &views_offset);
+    for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
+    record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset);
+  }
+  map.end_rendering(commands);
+}
+
+void Renderer::record_mesh(VkCommandBuffer commands, const MeshInstance& instance) {
+  const GpuScene& scene = *impl_->scene;
+  const GpuMesh& mesh = scene.meshes[instance.mesh];
+  if (mesh.index_count == 0) return;
+  DrawConstants c{};
+  c.world_from_object = instance.world_from_object;
+  const glm::mat3 normals = glm::transpose(glm::inverse(glm::mat3(instance.world_from_object)));
+  for (int i = 0; i < 3; ++i) c.world_from_object_normals[i] = glm::vec4(normals[i], 0.0f);
+  c.base_color = scene.materials[instance.material].base_color;
+  vkCmdPushConstants(commands, impl_->pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof c, &c);
+  const VkBuffer buffers[3] = {mesh.buffer.get(), mesh.buffer.get(), mesh.buffer.get()};
+  const VkDeviceSize offsets[3] = {0, mesh.normals_offset, mesh.colors_offset};
+  vkCmdBindVertexBuffers(commands, 0, 3, buffers, offsets);
+  vkCmdBindIndexBuffer(commands, mesh.buffer.get(), mesh.indices_offset, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(commands, mesh.index_count, 1, 0, 0, 0);
+}
+
 void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
                       std::span<const uint32_t> views_offsets, const Frame& frame) {
   const GpuScene& scene = *impl_->scene;
@@ -337,21 +399,7 @@ void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews>
     vkCmdSetScissor(commands, 0, 1, &scissor);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &light_set, 1,
                             &views_offsets[p]);
-    for (const MeshInstance& instance : scene.instances) {
-      const GpuMesh& mesh = scene.meshes[instance.mesh];
-      if (mesh.index_count == 0) continue;
-      DrawConstants c{};
-      c.world_from_object = instance.world_from_object;
-      const glm::mat3 normals = glm::transpose(glm::inverse(glm::mat3(instance.world_from_object)));
-      for (int i = 0; i < 3; ++i) c.world_from_object_normals[i] = glm::vec4(normals[i], 0.0f);
-      c.base_color = scene.materials[instance.material].base_color;
-      vkCmdPushConstants(commands, impl_->pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof c, &c);
-      const VkBuffer buffers[3] = {mesh.buffer.get(), mesh.buffer.get(), mesh.buffer.get()};
-      const VkDeviceSize offsets[3] = {0, mesh.normals_offset, mesh.colors_offset};
-      vkCmdBindVertexBuffers(commands, 0, 3, buffers, offsets);
-      vkCmdBindIndexBuffer(commands, mesh.buffer.get(), mesh.indices_offset, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(commands, mesh.index_count, 1, 0, 0, 0);
-    }
+    for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offsets[p], desc,
                         view_mask);
     if (layer < 0)

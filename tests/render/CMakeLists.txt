@@ -10,8 +10,11 @@ mesen_test(render_unit_tests unit
   device_choice_test.cpp
   deletion_queue_test.cpp
   view_test.cpp
+  shadow_fit_test.cpp
 )
 target_link_libraries(render_unit_tests PRIVATE mesen_render)
+# shadow_fit.hpp is the library's own (not public): the test reaches into src/render for it.
+target_include_directories(render_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 
 mesen_test(render_gpu_tests render
   golden_image.cpp
@@ -24,6 +27,7 @@ mesen_test(render_gpu_tests render
   avatar_golden_test.cpp
   host_avatar_test.cpp
   stereo_test.cpp
+  shadow_test.cpp
 )
 # The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
 target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_avatar mesen_avatar_test_files)

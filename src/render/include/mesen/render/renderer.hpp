@@ -1,4 +1,5 @@
-// Draws a Scene from any number of views, each into its own offscreen target (a stereo target
+// Draws a Scene, shadowed by its directional light (one shadow map per frame, drawn first), from
+// any number of views, each into its own offscreen target (a stereo target
 // takes two, one per layer, drawn in one multiview pass), in one submission per frame, with up
 // to frames_in_flight frames on the GPU at once. Avatars are uploaded once
 // (add_avatar) and posed every frame (set_avatars, or the scene's avatars).
@@ -65,6 +66,8 @@ class Renderer {
  private:
   struct Frame;
   struct GpuScene;
+  void record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame);
+  void record_mesh(VkCommandBuffer commands, const MeshInstance& instance);
   void record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
               std::span<const uint32_t> views_offsets, const Frame& frame);
 

@@ -43,6 +43,9 @@ struct DirectionalLight {
   glm::vec3 direction_world{0.0f, -1.0f, 0.0f};  // the way the light travels (unit length)
   glm::vec3 color{1.0f};                         // linear, at a surface facing the light
   glm::vec3 ambient{0.1f};                       // linear, added everywhere
+  // Through a shadow map fitted round the scene's meshes and avatars: what something hides
+  // from the light gets the ambient only (MToon: its shade colour).
+  bool casts_shadows = true;
 };
 
 struct Scene {

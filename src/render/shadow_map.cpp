@@ -1,0 +1,91 @@
+// Shadow map image, comparison sampler and its rendering barriers (shadow_map.hpp).
+#include "shadow_map.hpp"
+
+#include "mesen/render/vk_check.hpp"
+
+#include <string>
+
+namespace mesen::render {
+namespace {
+
+void record_barrier(VkCommandBuffer commands, const VkImageMemoryBarrier2& barrier) {
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.imageMemoryBarrierCount = 1;
+  dependency.pImageMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
+}  // namespace
+
+ShadowMap::ShadowMap(Device& device, uint32_t size_px) : size_px_(size_px) {
+  image_ = make_image(device,
+                      {size_px, size_px, format,
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, VK_SAMPLE_COUNT_1_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT},
+                      "shadow map " + std::to_string(size_px) + "²");
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  // Linear filtering with a compare op: each lookup is the bilinear weight of four texel tests
+  // (Vulkan spec, "Depth Compare Operation"). Outside the map: the border depth 1, lit.
+  info.magFilter = VK_FILTER_LINEAR;
+  info.minFilter = VK_FILTER_LINEAR;
+  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+  info.compareEnable = VK_TRUE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit where the fragment is no farther than the nearest caster
+  info.maxLod = 0.0f;
+  VkSampler sampler = VK_NULL_HANDLE;
+  vk_check(vkCreateSampler(device.device(), &info, nullptr, &sampler), "vkCreateSampler (shadow map)");
+  sampler_ = UniqueSampler(device.device(), sampler);
+}
+
+void ShadowMap::begin_rendering(VkCommandBuffer commands) const {
+  // Last frame's contents are discarded; wait for the fragment shaders that read them.
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  b.dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  b.newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image_.get();
+  b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  record_barrier(commands, b);
+
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = image_.view.get();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {size_px_, size_px_}};
+  rendering.layerCount = 1;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(commands, &rendering);
+  const VkViewport viewport{0.0f, 0.0f, float(size_px_), float(size_px_), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, {size_px_, size_px_}};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdSetScissor(commands, 0, 1, &scissor);
+}
+
+void ShadowMap::end_rendering(VkCommandBuffer commands) const {
+  vkCmdEndRendering(commands);
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  b.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+  b.oldLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  b.newLayout = read_layout;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image_.get();
+  b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  record_barrier(commands, b);
+}
+
+}  // namespace mesen::render
