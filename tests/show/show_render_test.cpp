@@ -28,9 +28,9 @@ class ShowRender : public ::testing::Test {
     EXPECT_TRUE(device->validation_messages().empty()) << "validation messages:" << all;
   }
   // The show (with these avatars) from the camera, read back.
-  render::RgbaImage draw(const ShowModels& models, const std::string& camera) {
+  render::RgbaImage draw(const ShowModels& models, const std::string& camera, const PoseOptions& options = {}) {
     render::Renderer renderer(*device);
-    renderer.set_scene(upload_show(renderer, models, seated_poses(models, {})));
+    renderer.set_scene(upload_show(renderer, models, seated_poses(models, options)));
     const render::OffscreenTarget target(*device, {width_px, height_px, VK_SAMPLE_COUNT_4_BIT});
     const render::ViewTarget vt{view_of(models, camera), &target};
     EXPECT_EQ(renderer.render({&vt, 1}), VK_SUCCESS) << renderer.last_error();
@@ -82,6 +82,26 @@ TEST_F(ShowRender, TheCloseUpOfSeatAIsMostlyAvatar) {
   int changed = 0, total = 0;
   for (int y = int(height_px) / 3; y < 2 * int(height_px) / 3; ++y, ++total) changed += difference(full, empty, {width_px / 2, y}) > 30;
   EXPECT_GT(changed, total * 3 / 4) << changed << " of " << total;
+}
+
+TEST_F(ShowRender, BlinkCoversTheEyesWhereTheEyeBonesProject) {
+  const ShowModels models = load_show_models(bundled_set_path(), bundled_avatar_paths());
+  PoseOptions blink;
+  blink.expressions = {{"blink", 1.0f}};
+  const render::RgbaImage open = draw(models, "closeup-a"), closed = draw(models, "closeup-a", blink);
+  // Seat a's eye bones (the eyeball centres) from the pose code, through the camera on the CPU:
+  // the pupil is there with the eyes open, the lid with them closed.
+  const avatar::AvatarModel& host = models.avatars[0];
+  const avatar::AvatarPose pose = seated_poses(models, {})[0];
+  const avatar::EvaluatedPose evaluated = avatar::evaluate_pose(host, pose);
+  int most = 0;
+  for (const avatar::HumanoidBone eye : {avatar::HumanoidBone::leftEye, avatar::HumanoidBone::rightEye}) {
+    const glm::vec3 eye_world = glm::vec3(pose.world_from_model * evaluated.model_from_node[size_t(host.humanoid.node(eye))][3]);
+    const glm::ivec2 p = pixel_of(view_of(models, "closeup-a"), eye_world);
+    ASSERT_TRUE(p.x >= 0 && p.y >= 0 && p.x < int(width_px) && p.y < int(height_px)) << p.x << "," << p.y;
+    most = std::max(most, difference(open, closed, p));
+  }
+  EXPECT_GT(most, 60) << "neither eye changed when the avatar blinked";
 }
 
 TEST_F(ShowRender, ThePictureIsNotUniform) {
