@@ -85,7 +85,7 @@ void OffscreenTarget::begin_rendering_layer(VkCommandBuffer commands, const glm:
 void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t layer) const {
   layer_scratch_->end_rendering(commands);  // its output now TRANSFER_SRC, writes visible to transfers
   // The layer's earlier contents are replaced whole: wait for transfers that read it (readback).
-  VkImageMemoryBarrier2 to_dst = image_barrier(output().get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  VkImageMemoryBarrier2 to_dst = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, layer, 1);
   to_dst.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
   to_dst.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
@@ -95,10 +95,10 @@ void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t lay
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
   region.extent = {desc_.width_px, desc_.height_px, 1};
-  vkCmdCopyImage(commands, layer_scratch_->output().get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output().get(),
+  vkCmdCopyImage(commands, layer_scratch_->output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output_image(),
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   // As end_rendering leaves a target: TRANSFER_SRC_OPTIMAL, the copy visible to transfers.
-  VkImageMemoryBarrier2 to_src = image_barrier(output().get(), VK_IMAGE_ASPECT_COLOR_BIT,
+  VkImageMemoryBarrier2 to_src = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
                                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layer, 1);
   to_src.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
@@ -166,7 +166,7 @@ void OffscreenTarget::end_rendering(VkCommandBuffer commands) const {
   const uint32_t layer_count = desc_.layers;
   vkCmdEndRendering(commands);
   // Resolves count as colour attachment writes in the colour output stage (spec 8.8).
-  VkImageMemoryBarrier2 b = image_barrier(output().get(), VK_IMAGE_ASPECT_COLOR_BIT,
+  VkImageMemoryBarrier2 b = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
                                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                           first_layer, layer_count);
   b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -187,7 +187,7 @@ RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
     region.imageExtent = {desc.width_px, desc.height_px, 1};
-    vkCmdCopyImageToBuffer(commands, target.output().get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1,
+    vkCmdCopyImageToBuffer(commands, target.output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1,
                            &region);
     VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     to_host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;

@@ -3,8 +3,9 @@
 // stereo target drawn once with multiview (view i into layer i: left eye 0, right eye 1, as
 // OpenXR's array swapchain images). Bookworm's lavapipe has no headless surface, so CI renders
 // here. An HMD swapchain image is the same thing with its output image made elsewhere: the
-// images are used through handles and views only (output_image(), output_view()), so wrapping
-// one is a constructor that takes a VkImage instead of making it.
+// images' users go through handles (output_image(), output_view()), so wrapping one is a
+// constructor that takes a VkImage instead of making it (and leaves it in the layout the
+// runtime wants rather than TRANSFER_SRC_OPTIMAL).
 #pragma once
 
 #include "mesen/render/device.hpp"
@@ -39,6 +40,11 @@ class OffscreenTarget {
   uint32_t view_mask() const { return desc_.layers > 1 ? (1u << desc_.layers) - 1u : 0u; }
   // The single-sample colour image that holds the finished picture (the resolve image with MSAA).
   const Image& output() const { return resolve_ ? *resolve_ : color_; }
+  // The output's handles, whoever owns the image: this target today; an OpenXR swapchain image
+  // (desc.layers layers) wrapped by a constructor taking its VkImage is the next step, and the
+  // renderer and readback use only these.
+  VkImage output_image() const { return output().get(); }
+  VkImageView output_view() const { return output().view.get(); }
 
   // Records the barriers into attachment layouts and vkCmdBeginRendering, clearing colour to
   // clear_linear (linear RGBA; the sRGB format encodes it) and depth to 1 (far).
