@@ -58,6 +58,10 @@ render::Scene upload_show(render::Renderer& renderer, const ShowModels& models, 
   // The set's spots and house light are not drawn one by one yet (one directional light): a
   // studio-bright ambient stands in for them.
   scene.light.ambient = glm::vec3(0.35f);
+  // A directional stand-in for spots that hang from the lighting rig would throw the rig's own
+  // shadow across the backdrop and the screen (a spot is never shadowed by its own truss): no
+  // shadows until the set's spots are drawn as spots.
+  scene.light.casts_shadows = false;
   scene.clear_color = {0.01f, 0.01f, 0.015f, 1.0f};
   return scene;
 }
