@@ -33,7 +33,8 @@ TEST(CameraPresets, AnUnknownShotListsTheKnownOnes) {
 
 TEST(CameraPresets, CloseUpALooksAtTheFirstSeatsHead) {
   const show::StudioSet& set = bundled_set();
-  const CameraPreset& c = find_preset(camera_presets(set), "closeup-a");
+  const std::vector<CameraPreset> presets = camera_presets(set);
+  const CameraPreset& c = find_preset(presets, "closeup-a");
   // The camera's −Z passes over seat a's hips (the head is above them): in the horizontal plane
   // the direction to the hips and the view direction agree to within a few degrees.
   const glm::vec3 look = c.world_from_camera.orientation * glm::vec3(0, 0, -1);
@@ -43,7 +44,8 @@ TEST(CameraPresets, CloseUpALooksAtTheFirstSeatsHead) {
 }
 
 TEST(CameraPresets, TheViewKeepsTheVerticalFieldOfViewAndWidensForTheAspect) {
-  const CameraPreset& wide = find_preset(camera_presets(bundled_set()), "wide");
+  const std::vector<CameraPreset> presets = camera_presets(bundled_set());
+  const CameraPreset& wide = find_preset(presets, "wide");
   const render::View v = preset_view(wide, 16.0f / 9.0f);
   EXPECT_NEAR(wide.yfov_rad, glm::radians(40.0f), 1e-4f);  // the file keeps 4 decimals
   EXPECT_NEAR(v.fov.angle_up_rad - v.fov.angle_down_rad, wide.yfov_rad, 1e-6f);

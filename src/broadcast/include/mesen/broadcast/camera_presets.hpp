@@ -22,6 +22,8 @@ std::vector<CameraPreset> camera_presets(const show::StudioSet& set);
 
 // The preset of that name; throws std::runtime_error naming it and listing the known ones.
 const CameraPreset& find_preset(const std::vector<CameraPreset>& presets, std::string_view name);
+// The result refers into presets: a temporary list would leave it dangling.
+const CameraPreset& find_preset(std::vector<CameraPreset>&& presets, std::string_view name) = delete;
 
 // The view the preset gives for a picture of this aspect (the vertical field of view is the
 // camera's; the horizontal one follows the picture, as glTF 2.0 §3.10.2 has it when the
