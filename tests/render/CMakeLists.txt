@@ -26,6 +26,7 @@ mesen_test(render_gpu_tests render
   avatar_pixels_test.cpp
   avatar_golden_test.cpp
   host_avatar_test.cpp
+  default_avatars_golden_test.cpp
   stereo_test.cpp
   shadow_test.cpp
 )

@@ -1,7 +1,7 @@
-// The bundled host avatar (assets/avatars/host.vrm, made by tools/asset_generator): a golden
-// front-on in the neutral pose, and pixel checks against the pose code's own geometry: blink
-// closes the lids over the pupils, looking left moves the pupils where the skinned pupil mesh
-// projects. For the checks the pupil material is painted a marker green (the model is plain
+// The bundled host avatar (assets/avatars/host.vrm, made by tools/asset_generator): pixel
+// checks against the pose code's own geometry: blink closes the lids over the pupils, looking
+// left moves the pupils where the skinned pupil mesh projects (its goldens:
+// default_avatars_golden_test.cpp). For the checks the pupil material is painted a marker green (the model is plain
 // data), so its pixels can be told from lashes, iris and hair. Skipped while the file is absent.
 #include "golden_image.hpp"
 #include "mesen/avatar/load.hpp"
@@ -36,14 +36,6 @@ class HostAvatar : public RenderTest {
   }
   avatar::AvatarModel model;
 };
-
-TEST_F(HostAvatar, FrontOnNeutral) {
-  const uint32_t handle = renderer->add_avatar(model);
-  View view;
-  view.world_from_view = look_at({0.0f, 0.85f, 3.0f}, {0.0f, 0.8f, 0.0f});
-  view.fov = symmetric_fov(glm::radians(35.0f), 256.0f / 384.0f);
-  EXPECT_TRUE(matches_golden("host_front_neutral", render(scene_with(handle, {}), view, 256, 384)));
-}
 
 class HostEyes : public HostAvatar {
  protected:
