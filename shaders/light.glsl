@@ -1,6 +1,15 @@
-// The one directional light and its shadow map (mirrored by src/render/mesh_pipeline.hpp's
-// LightUniforms): set 0 binding 0, and the map at SHADOW_BINDING, which the including shader
-// defines. light_visibility gives 1 where the light reaches a point and 0 where a caster hides it.
+// The one directional light and its shadow map, and up to 8 unshadowed point and spot lights
+// (mirrored by src/render/light_uniforms.hpp): set 0 binding 0, and the map at SHADOW_BINDING,
+// which the including shader defines. light_visibility gives 1 where the directional light
+// reaches a point and 0 where a caster hides it; punctual_light gives what light i brings there.
+
+#define MAX_PUNCTUAL_LIGHTS 8
+struct PunctualLight {
+  vec4 position_range;  // xyz world, w range (m; 0 unlimited)
+  vec4 beam_spot;       // xyz the spot's beam (unit), w 1 = spot
+  vec4 color;           // rgb: what a white Lambert surface facing it 1 m away shows
+  vec4 cone;            // x cos(outer cone), y 1 / (cos(inner) − cos(outer))
+};
 
 layout(set = 0, binding = 0) uniform Light {
   vec4 direction_world;     // the way the light travels, unit length
@@ -8,6 +17,8 @@ layout(set = 0, binding = 0) uniform Light {
   vec4 ambient;             // linear RGB
   mat4 texture_from_world;  // the shadow map: x, y in 0..1 across it, z the depth compared
   vec4 shadow;              // x: normal offset (m), y: one texel in texture units, z: 1 = shadows on
+  uvec4 punctual_count;     // x
+  PunctualLight punctual[MAX_PUNCTUAL_LIGHTS];
 } light;
 
 layout(set = 0, binding = SHADOW_BINDING) uniform sampler2DShadow shadow_map;
@@ -27,4 +38,26 @@ float light_visibility(vec3 position_world, vec3 normal_world) {
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) lit += texture(shadow_map, vec3(s.xy + vec2(dx, dy) * light.shadow.y, s.z));
   return lit / 9.0;
+}
+
+// Light i at a point: its colour there, and to_light the unit direction toward it. The inverse
+// square law with KHR_lights_punctual's range window clamp(1 − (d/range)⁴, 0, 1)² and its spot
+// falloff t², t = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1).
+vec3 punctual_light(uint i, vec3 position_world, out vec3 to_light) {
+  const vec3 d = light.punctual[i].position_range.xyz - position_world;
+  const float distance2 = max(dot(d, d), 1e-4);
+  to_light = d * inversesqrt(distance2);
+  float attenuation = 1.0 / distance2;
+  const float range = light.punctual[i].position_range.w;
+  if (range > 0.0) {
+    const float r2 = distance2 / (range * range);
+    const float window = clamp(1.0 - r2 * r2, 0.0, 1.0);
+    attenuation *= window * window;
+  }
+  if (light.punctual[i].beam_spot.w > 0.5) {
+    const float cos_theta = dot(-to_light, light.punctual[i].beam_spot.xyz);
+    const float t = clamp((cos_theta - light.punctual[i].cone.x) * light.punctual[i].cone.y, 0.0, 1.0);
+    attenuation *= t * t;
+  }
+  return light.punctual[i].color.rgb * attenuation;
 }

@@ -1,7 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// One directional light: Lambert's cosine law, times the light's visibility from the shadow
-// map, plus a constant ambient term, in linear colour (the sRGB target encodes on write).
+// Lambert's cosine law for the directional light, times its visibility from the shadow map, and
+// for each punctual light, plus a constant ambient term, in linear colour (the sRGB target
+// encodes on write).
 
 #define SHADOW_BINDING 2
 #include "light.glsl"
@@ -16,5 +17,11 @@ void main() {
   const vec3 n = normalize(normal_world);
   const float lambert = max(dot(n, -light.direction_world.xyz), 0.0);
   const float visibility = lambert > 0.0 ? light_visibility(position_world, n) : 0.0;
-  color = vec4(albedo.rgb * (light.ambient.rgb + light.color.rgb * lambert * visibility), albedo.a);
+  vec3 irradiance = light.ambient.rgb + light.color.rgb * lambert * visibility;
+  for (uint i = 0; i < light.punctual_count.x; ++i) {
+    vec3 to_light;
+    const vec3 arriving = punctual_light(i, position_world, to_light);
+    irradiance += arriving * max(dot(n, to_light), 0.0);
+  }
+  color = vec4(albedo.rgb * irradiance, albedo.a);
 }

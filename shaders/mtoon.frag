@@ -43,7 +43,16 @@ void main() {
   const float visibility = outline ? 1.0 : light_visibility(position_world, n);
   const float shading =
       linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x) * visibility;
-  const vec3 direct = mix(shade, lit.rgb, shading) * light.color.rgb;
+  vec3 direct = mix(shade, lit.rgb, shading) * light.color.rgb;
+  // Each punctual light through the same ramp (MToon's additional lights; unshadowed).
+  vec3 arriving_all = light.color.rgb;
+  for (uint i = 0; i < light.punctual_count.x; ++i) {
+    vec3 to_light_i;
+    const vec3 arriving = punctual_light(i, position_world, to_light_i);
+    const float shading_i = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light_i) + m.shading.x);
+    direct += mix(shade, lit.rgb, shading_i) * arriving;
+    arriving_all += arriving;
+  }
   const vec3 gi = lit.rgb * light.ambient.rgb;
   const vec3 lighting = direct + gi;
 
@@ -52,7 +61,7 @@ void main() {
     rgb = m.outline.rgb * mix(vec3(1.0), lighting, m.outline.a);
   } else {
     const float fresnel = pow(clamp(1.0 - dot(n, to_eye) + m.shading.z, 0.0, 1.0), max(m.rim.a, 1e-3));
-    const vec3 rim = m.rim.rgb * fresnel * mix(vec3(1.0), light.color.rgb + light.ambient.rgb, m.shading.w);
+    const vec3 rim = m.rim.rgb * fresnel * mix(vec3(1.0), arriving_all + light.ambient.rgb, m.shading.w);
     rgb = lighting + rim + m.emissive.rgb * texture(emissive_texture, uv).rgb;
   }
   color = vec4(rgb, m.outline_width.z > 0.5 ? lit.a : 1.0);

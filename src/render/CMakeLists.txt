@@ -47,6 +47,7 @@ add_library(mesen_render
   avatar_frame.cpp
   view_slots.cpp
   shadow_fit.cpp
+  light_uniforms.cpp
   shadow_map.cpp
   render_passes.cpp
   renderer.cpp

@@ -21,16 +21,6 @@ struct DrawConstants {
 };
 static_assert(sizeof(DrawConstants) == 128, "push constants must fit the 128 bytes every device has");
 
-// shaders/light.glsl's uniform block (set 0, binding 0); binding 1 is the pass's views
-// (view_slots.hpp, a dynamic uniform buffer), binding 2 the shadow map.
-struct LightUniforms {
-  glm::vec4 direction_world;
-  glm::vec4 color;
-  glm::vec4 ambient;
-  glm::mat4 texture_from_world;  // shadow_fit.hpp
-  glm::vec4 shadow;              // normal offset (m), one texel in texture units, 1 = on
-};
-
 // Vertex streams: binding 0 positions (vec3), 1 normals (vec3), 2 colours (vec4).
 class MeshPipeline {
  public:

@@ -4,6 +4,7 @@
 #include "avatar_frame.hpp"
 #include "avatar_pipeline.hpp"
 #include "gpu_avatar.hpp"
+#include "light_uniforms.hpp"
 #include "mesen/render/resources.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "mesh_pipeline.hpp"
@@ -38,6 +39,7 @@ struct Renderer::GpuScene {
   std::vector<MeshInstance> instances;
   std::vector<AvatarInstance> avatars;
   DirectionalLight light;
+  std::vector<PunctualLight> punctual_lights;
   glm::vec4 clear_color{0.0f};
 };
 
@@ -232,6 +234,7 @@ void Renderer::set_scene(const Scene& scene) {
   next->instances = scene.instances;
   next->avatars = scene.avatars;
   next->light = scene.light;
+  next->punctual_lights = scene.punctual_lights;
   next->clear_color = scene.clear_color;
   // The frame now recorded last may still draw the old scene: free it after that frame.
   std::shared_ptr<GpuScene> old(std::move(impl_->scene));
@@ -298,11 +301,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     light_view.viewport_px = glm::vec4(float(impl_->shadow_map.size_px()));
     const uint32_t shadow_offset = f.views->write(static_cast<uint32_t>(passes.size()), light_view);
     f.views->flush(device_);
-    // A texel and a half of normal offset (light.glsl) keeps a lit face clear of its own samples.
-    const LightUniforms uniforms{glm::vec4(light.direction_world, 0.0f), glm::vec4(light.color, 0.0f),
-                                 glm::vec4(light.ambient, 0.0f), shadow.texture_from_world,
-                                 glm::vec4(1.5f * shadow.texel_m, 1.0f / float(impl_->shadow_map.size_px()),
-                                           light.casts_shadows ? 1.0f : 0.0f, 0.0f)};
+    const LightUniforms uniforms = light_uniforms(light, scene.punctual_lights, shadow, impl_->shadow_map.size_px());
     std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
     flush_host_writes(device_, f.light);
 

@@ -1,5 +1,5 @@
 # The renderer's tests. render_unit_tests: the CPU-only parts (sub-allocation offsets, device
-# choice, deletion queue, projection), fast, label unit. render_gpu_tests: rendering on lavapipe
+# choice, deletion queue, projection, light uniforms), fast, label unit. render_gpu_tests: rendering on lavapipe
 # under the Khronos validation layer, compared with golden images (README: regenerating
 # goldens), label render. They are not `unit`, so ./dev's ASan run (-L unit) leaves them out: they
 # pass under ASan (build-debug, ~8 s), but LeakSanitizer then reports ~800 bytes of lavapipe's own
@@ -11,6 +11,7 @@ mesen_test(render_unit_tests unit
   deletion_queue_test.cpp
   view_test.cpp
   shadow_fit_test.cpp
+  light_uniforms_test.cpp
 )
 target_link_libraries(render_unit_tests PRIVATE mesen_render)
 # shadow_fit.hpp is the library's own (not public): the test reaches into src/render for it.
@@ -29,6 +30,7 @@ mesen_test(render_gpu_tests render
   default_avatars_golden_test.cpp
   stereo_test.cpp
   shadow_test.cpp
+  punctual_light_test.cpp
 )
 # The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
 target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_avatar mesen_avatar_test_files)

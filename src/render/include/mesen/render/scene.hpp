@@ -48,12 +48,26 @@ struct DirectionalLight {
   bool casts_shadows = true;
 };
 
+// A light that casts no shadow: a point light or a spot (glTF KHR_lights_punctual's model), its
+// light falling off with the inverse square of the distance.
+struct PunctualLight {
+  glm::vec3 position_world{0.0f};
+  glm::vec3 color_at_1m{1.0f};  // linear: what a white Lambert surface facing it 1 m away shows
+  float range_m = 0.0f;         // 0: unlimited; else KHR_lights_punctual's smooth window to 0 there
+  bool spot = false;
+  glm::vec3 beam_world{0.0f, 0.0f, -1.0f};  // a spot's axis, the way its light goes (unit length)
+  float inner_cone_rad = 0.0f;              // a spot: full light inside this angle from the beam,
+  float outer_cone_rad = 0.785398f;         // none outside this one (≤ π/2), smooth in between
+};
+inline constexpr size_t max_punctual_lights = 8;
+
 struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<MeshInstance> instances;
   std::vector<AvatarInstance> avatars;
   DirectionalLight light;
+  std::vector<PunctualLight> punctual_lights;  // at most max_punctual_lights
   glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  // linear RGBA behind everything
 };
 
