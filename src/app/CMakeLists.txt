@@ -18,6 +18,7 @@ target_link_libraries(mesen_gazesim PRIVATE PkgConfig::CAIRO)
 add_library(mesen_showrender
   showrender/show_scene.cpp
   showrender/render_args.cpp
+  showrender/set_lighting.cpp
 )
 target_include_directories(mesen_showrender PUBLIC .)
 target_link_libraries(mesen_showrender PUBLIC mesen_broadcast mesen_show mesen_render PRIVATE mesen_warnings)

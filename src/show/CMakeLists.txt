@@ -1,11 +1,11 @@
 # mesen_show: the conversation world. For now the studio set (seat anchors, camera nodes, its
-# light) read through src/avatar's loader, and putting seated avatars at their seats. Links only
+# lights) read through src/avatar's loader, and putting seated avatars at their seats. Links only
 # mesen_avatar below it (DESIGN.md: show/ knows nothing of Vulkan).
 find_package(nlohmann_json REQUIRED)
 
 add_library(mesen_show
   studio_set.cpp
-  set_cameras_json.cpp
+  set_file_json.cpp
   seating.cpp
 )
 target_include_directories(mesen_show PUBLIC include)

@@ -1,4 +1,4 @@
-// The studio set's anchors found by node name in the set's node tree: seats, cameras, the light.
+// The studio set's anchors found by node name in the set's node tree: seats, cameras, lights.
 #include "mesen/show/studio_set.hpp"
 
 #include <stdexcept>
@@ -34,7 +34,7 @@ const avatar::Node* child_named(const avatar::AvatarModel& model, int parent, co
 
 }  // namespace
 
-StudioSet studio_set_from_model(avatar::AvatarModel model, const std::vector<std::pair<std::string, float>>& yfov_by_node) {
+StudioSet studio_set_from_model(avatar::AvatarModel model, const SetFileExtras& extras) {
   StudioSet set;
   const std::vector<glm::mat4> world_from_node = avatar::rest_model_from_node(model);
   const std::string file = "set file '" + model.source + "'";
@@ -49,19 +49,15 @@ StudioSet studio_set_from_model(avatar::AvatarModel model, const std::vector<std
     const int hips = find_node(model, seat + "_hips");
     set.world_from_seat_hips[static_cast<size_t>(k)] = rigid(world_from_node[static_cast<size_t>(hips)]);
   }
-  for (const auto& [name, yfov_rad] : yfov_by_node) {
+  for (const auto& [name, yfov_rad] : extras.camera_yfov_by_node) {
     const int node = find_node(model, name);
     if (node < 0) continue;  // a camera the loader did not keep cannot be placed
     set.cameras.push_back({name, rigid(world_from_node[static_cast<size_t>(node)]), yfov_rad});
   }
-  // KHR_lights_punctual is not in the loader's model either, and the renderer has one
-  // directional light: it stands for the front fill (it lights both faces from the audience's
-  // side), else the house light; a light node's beam is its −Z (assets/set/README.md).
-  for (const char* name : {"fill_light", "house_light"}) {
-    if (const int node = find_node(model, name); node >= 0) {
-      set.light.travel_world = glm::normalize(-glm::vec3(world_from_node[static_cast<size_t>(node)][2]));
-      break;
-    }
+  for (const SetLightSource& source : extras.lights) {
+    const int node = find_node(model, source.node_name);
+    if (node < 0) continue;
+    set.lights.push_back({source, rigid(world_from_node[static_cast<size_t>(node)])});
   }
   set.model = std::move(model);
   return set;
@@ -69,7 +65,7 @@ StudioSet studio_set_from_model(avatar::AvatarModel model, const std::vector<std
 
 StudioSet load_studio_set(const std::string& path) {
   avatar::LoadOptions options;
-  return studio_set_from_model(avatar::load_avatar(path, options), set_camera_fovs(path));
+  return studio_set_from_model(avatar::load_avatar(path, options), read_set_file_extras(path));
 }
 
 }  // namespace mesen::show

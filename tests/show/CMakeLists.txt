@@ -10,3 +10,7 @@ target_compile_definitions(show_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_S
 
 mesen_test(show_render_tests render show_render_test.cpp)
 target_link_libraries(show_render_tests PRIVATE mesen_showrender)
+
+# The set's lights as the renderer's lights (CPU only).
+mesen_test(show_lighting_tests unit set_lighting_test.cpp)
+target_link_libraries(show_lighting_tests PRIVATE mesen_showrender)

@@ -104,6 +104,28 @@ TEST_F(ShowRender, BlinkCoversTheEyesWhereTheEyeBonesProject) {
   EXPECT_GT(most, 60) << "neither eye changed when the avatar blinked";
 }
 
+TEST_F(ShowRender, TheKeyLightOfSeatALightsItsFace) {
+  ShowModels lit = load_show_models(bundled_set_path(), bundled_avatar_paths());
+  ShowModels unlit = load_show_models(bundled_set_path(), bundled_avatar_paths());
+  std::erase_if(unlit.set.lights, [](const show::SetLight& l) { return l.source.node_name == "key_light_a"; });
+  ASSERT_EQ(unlit.set.lights.size() + 1, lit.set.lights.size());
+  const render::RgbaImage with_key = draw(lit, "closeup-a"), without_key = draw(unlit, "closeup-a");
+  // The face below the eyes (the head bone is at the base of the skull, the eyes above it):
+  // brighter with the key light, in every channel.
+  const avatar::AvatarModel& host = lit.avatars[0];
+  const avatar::AvatarPose pose = seated_poses(lit, {})[0];
+  const avatar::EvaluatedPose evaluated = avatar::evaluate_pose(host, pose);
+  const glm::vec3 head_world =
+      glm::vec3(pose.world_from_model * evaluated.model_from_node[size_t(host.humanoid.node(avatar::HumanoidBone::head))][3]);
+  const glm::ivec2 p = pixel_of(view_of(lit, "closeup-a"), head_world);
+  ASSERT_TRUE(p.x >= 0 && p.y >= 0 && p.x < int(width_px) && p.y < int(height_px)) << p.x << "," << p.y;
+  const uint8_t* a = with_key.pixel(uint32_t(p.x), uint32_t(p.y));
+  const uint8_t* b = without_key.pixel(uint32_t(p.x), uint32_t(p.y));
+  for (int c = 0; c < 3; ++c) EXPECT_GT(int(a[c]), int(b[c]) + 10) << "channel " << c << " at " << p.x << "," << p.y;
+  // Seat b's key light does not reach seat a: the far side of the picture is much the same.
+  EXPECT_LT(difference(with_key, without_key, {int(width_px) - 4, 4}), 6);
+}
+
 TEST_F(ShowRender, ThePictureIsNotUniform) {
   const render::RgbaImage image = draw(load_show_models(bundled_set_path(), bundled_avatar_paths()), "wide");
   int lo = 255, hi = 0;

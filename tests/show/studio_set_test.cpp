@@ -3,6 +3,7 @@
 #include "mesen/show/studio_set.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include <glm/gtc/constants.hpp>
@@ -41,11 +42,41 @@ TEST(StudioSet, CameraNodesCarryTheirGltfFieldOfView) {
   EXPECT_NEAR(set.cameras[2].yfov_rad, glm::radians(18.0f), 1e-4f);
 }
 
-TEST(StudioSet, TheLightComesFromAboveTheAudienceSide) {
+const SetLight* light_named(const StudioSet& set, const std::string& name) {
+  for (const SetLight& l : set.lights)
+    if (l.source.node_name == name) return &l;
+  return nullptr;
+}
+
+TEST(StudioSet, SixLightsFromTheFileWithTheirTypesAndUnits) {
   const StudioSet set = load_studio_set(set_path);
-  EXPECT_LT(set.light.travel_world.y, -0.5f);
-  EXPECT_LT(set.light.travel_world.z, 0.0f);  // from the front truss toward the back
-  EXPECT_NEAR(glm::length(set.light.travel_world), 1.0f, 1e-5f);
+  ASSERT_EQ(set.lights.size(), 6u);
+  const SetLight* key = light_named(set, "key_light_a");
+  ASSERT_NE(key, nullptr);
+  EXPECT_EQ(key->source.type, SetLightSource::Type::spot);
+  // tools/asset_generator/studio.cpp: 900 cd, a 22° outer cone, the inner 0.6 of it.
+  EXPECT_FLOAT_EQ(key->source.intensity, 900.0f);
+  EXPECT_NEAR(key->source.outer_cone_rad, glm::radians(22.0f), 1e-4f);
+  EXPECT_NEAR(key->source.inner_cone_rad, 0.6f * glm::radians(22.0f), 1e-4f);
+  const SetLight* house = light_named(set, "house_light");
+  ASSERT_NE(house, nullptr);
+  EXPECT_EQ(house->source.type, SetLightSource::Type::directional);
+  EXPECT_LT(house->beam_world().y, -0.5f);  // from above
+}
+
+TEST(StudioSet, EachKeyLightsBeamPassesThroughItsSeatsHead) {
+  const StudioSet set = load_studio_set(set_path);
+  for (int seat = 0; seat < kSeatCount; ++seat) {
+    const SetLight* key = light_named(set, std::string("key_light_") + (seat == 0 ? "a" : "b"));
+    ASSERT_NE(key, nullptr);
+    // A seated head: some 60 cm above the hips.
+    const glm::vec3 head = glm::vec3(set.world_from_seat_hips[size_t(seat)][3]) + glm::vec3(0.0f, 0.6f, 0.0f);
+    const glm::vec3 to_head = head - key->position_world();
+    const float off_axis = glm::length(glm::cross(to_head, key->beam_world()));  // beam is unit length
+    EXPECT_LT(off_axis, 0.3f) << "seat " << seat;
+    EXPECT_GT(glm::dot(to_head, key->beam_world()), 0.0f) << "the head is in front of the light";
+    EXPECT_GT(key->position_world().z, head.z + 1.0f) << "keys hang on the front truss, on the audience side";
+  }
 }
 
 avatar::AvatarModel model_with_nodes(std::vector<std::pair<std::string, int>> name_and_parent) {
@@ -68,7 +99,7 @@ avatar::AvatarModel model_with_nodes(std::vector<std::pair<std::string, int>> na
 
 TEST(StudioSet, ASetWithoutSeatAIsRefusedNamingTheNode) {
   try {
-    studio_set_from_model(model_with_nodes({{"seat_b", -1}, {"seat_b_hips", 0}}), {});
+    studio_set_from_model(model_with_nodes({{"seat_b", -1}, {"seat_b_hips", 0}}), SetFileExtras{});
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("set file 'made-up.glb': no node 'seat_a'"), std::string::npos) << e.what();
@@ -77,7 +108,7 @@ TEST(StudioSet, ASetWithoutSeatAIsRefusedNamingTheNode) {
 
 TEST(StudioSet, ASeatWithoutItsHipsAnchorIsRefused) {
   try {
-    studio_set_from_model(model_with_nodes({{"seat_a", -1}, {"seat_b", -1}, {"seat_b_hips", 1}}), {});
+    studio_set_from_model(model_with_nodes({{"seat_a", -1}, {"seat_b", -1}, {"seat_b_hips", 1}}), SetFileExtras{});
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("node 'seat_a' has no child 'seat_a_hips'"), std::string::npos) << e.what();
@@ -95,6 +126,44 @@ TEST(StudioSet, AMissingFileIsNamed) {
         }
       },
       std::exception);
+}
+
+// A .gltf whose only node holds KHR_lights_punctual light 0, given as this JSON text.
+std::string refusal_of_light(const std::string& light_json) {
+  const std::string path = ::testing::TempDir() + "/set_with_one_light.gltf";
+  std::ofstream(path) << R"({"asset":{"version":"2.0"},"nodes":[{"name":"lamp","extensions":{"KHR_lights_punctual":{"light":0}}}],)"
+                      << R"("extensions":{"KHR_lights_punctual":{"lights":[)" << light_json << "]}}}";
+  try {
+    read_set_file_extras(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(StudioSet, BadLightsInTheFileAreRefusedNamingTheNodeAndTheProblem) {
+  EXPECT_NE(refusal_of_light(R"({"type":"laser"})").find("light 0 of node 'lamp': type 'laser', expected directional, point or spot"),
+            std::string::npos);
+  EXPECT_NE(refusal_of_light(R"({"type":"point","intensity":"bright"})").find("'intensity' is not a number"), std::string::npos);
+  EXPECT_NE(refusal_of_light(R"({"type":"point","intensity":-3})").find("a negative intensity"), std::string::npos);
+  EXPECT_NE(refusal_of_light(R"({"type":"point","color":[1,0]})").find("'color' is not three numbers"), std::string::npos);
+  EXPECT_NE(refusal_of_light(R"({"type":"spot","spot":{"innerConeAngle":0.5,"outerConeAngle":0.4}})").find("expected 0 ≤ inner < outer ≤ π/2"),
+            std::string::npos);
+  EXPECT_NE(refusal_of_light(R"({"type":"point","range":1e300})").find("'range' is not finite"), std::string::npos);
+  EXPECT_EQ(refusal_of_light(R"({"type":"spot","intensity":5})"), "(accepted)") << "KHR's defaults fill in the rest";
+}
+
+TEST(StudioSet, ANodeNamingALightThatIsNotThereIsRefused) {
+  const std::string path = ::testing::TempDir() + "/set_with_no_lights.gltf";
+  std::ofstream(path) << R"({"asset":{"version":"2.0"},"nodes":[{"name":"lamp","extensions":{"KHR_lights_punctual":{"light":3}}}],)"
+                      << R"("extensions":{"KHR_lights_punctual":{"lights":[]}}})";
+  try {
+    read_set_file_extras(path);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("node 'lamp' names a KHR_lights_punctual light that is not there"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

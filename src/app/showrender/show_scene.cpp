@@ -5,6 +5,7 @@
 
 #include "mesen/avatar/load.hpp"
 #include "mesen/show/seating.hpp"
+#include "set_lighting.hpp"
 
 namespace mesen::app {
 
@@ -53,15 +54,9 @@ render::Scene upload_show(render::Renderer& renderer, const ShowModels& models, 
   scene.avatars.push_back({renderer.add_avatar(models.set.model), avatar::AvatarPose{}});
   for (size_t k = 0; k < models.avatars.size(); ++k)
     scene.avatars.push_back({renderer.add_avatar(models.avatars[k]), poses.at(k)});
-  scene.light.direction_world = models.set.light.travel_world;
-  scene.light.color = glm::vec3(1.0f);
-  // The set's spots and house light are not drawn one by one yet (one directional light): a
-  // studio-bright ambient stands in for them.
-  scene.light.ambient = glm::vec3(0.35f);
-  // A directional stand-in for spots that hang from the lighting rig would throw the rig's own
-  // shadow across the backdrop and the screen (a spot is never shadowed by its own truss): no
-  // shadows until the set's spots are drawn as spots.
-  scene.light.casts_shadows = false;
+  light_the_set(models.set, scene);
+  // What the spots do not reach, bounce light from the stage and the walls: a dim ambient.
+  scene.light.ambient = glm::vec3(0.12f);
   scene.clear_color = {0.01f, 0.01f, 0.015f, 1.0f};
   return scene;
 }

@@ -1,5 +1,5 @@
 // The talk-show set as the show needs it: the set's own model (drawn like an unskinned avatar),
-// where each seat puts an avatar's hips, the broadcast camera nodes and the set's key light.
+// where each seat puts an avatar's hips, the broadcast camera nodes and the set's lights.
 // Read from a plain glTF file (assets/set/studio.glb) through src/avatar's loader.
 #pragma once
 
@@ -25,11 +25,25 @@ struct SetCamera {
   float yfov_rad = 0.0f;             // the glTF camera's perspective.yfov
 };
 
-// The directional light the renderer's one light stands for: the beam of the set's node
-// fill_light, else house_light, else from above and in front.
+// A KHR_lights_punctual light of the set file, as the file gives it.
+struct SetLightSource {
+  enum class Type { directional, point, spot };
+  std::string node_name;  // the node that holds it ("key_light_a")
+  Type type = Type::point;
+  glm::vec3 color{1.0f};     // linear
+  float intensity = 1.0f;    // glTF's units: candela (point, spot), lux (directional)
+  float range_m = 0.0f;      // 0: unlimited
+  float inner_cone_rad = 0.0f;
+  float outer_cone_rad = 0.785398f;
+};
+
+// A light placed in the set: its node's world transform (rigid); it shines down its −Z.
 struct SetLight {
-  glm::vec3 travel_world{0.0f, -0.77f, -0.64f};  // unit: the way the light goes
-  glm::vec3 color{1.0f};                      // linear
+  SetLightSource source;
+  glm::mat4 world_from_light{1.0f};
+
+  glm::vec3 position_world() const { return glm::vec3(world_from_light[3]); }
+  glm::vec3 beam_world() const { return -glm::vec3(world_from_light[2]); }
 };
 
 struct StudioSet {
@@ -37,19 +51,26 @@ struct StudioSet {
   // Where seat k's avatar's hips go, facing as the avatar should face (+Z: toward the partner).
   std::array<glm::mat4, kSeatCount> world_from_seat_hips{};
   std::vector<SetCamera> cameras;  // in file order
-  SetLight light;
+  std::vector<SetLight> lights;    // in file order
 };
+
+// What src/avatar's model leaves out of a glTF file and the set needs, read from the file's
+// JSON (a .gltf, or a .glb's JSON chunk): the yfov of each perspective camera node by node name,
+// and the KHR_lights_punctual light of each node that has one. Throws std::runtime_error naming
+// the file, the node and the problem (a camera or light index past the end, an orthographic
+// camera, a light of unknown type, cones outside 0 ≤ inner < outer ≤ π/2, …).
+struct SetFileExtras {
+  std::vector<std::pair<std::string, float>> camera_yfov_by_node;
+  std::vector<SetLightSource> lights;
+};
+SetFileExtras read_set_file_extras(const std::string& path);
 
 // Setup: throws std::runtime_error naming the file and what is missing ("set file 'x.glb': no
 // node 'seat_a' …"); the loader's AvatarError for a bad glTF file.
 StudioSet load_studio_set(const std::string& path);
 
-// The same from a model already loaded and the yfov of each camera node by node name (as
-// set_camera_fovs reads them).
-StudioSet studio_set_from_model(avatar::AvatarModel model, const std::vector<std::pair<std::string, float>>& yfov_by_node);
-
-// glTF camera data is not part of src/avatar's model: the yfov of each perspective camera node,
-// by node name, read from the file's JSON (a .gltf, or a .glb's JSON chunk). Throws naming the file.
-std::vector<std::pair<std::string, float>> set_camera_fovs(const std::string& path);
+// The same from a model already loaded and its file's extras (cameras and lights whose node the
+// loader did not keep are left out).
+StudioSet studio_set_from_model(avatar::AvatarModel model, const SetFileExtras& extras);
 
 }  // namespace mesen::show
