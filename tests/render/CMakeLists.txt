@@ -17,8 +17,15 @@ target_link_libraries(render_unit_tests PRIVATE mesen_render)
 # shadow_fit.hpp is the library's own (not public): the test reaches into src/render for it.
 target_include_directories(render_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 
+# The golden-image check (golden_image.hpp), shared with tests/show's goldens of the talk show.
+add_library(mesen_render_golden STATIC golden_image.cpp)
+target_include_directories(mesen_render_golden PUBLIC .)
+target_link_libraries(mesen_render_golden PUBLIC mesen_render GTest::gtest PRIVATE mesen_warnings)
+target_compile_definitions(mesen_render_golden PRIVATE
+  "MESEN_RENDER_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\""
+  "MESEN_RENDER_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
+
 mesen_test(render_gpu_tests render
-  golden_image.cpp
   test_scenes.cpp
   device_test.cpp
   render_pixels_test.cpp
@@ -33,11 +40,9 @@ mesen_test(render_gpu_tests render
   punctual_light_test.cpp
 )
 # The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
-target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_avatar mesen_avatar_test_files)
+target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_render_golden mesen_avatar mesen_avatar_test_files)
 target_include_directories(render_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/avatar)
 target_compile_definitions(render_gpu_tests PRIVATE
-  "MESEN_RENDER_GOLDEN_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/golden\""
-  "MESEN_RENDER_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\""
   "MESEN_ASSETS_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 # `VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};` is the Vulkan idiom.
 target_compile_options(render_gpu_tests PRIVATE -Wno-missing-field-initializers)

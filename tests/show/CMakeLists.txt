@@ -14,3 +14,7 @@ target_link_libraries(show_render_tests PRIVATE mesen_showrender)
 # The set's lights as the renderer's lights (CPU only).
 mesen_test(show_lighting_tests unit set_lighting_test.cpp)
 target_link_libraries(show_lighting_tests PRIVATE mesen_showrender)
+
+# The talk show against golden images (tests/render/golden/show_*.png), label render.
+mesen_test(show_golden_tests render show_golden_test.cpp)
+target_link_libraries(show_golden_tests PRIVATE mesen_showrender mesen_render_golden)
