@@ -1,7 +1,8 @@
 // The one directional light and its shadow map, and up to 8 unshadowed point and spot lights
 // (mirrored by src/render/light_uniforms.hpp): set 0 binding 0, and the map at SHADOW_BINDING,
-// which the including shader defines. light_visibility gives 1 where the directional light
-// reaches a point and 0 where a caster hides it; punctual_light gives what light i brings there.
+// which the including shader defines. The map belongs to the directional light or to one spot
+// (shadow.w). light_visibility gives 1 where the directional light reaches a point and 0 where
+// a caster hides it; punctual_light gives what light i brings there, its shadow included.
 
 #define MAX_PUNCTUAL_LIGHTS 8
 struct PunctualLight {
@@ -16,23 +17,27 @@ layout(set = 0, binding = 0) uniform Light {
   vec4 color;               // linear RGB
   vec4 ambient;             // linear RGB
   mat4 texture_from_world;  // the shadow map: x, y in 0..1 across it, z the depth compared
-  vec4 shadow;              // x: normal offset (m), y: one texel in texture units, z: 1 = shadows on
+  vec4 shadow;              // x: normal offset (m; a spot's at 1 m), y: one texel in texture units,
+                            // z: 1 = shadows on, w: 0 the directional light's, i + 1 spot i's
   uvec4 punctual_count;     // x
   PunctualLight punctual[MAX_PUNCTUAL_LIGHTS];
 } light;
 
 layout(set = 0, binding = SHADOW_BINDING) uniform sampler2DShadow shadow_map;
 
-// normal_world: unit length, facing the side being shaded. The point is moved off the surface
+// The shadowing light's visibility at a point: normal_world unit length, facing the side being
+// shaded; to_light the unit direction toward the light; offset_scale 1 for the directional
+// light, the distance for a spot (its texels grow with it). The point is moved off the surface
 // along its normal by a texel or two before the lookup ("normal offset"), more where the light
 // grazes it, so a lit surface does not shadow itself between texel centres (acne); the shadow
 // pass adds a slope-scaled depth bias for the same reason. 3×3 taps one texel apart, each a
 // bilinear 2×2 comparison, soften the edge over about three texels.
-float light_visibility(vec3 position_world, vec3 normal_world) {
-  if (light.shadow.z < 0.5) return 1.0;
-  const float grazing = 1.0 - abs(dot(normal_world, -light.direction_world.xyz));
-  const vec3 p = position_world + normal_world * light.shadow.x * (0.5 + grazing);
-  const vec3 s = (light.texture_from_world * vec4(p, 1.0)).xyz;
+float shadow_visibility(vec3 position_world, vec3 normal_world, vec3 to_light, float offset_scale) {
+  const float grazing = 1.0 - abs(dot(normal_world, to_light));
+  const vec3 p = position_world + normal_world * light.shadow.x * offset_scale * (0.5 + grazing);
+  const vec4 h = light.texture_from_world * vec4(p, 1.0);
+  if (h.w <= 0.0) return 1.0;  // behind a spot: its cone does not reach there anyway
+  const vec3 s = h.xyz / h.w;  // w is 1 for the directional light's orthographic map
   if (s.z >= 1.0) return 1.0;  // beyond the fitted depth range: nothing there casts
   float lit = 0.0;
   for (int dy = -1; dy <= 1; ++dy)
@@ -40,10 +45,16 @@ float light_visibility(vec3 position_world, vec3 normal_world) {
   return lit / 9.0;
 }
 
+float light_visibility(vec3 position_world, vec3 normal_world) {
+  if (light.shadow.z < 0.5 || light.shadow.w > 0.5) return 1.0;
+  return shadow_visibility(position_world, normal_world, -light.direction_world.xyz, 1.0);
+}
+
 // Light i at a point: its colour there, and to_light the unit direction toward it. The inverse
 // square law with KHR_lights_punctual's range window clamp(1 − (d/range)⁴, 0, 1)² and its spot
-// falloff t², t = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1).
-vec3 punctual_light(uint i, vec3 position_world, out vec3 to_light) {
+// falloff t², t = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1); times its
+// visibility where it casts the shadows (normal_world as light_visibility's).
+vec3 punctual_light(uint i, vec3 position_world, vec3 normal_world, out vec3 to_light) {
   const vec3 d = light.punctual[i].position_range.xyz - position_world;
   const float distance2 = max(dot(d, d), 1e-4);
   to_light = d * inversesqrt(distance2);
@@ -59,5 +70,7 @@ vec3 punctual_light(uint i, vec3 position_world, out vec3 to_light) {
     const float t = clamp((cos_theta - light.punctual[i].cone.x) * light.punctual[i].cone.y, 0.0, 1.0);
     attenuation *= t * t;
   }
+  if (light.shadow.z > 0.5 && uint(light.shadow.w + 0.5) == i + 1u && attenuation > 0.0)
+    attenuation *= shadow_visibility(position_world, normal_world, to_light, sqrt(distance2));
   return light.punctual[i].color.rgb * attenuation;
 }

@@ -48,7 +48,7 @@ void main() {
   vec3 arriving_all = light.color.rgb;
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light_i;
-    const vec3 arriving = punctual_light(i, position_world, to_light_i);
+    const vec3 arriving = punctual_light(i, position_world, n, to_light_i);
     const float shading_i = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light_i) + m.shading.x);
     direct += mix(shade, lit.rgb, shading_i) * arriving;
     arriving_all += arriving;

@@ -56,7 +56,7 @@ void main() {
   vec3 direct = reflected(n, l, v, base.rgb, metallic, roughness, light.color.rgb * visibility);
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light;
-    const vec3 arriving = punctual_light(i, position_world, to_light);
+    const vec3 arriving = punctual_light(i, position_world, n, to_light);
     direct += reflected(n, to_light, v, base.rgb, metallic, roughness, arriving);
   }
   const vec3 f0 = mix(vec3(0.04), base.rgb, metallic);

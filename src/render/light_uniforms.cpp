@@ -37,8 +37,26 @@ PunctualLightUniforms punctual_uniforms(const PunctualLight& l, size_t index) {
 
 }  // namespace
 
+ShadowCaster shadow_caster(const DirectionalLight& light, std::span<const PunctualLight> punctual) {
+  ShadowCaster caster;
+  if (light.casts_shadows) caster.kind = ShadowCaster::Kind::directional;
+  for (size_t i = 0; i < punctual.size(); ++i) {
+    if (!punctual[i].casts_shadows) continue;
+    const std::string name = "punctual light " + std::to_string(i);
+    if (!punctual[i].spot)
+      throw std::invalid_argument(name + ": a point light cannot cast shadows (only the directional light or a spot can)");
+    if (caster.kind == ShadowCaster::Kind::directional)
+      throw std::invalid_argument(name + " and the directional light both cast shadows: the renderer has one shadow map");
+    if (caster.kind == ShadowCaster::Kind::spot)
+      throw std::invalid_argument(name + " and punctual light " + std::to_string(caster.spot) +
+                                  " both cast shadows: the renderer has one shadow map");
+    caster = {ShadowCaster::Kind::spot, i};
+  }
+  return caster;
+}
+
 LightUniforms light_uniforms(const DirectionalLight& light, std::span<const PunctualLight> punctual,
-                             const ShadowProjection& shadow, uint32_t shadow_map_px) {
+                             const ShadowCaster& caster, const ShadowProjection& shadow, uint32_t shadow_map_px) {
   if (punctual.size() > max_punctual_lights)
     throw std::invalid_argument("the scene has " + std::to_string(punctual.size()) + " punctual lights, at most " +
                                 std::to_string(max_punctual_lights));
@@ -48,7 +66,8 @@ LightUniforms light_uniforms(const DirectionalLight& light, std::span<const Punc
   u.ambient = glm::vec4(light.ambient, 0.0f);
   u.texture_from_world = shadow.texture_from_world;
   // A texel and a half of normal offset (light.glsl) keeps a lit face clear of its own samples.
-  u.shadow = glm::vec4(1.5f * shadow.texel_m, 1.0f / float(shadow_map_px), light.casts_shadows ? 1.0f : 0.0f, 0.0f);
+  u.shadow = glm::vec4(1.5f * shadow.texel_m, 1.0f / float(shadow_map_px), caster.kind == ShadowCaster::Kind::none ? 0.0f : 1.0f,
+                       caster.kind == ShadowCaster::Kind::spot ? float(caster.spot + 1) : 0.0f);
   u.punctual_count = glm::uvec4(static_cast<uint32_t>(punctual.size()), 0u, 0u, 0u);
   for (size_t i = 0; i < punctual.size(); ++i) u.punctual[i] = punctual_uniforms(punctual[i], i);
   return u;

@@ -27,15 +27,25 @@ struct LightUniforms {
   glm::vec4 color;
   glm::vec4 ambient;
   glm::mat4 texture_from_world;  // shadow_fit.hpp
-  glm::vec4 shadow;              // normal offset (m), one texel in texture units, 1 = on
+  // x normal offset (m; a spot's at 1 m from it), y one texel in texture units, z 1 = on,
+  // w which light casts: 0 the directional light, i + 1 punctual light i (a spot)
+  glm::vec4 shadow;
   glm::uvec4 punctual_count;     // x
   PunctualLightUniforms punctual[max_punctual_lights];
 };
 
-// Throws std::invalid_argument naming the light ("punctual light 3: …") for more than
+// Which light casts the scene's shadows, if any. Throws std::invalid_argument for two shadowing
+// lights or a shadowing point light.
+struct ShadowCaster {
+  enum class Kind { none, directional, spot } kind = Kind::none;
+  size_t spot = 0;  // into the punctual lights, for Kind::spot
+};
+ShadowCaster shadow_caster(const DirectionalLight& light, std::span<const PunctualLight> punctual);
+
+// `shadow` is the caster's projection (any, without one). Throws std::invalid_argument naming the light ("punctual light 3: …") for more than
 // max_punctual_lights, a position or colour that is not finite, a negative range, a beam that is
 // not a direction, or cones outside 0 ≤ inner < outer ≤ π/2.
 LightUniforms light_uniforms(const DirectionalLight& light, std::span<const PunctualLight> punctual,
-                             const ShadowProjection& shadow, uint32_t shadow_map_px);
+                             const ShadowCaster& caster, const ShadowProjection& shadow, uint32_t shadow_map_px);
 
 }  // namespace mesen::render

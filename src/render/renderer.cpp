@@ -295,13 +295,21 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
 
     // The shadow pass's view block: the light's projection as eye 0, after the views' blocks.
     const DirectionalLight& light = scene.light;
-    const ShadowProjection shadow = fit_shadow(light.direction_world, bounds_world, impl_->shadow_map.size_px());
+    const ShadowCaster caster = shadow_caster(light, scene.punctual_lights);
+    const uint32_t map_px = impl_->shadow_map.size_px();
+    ShadowProjection shadow;
+    if (caster.kind == ShadowCaster::Kind::spot) {
+      const PunctualLight& spot = scene.punctual_lights[caster.spot];
+      shadow = fit_spot_shadow(spot.position_world, spot.beam_world, spot.outer_cone_rad, bounds_world, map_px);
+    } else {
+      shadow = fit_shadow(light.direction_world, bounds_world, map_px);
+    }
     GpuViews light_view{};
     light_view.clip_from_world[0] = shadow.clip_from_world;
     light_view.viewport_px = glm::vec4(float(impl_->shadow_map.size_px()));
     const uint32_t shadow_offset = f.views->write(static_cast<uint32_t>(passes.size()), light_view);
     f.views->flush(device_);
-    const LightUniforms uniforms = light_uniforms(light, scene.punctual_lights, shadow, impl_->shadow_map.size_px());
+    const LightUniforms uniforms = light_uniforms(light, scene.punctual_lights, caster, shadow, map_px);
     std::memcpy(f.light.memory.mapped(), &uniforms, sizeof uniforms);
     flush_host_writes(device_, f.light);
 
@@ -309,7 +317,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vk_check(vkBeginCommandBuffer(f.commands, &begin), "vkBeginCommandBuffer (frame)");
-    record_shadow(f.commands, light.casts_shadows, shadow_offset, f);
+    record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f);
     record(f.commands, passes, views_offsets, f);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 

@@ -1,5 +1,7 @@
-// Orthographic shadow projection fitted to the scene (shadow_fit.hpp).
+// Shadow projections fitted to the scene (shadow_fit.hpp).
 #include "shadow_fit.hpp"
+
+#include "mesen/render/view.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -8,6 +10,24 @@
 #include <cmath>
 
 namespace mesen::render {
+namespace {
+
+// Clip x, y in −1..1 → texture 0..1 (row 0 at clip y = −1, the framebuffer's top as rasterised).
+glm::mat4 texture_from_clip() {
+  glm::mat4 m(1.0f);
+  m[0][0] = 0.5f;
+  m[1][1] = 0.5f;
+  m[3][0] = 0.5f;
+  m[3][1] = 0.5f;
+  return m;
+}
+
+// Any up not along the light will do; +Y unless the light goes (nearly) straight up or down.
+glm::vec3 up_for(const glm::vec3& travel) {
+  return std::abs(travel.y) > 0.99f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+}  // namespace
 
 void WorldBounds::add(const glm::vec3& p_m) {
   min_m = glm::min(min_m, p_m);
@@ -37,10 +57,8 @@ ShadowProjection fit_shadow(const glm::vec3& light_travel_world, const WorldBoun
   }
   const glm::vec3 travel = glm::normalize(light_travel_world);
   const glm::vec3 centre = 0.5f * (b.min_m + b.max_m);
-  // Any up not along the light will do; +Y unless the light comes (nearly) straight down.
-  const glm::vec3 up = std::abs(travel.y) > 0.99f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
   // The light's frame looks down its −Z along the light, from the centre (depth is fitted below).
-  const glm::mat4 light_from_world = glm::lookAtRH(centre, centre + travel, up);
+  const glm::mat4 light_from_world = glm::lookAtRH(centre, centre + travel, up_for(travel));
   WorldBounds in_light;
   in_light.add_transformed(light_from_world, b);
   // A margin so geometry on the bounds' faces is not clipped by rounding.
@@ -58,14 +76,28 @@ ShadowProjection fit_shadow(const glm::vec3& light_travel_world, const WorldBoun
   clip_from_light[3][2] = hi.z / (hi.z - lo.z);
   ShadowProjection s;
   s.clip_from_world = clip_from_light * light_from_world;
-  // Clip x, y in −1..1 → texture 0..1 (row 0 at clip y = −1, the framebuffer's top as rasterised).
-  glm::mat4 texture_from_clip(1.0f);
-  texture_from_clip[0][0] = 0.5f;
-  texture_from_clip[1][1] = 0.5f;
-  texture_from_clip[3][0] = 0.5f;
-  texture_from_clip[3][1] = 0.5f;
-  s.texture_from_world = texture_from_clip * s.clip_from_world;
+  s.texture_from_world = texture_from_clip() * s.clip_from_world;
   s.texel_m = std::max(hi.x - lo.x, hi.y - lo.y) / float(map_size_px);
+  return s;
+}
+
+ShadowProjection fit_spot_shadow(const glm::vec3& position_world, const glm::vec3& beam_world, float outer_cone_rad,
+                                 const WorldBounds& bounds, uint32_t map_size_px) {
+  const glm::vec3 beam = glm::normalize(beam_world);
+  const glm::mat4 light_from_world = glm::lookAtRH(position_world, position_world + beam, up_for(beam));
+  float far_m = spot_shadow_near_m + 1.0f;
+  if (!bounds.empty()) {
+    WorldBounds in_light;
+    in_light.add_transformed(light_from_world, bounds);
+    far_m = std::max(far_m, -in_light.min_m.z * 1.01f);  // it looks down −Z: the most negative z is the farthest
+  }
+  const float half_angle = std::min(outer_cone_rad, spot_shadow_max_half_angle_rad);
+  const Fov fov{-half_angle, half_angle, half_angle, -half_angle};
+  ShadowProjection s;
+  s.clip_from_world = clip_from_view(fov, spot_shadow_near_m, far_m) * light_from_world;
+  s.texture_from_world = texture_from_clip() * s.clip_from_world;
+  s.texel_m = 2.0f * std::tan(half_angle) / float(map_size_px);
+  s.perspective = true;
   return s;
 }
 

@@ -1,11 +1,13 @@
 // Point and spot lights on lavapipe, from the light's own numbers: a white floor lit by one
 // punctual light only (no directional light, no ambient) shows colour × cos θ / d² at each
 // point, the spot's cone cuts the light off with KHR_lights_punctual's falloff, the range window
-// darkens toward the range, and a scene with too many lights is refused by name.
+// darkens toward the range, a shadowing spot's box hides the floor under it, and a scene with too
+// many lights is refused by name.
 #include "mesen/render/shapes.hpp"
 #include "test_scenes.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
 #include <gtest/gtest.h>
@@ -103,6 +105,38 @@ TEST_F(PunctualLights, TheRangeWindowDarkensTowardTheRangeAndEndsThere) {
   const float window = (1.0f - r2 * r2) * (1.0f - r2 * r2);
   EXPECT_NEAR(red_at(image, 0.8f), srgb_code(expected_linear(at) * window), 2);
   EXPECT_EQ(red_at(image, 1.2f), 0) << "past the range (√(1.2² + 1) > 1.5 m)";
+}
+
+TEST_F(PunctualLights, AShadowingSpotsCasterHidesTheFloorBelowIt) {
+  PunctualLight spot = overhead();
+  spot.position_world.y = 2.0f;
+  spot.color_at_1m = glm::vec3(2.0f);
+  spot.spot = true;
+  spot.beam_world = {0.0f, -1.0f, 0.0f};
+  spot.inner_cone_rad = glm::radians(40.0f);
+  spot.outer_cone_rad = glm::radians(50.0f);
+  spot.casts_shadows = true;
+  Scene scene = floor_lit_by(spot);
+  // A 40 cm box held 1 m up, off to +X: its shadow lands on the floor twice as far out.
+  scene.meshes.push_back(make_box(glm::vec3(0.4f)));
+  scene.instances.push_back({1, 0, glm::translate(glm::mat4(1.0f), {0.5f, 1.0f, 0.0f})});
+  const RgbaImage with_shadow = render(scene, view(), size_px, size_px);
+  scene.punctual_lights[0].casts_shadows = false;
+  const RgbaImage without = render(scene, view(), size_px, size_px);
+  // The floor under the box's shadow centre (x = 1 m): dark with the shadow, lit without; the
+  // floor under the light (x = 0, beside the box's shadow) lit either way.
+  EXPECT_EQ(red_at(with_shadow, 1.0f), 0);
+  EXPECT_GT(red_at(without, 1.0f), 100);
+  EXPECT_NEAR(red_at(with_shadow, 0.0f), red_at(without, 0.0f), 1);
+  EXPECT_GT(red_at(with_shadow, 0.0f), 150);
+  // A point light with casts_shadows, or two casters, are refused by name.
+  scene.punctual_lights[0].casts_shadows = true;
+  scene.light.casts_shadows = true;
+  renderer->set_scene(scene);
+  OffscreenTarget target(*device, {size_px, size_px, VK_SAMPLE_COUNT_1_BIT});
+  const ViewTarget vt{view(), &target};
+  EXPECT_EQ(renderer->render({&vt, 1}), VK_ERROR_UNKNOWN);
+  EXPECT_NE(renderer->last_error().find("both cast shadows"), std::string::npos) << renderer->last_error();
 }
 
 TEST_F(PunctualLights, MoreLightsThanTheLimitAreRefusedByName) {

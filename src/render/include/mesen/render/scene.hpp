@@ -48,8 +48,9 @@ struct DirectionalLight {
   bool casts_shadows = true;
 };
 
-// A light that casts no shadow: a point light or a spot (glTF KHR_lights_punctual's model), its
-// light falling off with the inverse square of the distance.
+// A point light or a spot (glTF KHR_lights_punctual's model), its light falling off with the
+// inverse square of the distance. A spot may cast the scene's shadows instead of the directional
+// light: at most one light of a scene casts shadows (the renderer has one shadow map).
 struct PunctualLight {
   glm::vec3 position_world{0.0f};
   glm::vec3 color_at_1m{1.0f};  // linear: what a white Lambert surface facing it 1 m away shows
@@ -58,6 +59,9 @@ struct PunctualLight {
   glm::vec3 beam_world{0.0f, 0.0f, -1.0f};  // a spot's axis, the way its light goes (unit length)
   float inner_cone_rad = 0.0f;              // a spot: full light inside this angle from the beam,
   float outer_cone_rad = 0.785398f;         // none outside this one (≤ π/2), smooth in between
+  // Spots only, through a perspective shadow map; nothing within 25 cm of the light casts (a
+  // spot sits inside its own housing). The directional light's casts_shadows must then be false.
+  bool casts_shadows = false;
 };
 inline constexpr size_t max_punctual_lights = 8;
 
