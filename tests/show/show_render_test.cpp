@@ -126,6 +126,39 @@ TEST_F(ShowRender, TheKeyLightOfSeatALightsItsFace) {
   EXPECT_LT(difference(with_key, without_key, {int(width_px) - 4, 4}), 6);
 }
 
+TEST_F(ShowRender, TheFillLightThrowsShadowsAndNothingGetsBrighterForThem) {
+  const ShowModels models = load_show_models(bundled_set_path(), bundled_avatar_paths());
+  render::Renderer renderer(*device);
+  render::Scene scene = upload_show(renderer, models, seated_poses(models, {}));
+  int casters = 0;
+  for (const render::PunctualLight& l : scene.punctual_lights) casters += l.casts_shadows;
+  ASSERT_EQ(casters, 1) << "the fill light, alone";
+  const render::OffscreenTarget target(*device, {width_px, height_px, VK_SAMPLE_COUNT_4_BIT});
+  const render::ViewTarget vt{view_of(models, "twoshot"), &target};
+  const auto draw_scene = [&](const render::Scene& s) {
+    renderer.set_scene(s);
+    EXPECT_EQ(renderer.render({&vt, 1}), VK_SUCCESS) << renderer.last_error();
+    EXPECT_EQ(renderer.finish(), VK_SUCCESS) << renderer.last_error();
+    return render::read_rgba8(*device, target);
+  };
+  const render::RgbaImage shadowed = draw_scene(scene);
+  for (render::PunctualLight& l : scene.punctual_lights) l.casts_shadows = false;
+  const render::RgbaImage unshadowed = draw_scene(scene);
+  int darker = 0, brighter = 0;
+  for (uint32_t y = 0; y < height_px; ++y)
+    for (uint32_t x = 0; x < width_px; ++x) {
+      const int d = difference(unshadowed, shadowed, {int(x), int(y)});
+      const bool lighter = shadowed.pixel(x, y)[0] > unshadowed.pixel(x, y)[0] + 2;
+      darker += d > 15 && !lighter;
+      brighter += lighter;
+    }
+  RecordProperty("darker_pixels", darker);
+  // Shadows under and behind the avatars, the chairs and the table: some of the picture, not most.
+  EXPECT_GT(darker, int(width_px * height_px) / 100) << darker << " pixels darker";
+  EXPECT_LT(darker, int(width_px * height_px) / 3) << darker << " pixels darker";
+  EXPECT_EQ(brighter, 0);
+}
+
 TEST_F(ShowRender, ThePictureIsNotUniform) {
   const render::RgbaImage image = draw(load_show_models(bundled_set_path(), bundled_avatar_paths()), "wide");
   int lo = 255, hi = 0;

@@ -7,9 +7,8 @@ namespace mesen::app {
 void light_the_set(const show::StudioSet& set, render::Scene& scene) {
   using Type = show::SetLightSource::Type;
   scene.light.color = glm::vec3(0.0f);
-  // The spots hang from the lighting rig, so a shadow from the directional house light would lay
-  // the rig across the backdrop while the spots, which light the stage, throw none: the set
-  // draws without shadows until a spot can cast its own.
+  // A shadow from the directional house light would lay the lighting rig across the backdrop;
+  // the fill, hung in the rig, throws the avatars' and the furniture's shadows instead.
   scene.light.casts_shadows = false;
   bool have_directional = false;
   std::vector<const show::SetLight*> others;
@@ -37,6 +36,7 @@ void light_the_set(const show::StudioSet& set, render::Scene& scene) {
     p.beam_world = l->beam_world();
     p.inner_cone_rad = l->source.inner_cone_rad;
     p.outer_cone_rad = l->source.outer_cone_rad;
+    p.casts_shadows = p.spot && l->source.node_name == shadow_light_node;
     scene.punctual_lights.push_back(p);
   }
 }
