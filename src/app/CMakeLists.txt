@@ -19,9 +19,10 @@ add_library(mesen_showrender
   showrender/show_scene.cpp
   showrender/render_args.cpp
   showrender/set_lighting.cpp
+  showrender/show_moment.cpp
 )
 target_include_directories(mesen_showrender PUBLIC .)
-target_link_libraries(mesen_showrender PUBLIC mesen_broadcast mesen_show mesen_render PRIVATE mesen_warnings)
+target_link_libraries(mesen_showrender PUBLIC mesen_broadcast mesen_show mesen_render PRIVATE fmt::fmt mesen_warnings)
 target_compile_definitions(mesen_showrender PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 
 add_executable(mesen

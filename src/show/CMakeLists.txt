@@ -1,12 +1,16 @@
 # mesen_show: the conversation world. For now the studio set (seat anchors, camera nodes, its
-# lights) read through src/avatar's loader, and putting seated avatars at their seats. Links only
-# mesen_avatar below it (DESIGN.md: show/ knows nothing of Vulkan).
+# lights) read through src/avatar's loader, putting seated avatars at their seats, and the
+# conversation: mics → speaker detection → speech states → gaze → the avatars' faces. Links only
+# mesen_avatar, mesen_gaze and mesen_speech below it (DESIGN.md: show/ knows nothing of Vulkan).
 find_package(nlohmann_json REQUIRED)
 
 add_library(mesen_show
   studio_set.cpp
   set_file_json.cpp
   seating.cpp
+  gaze_seats.cpp
+  conversation_driver.cpp
+  face_from_show.cpp
 )
 target_include_directories(mesen_show PUBLIC include)
-target_link_libraries(mesen_show PUBLIC mesen_avatar glm::glm PRIVATE nlohmann_json::nlohmann_json mesen_warnings)
+target_link_libraries(mesen_show PUBLIC mesen_avatar mesen_gaze mesen_speech glm::glm PRIVATE nlohmann_json::nlohmann_json mesen_warnings)

@@ -119,7 +119,7 @@ endif()
 
 # render and render-bench: every bad argument gives one line naming it, before any GPU work.
 set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR})
-mesen_cli_test(render_help OK ${MESEN} render --help MATCH "--time.*static for now.*--expression.*--look-yaw.*is replaced")
+mesen_cli_test(render_help OK ${MESEN} render --help MATCH "--time.*--conversation.*--seed.*--look-yaw.*--time T plays the conversation.*is replaced")
 mesen_cli_test(render_needs_out FAILS ${MESEN} render MATCH "--out is required")
 mesen_cli_test(render_bad_size FAILS ${MESEN} render --size 1280by720 --out ${OUTDIR}/x.png
                MATCH "^mesen: --size '1280by720': expected WIDTHxHEIGHT in pixels, as in 1280x720\n$")
@@ -141,6 +141,10 @@ mesen_cli_test(render_unknown_camera FAILS ${MESEN} render --camera crane --out 
                MATCH "camera 'crane': the set has no such camera \\(it has: wide, twoshot, closeup-a, closeup-b\\)")
 mesen_cli_test(render_bad_look FAILS ${MESEN} render --look-yaw 120 --out ${OUTDIR}/x.png MATCH "--look-yaw: Value 120 not in range")
 mesen_cli_test(render_bad_time FAILS ${MESEN} render --time -1 --out ${OUTDIR}/x.png MATCH "--time")
+mesen_cli_test(render_time_past_the_conversation FAILS ${MESEN} render --time 500 --out ${OUTDIR}/x.png
+  MATCH "--time 500.00: conversation audio '[^']*two_mics.flac' is 120.00 s long")
+mesen_cli_test(render_conversation_missing FAILS ${MESEN} render --time 1 --conversation /nonexistent/talk.flac --out ${OUTDIR}/x.png
+  MATCH "/nonexistent/talk.flac")
 mesen_cli_test(render_out_folder_missing FAILS ${MESEN} render --out /nonexistent/dir/x.png
                MATCH "--out '/nonexistent/dir/x.png': folder '/nonexistent/dir' does not exist")
 mesen_cli_test(render_out_not_png FAILS ${MESEN} render --out ${OUTDIR}/x.jpg MATCH "x.jpg': the picture is PNG")

@@ -4,6 +4,8 @@ mesen_test(show_unit_tests unit
   studio_set_test.cpp
   seating_test.cpp
   camera_presets_test.cpp
+  face_from_show_test.cpp
+  conversation_test.cpp
 )
 target_link_libraries(show_unit_tests PRIVATE mesen_show mesen_broadcast)
 target_compile_definitions(show_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -11,9 +13,9 @@ target_compile_definitions(show_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_S
 mesen_test(show_render_tests render show_render_test.cpp)
 target_link_libraries(show_render_tests PRIVATE mesen_showrender)
 
-# The set's lights as the renderer's lights (CPU only).
-mesen_test(show_lighting_tests unit set_lighting_test.cpp)
-target_link_libraries(show_lighting_tests PRIVATE mesen_showrender)
+# The app's show helpers on the CPU: the set's lights as the renderer's, the show at a moment.
+mesen_test(showrender_unit_tests unit set_lighting_test.cpp show_moment_test.cpp)
+target_link_libraries(showrender_unit_tests PRIVATE mesen_showrender mesen_speech)
 
 # The talk show against golden images (tests/render/golden/show_*.png), label render.
 mesen_test(show_golden_tests render show_golden_test.cpp)

@@ -1,7 +1,8 @@
 // The talk show against golden images on lavapipe: the bundled set with both bundled avatars
 // from each of the set's broadcast cameras (384×216, 4× MSAA), and seat a's performer's stereo
 // view of the guest (two 192×192 eyes side by side, the performer's own avatar left out as the
-// participant client will leave it out). What they show is checked by pixels in
+// participant client will leave it out), and seat a's close-up 5 s into the bundled
+// conversation (it speaks, its head and eyes averted as a speaker's). What they show is checked by pixels in
 // show_render_test.cpp; these catch any unintended change of the picture.
 #include "golden_image.hpp"
 #include "mesen/render/device.hpp"
@@ -78,6 +79,20 @@ INSTANTIATE_TEST_SUITE_P(BroadcastPresets, ShowCameraGolden, ::testing::Values("
                              if (c == '-') c = '_';
                            return name;
                          });
+
+TEST_F(ShowGolden, SeatAsCloseUpInTheConversationMatchesItsGolden) {
+  constexpr uint32_t w = 384, h = 216;
+  PoseOptions at;
+  at.moment = ShowMoment{5.0};
+  render::Renderer moment_renderer(*device);
+  moment_renderer.set_scene(upload_show(moment_renderer, *models, seated_poses(*models, at)));
+  const render::View view = broadcast::preset_view(broadcast::find_preset(models->cameras, "closeup-a"), float(w) / float(h));
+  const render::OffscreenTarget target(*device, {w, h, VK_SAMPLE_COUNT_4_BIT});
+  const render::ViewTarget vt{view, &target};
+  ASSERT_EQ(moment_renderer.render({&vt, 1}), VK_SUCCESS) << moment_renderer.last_error();
+  ASSERT_EQ(moment_renderer.finish(), VK_SUCCESS) << moment_renderer.last_error();
+  EXPECT_TRUE(render::test::matches_golden("show_closeup_a_at_5s", render::read_rgba8(*device, target)));
+}
 
 TEST_F(ShowGolden, SeatAsStereoViewOfTheGuestMatchesItsGolden) {
   constexpr uint32_t side_px = 192;

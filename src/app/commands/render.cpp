@@ -1,6 +1,8 @@
 // `mesen render`: one picture of the talk show (the set and its seated avatars) from one of the
 // set's broadcast cameras, written as PNG.
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -26,8 +28,10 @@ struct Args {
   std::string expressions;
   std::string size = "1280x720";
   std::string out;
-  double time_s = 0.0;
-  float look_yaw_deg = 0.0f, look_pitch_deg = 0.0f;
+  std::optional<double> time_s;
+  std::string conversation = bundled_conversation_path();
+  std::uint64_t seed = 1;
+  std::optional<float> look_yaw_deg, look_pitch_deg;
   bool software = false;
 };
 
@@ -45,18 +49,20 @@ void run(const Args& args) {
   const PictureSize size = parse_picture_size(args.size);
   PoseOptions pose_options;
   if (!args.expressions.empty()) pose_options.expressions = parse_expression_list(args.expressions);
-  pose_options.look = {args.look_yaw_deg, args.look_pitch_deg};
-  pose_options.time_s = args.time_s;
+  if (args.look_yaw_deg || args.look_pitch_deg)
+    pose_options.look = avatar::LookAngles{args.look_yaw_deg.value_or(0.0f), args.look_pitch_deg.value_or(0.0f)};
+  if (args.time_s) pose_options.moment = ShowMoment{*args.time_s, args.conversation, args.seed};
 
   const ShowModels models = load_show_models(args.set, args.avatars.empty() ? bundled_avatar_paths() : args.avatars);
   const broadcast::CameraPreset& camera = broadcast::find_preset(models.cameras, args.camera);
   check_expressions(models, pose_options);
+  const std::vector<avatar::AvatarPose> poses = seated_poses(models, pose_options);  // reads --time's conversation
 
   render::DeviceOptions device_options;
   if (args.software) device_options.preference = render::DevicePreference::software_only;
   render::Device device(device_options);
   render::Renderer renderer(device);
-  renderer.set_scene(upload_show(renderer, models, seated_poses(models, pose_options)));
+  renderer.set_scene(upload_show(renderer, models, poses));
   const render::OffscreenTarget target(device, {size.width_px, size.height_px, VK_SAMPLE_COUNT_4_BIT});
   const render::ViewTarget view{broadcast::preset_view(camera, float(size.width_px) / float(size.height_px)), &target};
   if (const VkResult r = renderer.render({&view, 1}); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
@@ -74,19 +80,24 @@ void add_render_command(CLI::App& app) {
   cmd->footer(
       "Without --avatar it seats the bundled host (seat a) and guest (seat b) on the bundled set; one --avatar\n"
       "puts that avatar alone in seat a, a second one goes to seat b. Each sits with its hips on its seat's\n"
-      "hips anchor, facing its partner. --expression and --look-* apply to every avatar. Cameras are the\n"
+      "hips anchor, facing its partner. --time T plays the conversation's two mics from the start through the\n"
+      "show's speaker detection, speech states and gaze, and poses heads, eyes, lids and mouths as they are at T.\n"
+      "--expression and --look-* apply to every avatar, over --time's. Cameras are the\n"
       "set's glTF camera nodes camera_<name> (closeup-a frames seat a). An existing --out file is replaced\n"
       "(re-rendering a frame is the usual case).");
   cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar; give it twice for two (seat a, then seat b)");
   cmd->add_option("--set", args->set, "the set (glTF with seat_a, seat_b and camera nodes)")->capture_default_str();
   cmd->add_option("--camera", args->camera, "wide, twoshot, closeup-a, closeup-b (the set's cameras)")->capture_default_str();
-  cmd->add_option("--time", args->time_s, "show time [s]; the pose is static for now (idle motion comes later)")
-      ->check(CLI::Range(0.0, 1e6))->capture_default_str();
+  cmd->add_option("--time", args->time_s,
+                  "a moment of the conversation [s]: the avatars' gaze, lids and mouths then (without: still, looking ahead)")
+      ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--conversation", args->conversation, "the conversation for --time: audio with channel k = seat k's mic")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "the gaze's random seed for --time")->capture_default_str();
   cmd->add_option("--expression", args->expressions, "expression weights name=weight,… (0…1), as in aa=0.8,blink=1");
   cmd->add_option("--look-yaw", args->look_yaw_deg, "eyes' yaw from the head [deg], + to the avatar's left (lookAt range maps apply)")
-      ->check(CLI::Range(-90.0f, 90.0f))->capture_default_str();
-  cmd->add_option("--look-pitch", args->look_pitch_deg, "eyes' pitch from the head [deg], + up")
-      ->check(CLI::Range(-90.0f, 90.0f))->capture_default_str();
+      ->check(CLI::Range(-90.0f, 90.0f));
+  cmd->add_option("--look-pitch", args->look_pitch_deg, "eyes' pitch from the head [deg], + up")->check(CLI::Range(-90.0f, 90.0f));
   cmd->add_option("--size", args->size, "picture size WIDTHxHEIGHT [px], each side 1…8192")->capture_default_str();
   cmd->add_option("--out", args->out, "the PNG to write (its folder must exist; an existing file is replaced)")->required();
   cmd->add_flag("--software", args->software, "render on the CPU (lavapipe), the device golden images are made on");

@@ -42,9 +42,12 @@ std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const Pos
     avatar::AvatarPose pose;
     pose.world_from_model = show::world_from_model_at_seat(models.avatars[k], models.set.world_from_seat_hips[k]);
     show::add_seated_pose(pose);
-    for (const auto& [name, weight] : options.expressions) pose.expression_weights[name] = weight;
-    pose.look = options.look;
     poses.push_back(pose);
+  }
+  if (options.moment) pose_at_moment(models.set, models.avatars, poses, *options.moment);
+  for (avatar::AvatarPose& pose : poses) {
+    for (const auto& [name, weight] : options.expressions) pose.expression_weights[name] = weight;
+    if (options.look) pose.look = options.look;
   }
   return poses;
 }

@@ -2,6 +2,7 @@
 // to the renderer. Shared by `mesen render`, `mesen render-bench` and their tests.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "mesen/render/renderer.hpp"
 #include "mesen/render/scene.hpp"
 #include "mesen/show/studio_set.hpp"
+#include "show_moment.hpp"
 
 namespace mesen::app {
 
@@ -29,16 +31,18 @@ struct ShowModels {
 ShowModels load_show_models(const std::string& set_path, const std::vector<std::string>& avatar_paths);
 
 struct PoseOptions {
-  std::vector<std::pair<std::string, float>> expressions;  // name → weight 0…1, for every avatar
-  avatar::LookAngles look;                                 // eyes relative to the head
-  double time_s = 0.0;  // the pose is static for now: idle motion comes with the show's clock
+  // A moment of a recorded conversation: the avatars' gaze, lids and mouths then. Without one,
+  // they sit still, looking ahead.
+  std::optional<ShowMoment> moment;
+  std::vector<std::pair<std::string, float>> expressions;  // name → weight 0…1, for every avatar (over the moment's)
+  std::optional<avatar::LookAngles> look;                  // eyes relative to the head (over the moment's)
 };
 
 // Checks that every avatar has every expression named; throws naming the first that lacks one
 // and listing that avatar's expressions.
 void check_expressions(const ShowModels& models, const PoseOptions& options);
 
-// Each avatar seated at its seat, with the expressions and look applied.
+// Each avatar seated at its seat, at the moment if any, with the expressions and look applied.
 std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const PoseOptions& options);
 
 // Uploads the set and the avatars (the set draws as an unskinned avatar at the world origin)

@@ -1,0 +1,56 @@
+#include "show_moment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "mesen/show/conversation_driver.hpp"
+#include "mesen/show/face_from_show.hpp"
+#include "mesen/show/gaze_seats.hpp"
+#include "mesen/speech/audio_file.hpp"
+
+namespace mesen::app {
+
+std::string bundled_conversation_path() { return std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.flac"; }
+
+void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
+                    std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment) {
+  if (avatars.empty()) return;
+  const speech::AudioClip clip = speech::read_audio_file(moment.audio_path);
+  const std::string file = fmt::format("conversation audio '{}'", moment.audio_path);
+  if (clip.channels < static_cast<int>(avatars.size()))
+    throw std::runtime_error(fmt::format("{}: {} channel{} for {} avatars (channel k is seat k's mic)", file, clip.channels,
+                                         clip.channels == 1 ? "" : "s", avatars.size()));
+  if (!(moment.time_s >= 0.0) || moment.time_s > clip.length_s())
+    throw std::runtime_error(fmt::format("--time {:.2f}: {} is {:.2f} s long", moment.time_s, file, clip.length_s()));
+
+  show::ConversationSetup setup;
+  setup.seats = show::gaze_seats(avatars, poses);
+  setup.sample_rate_hz = clip.sample_rate_hz;
+  setup.seed = moment.seed;
+  for (const show::SetCamera& c : set.cameras)
+    if (c.node_name == "camera_wide") setup.camera_world_m = glm::dvec3(c.world_from_camera[3]);
+  show::ConversationDriver driver(setup);
+
+  std::vector<speech::AudioClip> mics;
+  for (size_t k = 0; k < avatars.size(); ++k) mics.push_back(speech::channel_of(clip, static_cast<int>(k)));
+  const size_t hop = static_cast<size_t>(driver.hop_samples());
+  // Whole hops up to the time (never past the clip's last whole hop).
+  const long hops = std::min(static_cast<long>(std::floor(moment.time_s / driver.hop_s() + 1e-9)),
+                             static_cast<long>(clip.frames() / hop));
+  std::vector<std::span<const float>> spans(avatars.size());
+  for (long h = 0; h < hops; ++h) {
+    for (size_t k = 0; k < mics.size(); ++k) spans[k] = std::span<const float>(mics[k].samples).subspan(size_t(h) * hop, hop);
+    driver.push(spans);
+  }
+  if (hops == 0) return;  // the very start: nobody has looked or spoken yet
+  for (size_t k = 0; k < avatars.size(); ++k) {
+    show::apply_gaze(driver.gaze()[k], avatars[k], poses[k]);
+    show::apply_visemes(driver.voice()[k].visemes, avatars[k], poses[k]);
+  }
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,30 @@
+// The talk show at a moment of a recorded conversation: the two mics played from the start
+// through the show's conversation pipeline (src/show's ConversationDriver: speaker detection →
+// speech states → gaze), and the avatars' heads, eyes, lids and mouths as they are at that time.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mesen/avatar/pose.hpp"
+#include "mesen/show/studio_set.hpp"
+
+namespace mesen::app {
+
+// The bundled conversation (assets/conversation/two_mics.flac: channel k is seat k's mic).
+std::string bundled_conversation_path();
+
+struct ShowMoment {
+  double time_s = 0.0;
+  std::string audio_path = bundled_conversation_path();  // one channel per seated avatar, or more
+  std::uint64_t seed = 1;                                // the gaze controllers' random streams
+};
+
+// Adds the conversation's gaze and mouths at moment.time_s to the seated poses (poses[k] for
+// avatars[k]). Throws std::runtime_error naming the file for audio that cannot be read, has
+// fewer channels than avatars, or is shorter than the time.
+void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
+                    std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment);
+
+}  // namespace mesen::app

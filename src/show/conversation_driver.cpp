@@ -1,0 +1,71 @@
+#include "mesen/show/conversation_driver.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "mesen/gaze/random.hpp"
+
+namespace mesen::show {
+namespace {
+
+gaze::SpeechStateRules rules_of(const gaze::GazePreset& preset) {
+  gaze::SpeechStateRules rules;
+  rules.turn_yielding = preset.turn_yielding;
+  rules.yielding_s = preset.yielding_s;
+  rules.yielding_min_utterance_s = preset.yielding_min_utterance_s;
+  return rules;
+}
+
+int checked_seats(const ConversationSetup& setup) {
+  if (setup.seats.empty()) throw std::invalid_argument("a conversation needs at least one seat");
+  if (setup.sample_rate_hz < 8000)
+    throw std::invalid_argument("a conversation's audio at " + std::to_string(setup.sample_rate_hz) + " Hz: 8000 Hz or more");
+  return static_cast<int>(setup.seats.size());
+}
+
+}  // namespace
+
+ConversationDriver::ConversationDriver(ConversationSetup setup)
+    : setup_(std::move(setup)),
+      detector_(checked_seats(setup_), setup_.sample_rate_hz),
+      tracker_(static_cast<int>(setup_.seats.size()), rules_of(setup_.preset)),
+      points_(seat_points(setup_.seats)),
+      voice_(setup_.seats.size()),
+      gaze_(setup_.seats.size()) {
+  for (size_t k = 0; k < setup_.seats.size(); ++k) {
+    const gaze::Personality who = k < setup_.personalities.size() ? setup_.personalities[k] : gaze::Personality{};
+    // The same per-seat streams as gaze-sim's (derive_seed(seed, 100 + seat)).
+    controllers_.emplace_back(setup_.preset, who, gaze::derive_seed(setup_.seed, 100 + static_cast<int>(k)));
+  }
+}
+
+double ConversationDriver::hop_s() const { return double(detector_.hop_samples()) / double(setup_.sample_rate_hz); }
+
+double ConversationDriver::now_s() const { return double(hops_) * hop_s(); }
+
+void ConversationDriver::push(std::span<const std::span<const float>> hops) {
+  const std::span<const speech::VoiceFrame> frames = detector_.push(hops);
+  const int n = static_cast<int>(setup_.seats.size());
+  const auto speaking = std::make_unique<bool[]>(static_cast<size_t>(n));  // span<const bool> (vector<bool> has none)
+  for (int k = 0; k < n; ++k) {
+    voice_[static_cast<size_t>(k)] = frames[static_cast<size_t>(k)];
+    speaking[static_cast<size_t>(k)] = frames[static_cast<size_t>(k)].speaking;
+  }
+  const double t_s = now_s();
+  tracker_.update(t_s, std::span<const bool>(speaking.get(), static_cast<size_t>(n)));
+  for (int k = 0; k < n; ++k) points_[static_cast<size_t>(k)].state = tracker_.state(k);
+  for (int k = 0; k < n; ++k) {
+    const GazeSeat& seat = setup_.seats[static_cast<size_t>(k)];
+    gaze::GazeInputs in;
+    in.world_from_torso = seat.world_from_torso;
+    in.torso_eyes_m = seat.torso_eyes_m;
+    in.self_seat = k;
+    in.seats = points_;
+    in.camera_world_m = setup_.camera_world_m;
+    gaze_[static_cast<size_t>(k)] = controllers_[static_cast<size_t>(k)].update(hop_s(), in);
+  }
+  ++hops_;
+}
+
+}  // namespace mesen::show

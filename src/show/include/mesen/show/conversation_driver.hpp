@@ -1,0 +1,55 @@
+// The conversation half of the show (DESIGN.md, show/: speech → gaze → AvatarPose): each seat's
+// mic through the speaker detector every 10 ms, speech states from who speaks, and one gaze
+// controller per seat. It runs on the audio's own clock, hop by hop: time is the number of hops
+// pushed, nothing reads a clock, and the same audio and seed give the same gaze.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "mesen/gaze/gaze_controller.hpp"
+#include "mesen/gaze/preset.hpp"
+#include "mesen/gaze/speech_states.hpp"
+#include "mesen/show/gaze_seats.hpp"
+#include "mesen/speech/speaker_detector.hpp"
+
+namespace mesen::show {
+
+struct ConversationSetup {
+  std::vector<GazeSeat> seats;  // one per mic, in mic order
+  int sample_rate_hz = 48000;
+  gaze::GazePreset preset = gaze::preset_natural();
+  std::vector<gaze::Personality> personalities;  // per seat; missing seats get the default
+  std::uint64_t seed = 1;
+  std::optional<glm::dvec3> camera_world_m;  // the broadcast camera, for camera awareness
+};
+
+class ConversationDriver {
+ public:
+  explicit ConversationDriver(ConversationSetup setup);
+
+  int hop_samples() const { return detector_.hop_samples(); }
+  double hop_s() const;
+  // hops[k]: exactly hop_samples() new samples of seat k's mic: one detector frame, then every
+  // gaze controller advanced by one hop.
+  void push(std::span<const std::span<const float>> hops);
+
+  double now_s() const;  // the end of the last hop pushed
+  std::span<const speech::VoiceFrame> voice() const { return voice_; }  // the last hop's, per seat
+  std::span<const gaze::GazeOutput> gaze() const { return gaze_; }      // after the last hop, per seat
+  gaze::SpeechState state(int seat) const { return tracker_.state(seat); }
+
+ private:
+  ConversationSetup setup_;
+  speech::SpeakerDetector detector_;
+  gaze::SpeechStateTracker tracker_;
+  std::vector<gaze::GazeController> controllers_;
+  std::vector<gaze::SeatPoints> points_;
+  std::vector<speech::VoiceFrame> voice_;
+  std::vector<gaze::GazeOutput> gaze_;
+  long hops_ = 0;
+};
+
+}  // namespace mesen::show
