@@ -48,6 +48,7 @@ add_library(mesen_render
   view_slots.cpp
   shadow_fit.cpp
   light_uniforms.cpp
+  mip_chain.cpp
   shadow_map.cpp
   render_passes.cpp
   renderer.cpp

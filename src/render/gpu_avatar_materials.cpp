@@ -1,5 +1,6 @@
-// Material textures, samplers and descriptor sets (gpu_avatar_materials.hpp). No mip maps yet:
-// a glTF mip-mapped minification filter samples level 0 with its base filter.
+// Material textures, samplers and descriptor sets (gpu_avatar_materials.hpp). Every texture
+// image has its full mip chain (made on the CPU, mip_chain.hpp); a sampler uses it as glTF's
+// minification filter says, trilinear when the file says nothing.
 #include "gpu_avatar_materials.hpp"
 
 #include "mesen/render/vk_check.hpp"
@@ -7,6 +8,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 
 namespace mesen::render {
 
@@ -18,6 +20,19 @@ VkFilter filter_from_gltf(int code) {
       return VK_FILTER_NEAREST;
     default:  // LINEAR and its mip-mapped forms, or unset
       return VK_FILTER_LINEAR;
+  }
+}
+
+std::optional<VkSamplerMipmapMode> mipmap_mode_from_gltf(int code) {
+  switch (code) {
+    case 9728:  // NEAREST
+    case 9729:  // LINEAR
+      return std::nullopt;
+    case 9984:  // NEAREST_MIPMAP_NEAREST
+    case 9985:  // LINEAR_MIPMAP_NEAREST
+      return VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    default:  // NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR, or unset (the renderer's choice)
+      return VK_SAMPLER_MIPMAP_MODE_LINEAR;
   }
 }
 
@@ -38,11 +53,12 @@ UniqueSampler make_sampler(Device& device, const avatar::Texture* texture, const
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = texture ? filter_from_gltf(texture->mag_filter) : VK_FILTER_LINEAR;
   info.minFilter = texture ? filter_from_gltf(texture->min_filter) : VK_FILTER_LINEAR;
-  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  const std::optional<VkSamplerMipmapMode> mip = mipmap_mode_from_gltf(texture ? texture->min_filter : -1);
+  info.mipmapMode = mip.value_or(VK_SAMPLER_MIPMAP_MODE_NEAREST);
   info.addressModeU = texture ? address_mode_from_gltf(texture->wrap_s) : VK_SAMPLER_ADDRESS_MODE_REPEAT;
   info.addressModeV = texture ? address_mode_from_gltf(texture->wrap_t) : VK_SAMPLER_ADDRESS_MODE_REPEAT;
   info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  info.maxLod = 0.0f;
+  info.maxLod = mip ? VK_LOD_CLAMP_NONE : 0.0f;  // no mip filter: level 0 only
   VkSampler sampler = VK_NULL_HANDLE;
   vk_check(vkCreateSampler(device.device(), &info, nullptr, &sampler), ("vkCreateSampler (" + what + ")").c_str());
   return UniqueSampler(device.device(), sampler);
@@ -90,7 +106,7 @@ void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar
         gpu.images.push_back(upload_rgba8_image(
             device, static_cast<uint32_t>(image.width), static_cast<uint32_t>(image.height), image.rgba8.data(),
             slots[s].srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
-            name + " image " + std::to_string(i)));
+            name + " image " + std::to_string(i), /*mipmapped=*/true));
         it = image_of.emplace(key, gpu.images.size() - 1).first;
       }
       out = {&gpu.images[it->second], gpu.samplers[static_cast<size_t>(t)].get()};

@@ -3,6 +3,7 @@
 
 #include "gpu_avatar.hpp"
 
+#include <optional>
 #include <string>
 
 namespace mesen::render {
@@ -13,8 +14,11 @@ namespace mesen::render {
 void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar::AvatarModel& model, GpuAvatar& gpu,
                     const std::string& name);
 
-// glTF sampler codes (glTF 2.0 §5.26) as Vulkan's; -1 (unset) filters linearly.
+// glTF sampler codes (glTF 2.0 §5.26) as Vulkan's; -1 (unset) filters linearly. The mip mode of
+// a minification filter: none for NEAREST and LINEAR (level 0 only), else nearest or linear
+// between levels; unset, linear (trilinear with the linear filter).
 VkFilter filter_from_gltf(int code);
+std::optional<VkSamplerMipmapMode> mipmap_mode_from_gltf(int code);
 VkSamplerAddressMode address_mode_from_gltf(int code);
 
 }  // namespace mesen::render

@@ -61,7 +61,7 @@ Image make_image(Device& device, const ImageDesc& desc, const std::string& what)
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = desc.format;
   info.extent = {desc.width_px, desc.height_px, 1};
-  info.mipLevels = 1;
+  info.mipLevels = desc.mip_levels;
   info.arrayLayers = desc.layers;
   info.samples = desc.samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -83,7 +83,7 @@ Image make_image(Device& device, const ImageDesc& desc, const std::string& what)
   view_info.image = handle;
   view_info.viewType = desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
   view_info.format = desc.format;
-  view_info.subresourceRange = {desc.aspect, 0, 1, 0, desc.layers};
+  view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
   VkImageView view = VK_NULL_HANDLE;
   vk_check(vkCreateImageView(device.device(), &view_info, nullptr, &view), call("vkCreateImageView", what).c_str());
   image.view = UniqueImageView(device.device(), view);

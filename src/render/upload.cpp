@@ -1,6 +1,8 @@
 // Staged and in-place uploads (upload.hpp).
 #include "upload.hpp"
 
+#include "mip_chain.hpp"
+
 #include <algorithm>
 #include <cstring>
 
@@ -39,14 +41,31 @@ Buffer upload_buffer(Device& device, std::span<const std::byte> bytes, VkBufferU
 }
 
 Image upload_rgba8_image(Device& device, uint32_t width_px, uint32_t height_px, const uint8_t* rgba, VkFormat format,
-                         const std::string& what) {
+                         const std::string& what, bool mipmapped) {
+  const std::vector<MipLevel> below =
+      mipmapped ? mip_chain(rgba, width_px, height_px, format == VK_FORMAT_R8G8B8A8_SRGB) : std::vector<MipLevel>{};
+  const auto levels = static_cast<uint32_t>(below.size() + 1);
   Image image = make_image(device,
                            {width_px, height_px, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                            VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT},
+                            VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, 1, levels},
                            what);
-  const VkDeviceSize bytes = VkDeviceSize(width_px) * height_px * 4;
+  // Every level one after the other in the staging buffer (each a multiple of 4 bytes, as
+  // vkCmdCopyBufferToImage wants its offsets for this format).
+  std::vector<VkBufferImageCopy> regions;
+  VkDeviceSize bytes = 0;
+  for (uint32_t l = 0; l < levels; ++l) {
+    VkBufferImageCopy region{};
+    region.bufferOffset = bytes;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
+    region.imageExtent = l == 0 ? VkExtent3D{width_px, height_px, 1} : VkExtent3D{below[l - 1].width_px, below[l - 1].height_px, 1};
+    regions.push_back(region);
+    bytes += VkDeviceSize(region.imageExtent.width) * region.imageExtent.height * 4;
+  }
   Buffer staging = make_buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, what + " (staging)");
-  std::memcpy(staging.memory.mapped(), rgba, bytes);
+  auto* out = static_cast<uint8_t*>(staging.memory.mapped());
+  std::memcpy(out, rgba, size_t(width_px) * height_px * 4);
+  for (uint32_t l = 1; l < levels; ++l)
+    std::memcpy(out + regions[l].bufferOffset, below[l - 1].rgba.data(), below[l - 1].rgba.size());
   flush_host_writes(device, staging);
   device.submit_and_wait([&](VkCommandBuffer commands) {
     VkImageMemoryBarrier2 to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
@@ -58,16 +77,14 @@ Image upload_rgba8_image(Device& device, uint32_t width_px, uint32_t height_px, 
     to_dst.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     to_dst.image = image.get();
-    to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dependency.imageMemoryBarrierCount = 1;
     dependency.pImageMemoryBarriers = &to_dst;
     vkCmdPipelineBarrier2(commands, &dependency);
 
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width_px, height_px, 1};
-    vkCmdCopyBufferToImage(commands, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyBufferToImage(commands, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           static_cast<uint32_t>(regions.size()), regions.data());
 
     VkImageMemoryBarrier2 to_read = to_dst;
     to_read.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;

@@ -16,8 +16,9 @@ Buffer upload_buffer(Device& device, std::span<const std::byte> bytes, VkBufferU
                      const std::string& what);
 
 // A sampled 2D image of width × height RGBA8 pixels (rows top to bottom) in `format`
-// (R8G8B8A8_SRGB for colours, R8G8B8A8_UNORM for data), left in SHADER_READ_ONLY_OPTIMAL.
+// (R8G8B8A8_SRGB for colours, R8G8B8A8_UNORM for data), left in SHADER_READ_ONLY_OPTIMAL; with
+// `mipmapped`, every mip level down to 1×1 (mip_chain.hpp: filtered in linear light for SRGB).
 Image upload_rgba8_image(Device& device, uint32_t width_px, uint32_t height_px, const uint8_t* rgba, VkFormat format,
-                         const std::string& what);
+                         const std::string& what, bool mipmapped = false);
 
 }  // namespace mesen::render

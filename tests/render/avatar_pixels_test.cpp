@@ -205,6 +205,46 @@ TEST_F(AvatarPixels, UnlitTextureShowsItsSrgbCodesThroughANearestSampler) {
   }
 }
 
+TEST_F(AvatarPixels, AFarTextureIsFilteredThroughItsMipLevels) {
+  // A 64×64 black-and-white checkerboard repeated ~150 times across the face: many texels a
+  // pixel. Through the mip levels (glTF's default minification, trilinear) the face is the grey
+  // of linear 0.5 (sRGB code 188) everywhere; with glTF's NEAREST (level 0 only) it aliases into
+  // dark and light pixels.
+  avatar::Image board;
+  board.width = board.height = 64;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const uint8_t v = (x + y) % 2 ? 255 : 0;
+      board.rgba8.insert(board.rgba8.end(), {v, v, v, 255});
+    }
+  model.images.push_back(board);
+  avatar::Texture trilinear;
+  trilinear.image = 0;
+  avatar::Texture nearest = trilinear;
+  nearest.min_filter = nearest.mag_filter = 9728;
+  model.textures = {trilinear, nearest};
+  model.materials[1].base_color_factor = glm::vec4(1.0f);
+  model.materials[1].unlit = true;
+  avatar::Primitive& face = model.meshes[1].primitives[0];
+  face.uv0.clear();
+  for (const glm::vec3& p : face.positions_m) face.uv0.emplace_back(p.x * 600.0f, p.y * 600.0f);
+  const View view = front_on(head_m, 1.0f);
+  const auto face_codes = [&](int texture) {
+    model.materials[1].base_color_texture.texture = texture;
+    Scene scene = scene_with({});
+    scene.avatars[0].avatar = renderer->add_avatar(model);
+    const RgbaImage image = render(scene, view, width_px, height_px);
+    std::vector<int> codes;
+    for (const float dx : {-0.03f, -0.015f, 0.0f, 0.015f, 0.03f})
+      for (const float dy : {0.02f, 0.04f, 0.06f}) codes.push_back(at(image, view, head_m + glm::vec3(dx, dy, 0.05f))[0]);
+    return codes;
+  };
+  for (const int code : face_codes(0)) EXPECT_NEAR(code, 188, 6) << "trilinear";
+  int far_from_grey = 0;
+  for (const int code : face_codes(1)) far_from_grey += std::abs(code - 188) > 30;
+  EXPECT_GE(far_from_grey, 5) << "NEAREST samples single texels: black or white, not grey";
+}
+
 TEST_F(AvatarPixels, MaskedTexelsBelowTheCutoffAreNotDrawn) {
   // glTF alphaMode MASK (§3.9.4): alpha 0.3 under a cutoff of 0.5 leaves the face out; 0.7 over
   // it draws the face opaque (alpha 1 in the target).

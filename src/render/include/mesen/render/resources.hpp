@@ -33,6 +33,7 @@ struct ImageDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
   uint32_t layers = 1;  // array layers; more than 1 gets a 2D_ARRAY view of all of them
+  uint32_t mip_levels = 1;  // the view sees every level
 };
 
 struct Image {
