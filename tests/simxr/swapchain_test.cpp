@@ -24,16 +24,7 @@ struct VulkanFixture : ::testing::Test {
     EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
   }
   XrSwapchainCreateInfo colour_info(uint32_t width = 32, uint32_t height = 16) const {
-    XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-    info.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT;
-    info.format = VK_FORMAT_R8G8B8A8_SRGB;
-    info.sampleCount = 1;
-    info.width = width;
-    info.height = height;
-    info.faceCount = 1;
-    info.arraySize = 1;
-    info.mipCount = 1;
-    return info;
+    return colour_swapchain_info(width, height, VK_FORMAT_R8G8B8A8_SRGB, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT);
   }
   XrResult create(const XrSwapchainCreateInfo& info) {
     XrSwapchain swapchain = XR_NULL_HANDLE;

@@ -213,10 +213,10 @@ VulkanSession::~VulkanSession() {
   if (session != XR_NULL_HANDLE) (void)xrDestroySession(session);  // nothing to do if it fails
 }
 
-ColourSwapchain::ColourSwapchain(XrSession session, uint32_t width_px, uint32_t height_px, int64_t format)
-    : width(width_px), height(height_px) {
+XrSwapchainCreateInfo colour_swapchain_info(uint32_t width, uint32_t height, int64_t format,
+                                            XrSwapchainUsageFlags usage) {
   XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-  info.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT;
+  info.usageFlags = usage;
   info.format = format;
   info.sampleCount = 1;
   info.width = width;
@@ -224,6 +224,14 @@ ColourSwapchain::ColourSwapchain(XrSession session, uint32_t width_px, uint32_t 
   info.faceCount = 1;
   info.arraySize = 1;
   info.mipCount = 1;
+  return info;
+}
+
+ColourSwapchain::ColourSwapchain(XrSession session, uint32_t width_px, uint32_t height_px, int64_t format)
+    : width(width_px), height(height_px) {
+  // TRANSFER_DST: VulkanApp::clear fills the images with vkCmdClearColorImage, a transfer.
+  const XrSwapchainCreateInfo info = colour_swapchain_info(
+      width, height, format, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT);
   create_result = xrCreateSwapchain(session, &info, &swapchain);
   if (XR_FAILED(create_result)) return;
   uint32_t count = 0;

@@ -50,6 +50,10 @@ struct VulkanSession {
   XrSession session = XR_NULL_HANDLE;
 };
 
+// What a colour swapchain of one sample, face, layer and mip level is made with.
+XrSwapchainCreateInfo colour_swapchain_info(uint32_t width, uint32_t height, int64_t format,
+                                            XrSwapchainUsageFlags usage);
+
 // A colour swapchain and its images; destroyed when done.
 struct ColourSwapchain {
   ColourSwapchain(XrSession session, uint32_t width, uint32_t height, int64_t format = VK_FORMAT_R8G8B8A8_SRGB);
