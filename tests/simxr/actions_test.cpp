@@ -80,47 +80,25 @@ TEST(SimxrActions, EveryProfileHelloXrSuggestsIsAccepted) {
   Client client;
   ASSERT_EQ(client.create_result, XR_SUCCESS);
   const HelloXrActions a(client.instance);
-  // hello_xr's suggested bindings, profile by profile (openxr_program.cpp InitializeActions).
-  EXPECT_EQ(suggest(client.instance, "/interaction_profiles/khr/simple_controller",
-                    {{a.grab, "/user/hand/left/input/select/click"},
-                     {a.grab, "/user/hand/right/input/select/click"},
-                     {a.pose, "/user/hand/left/input/grip/pose"},
-                     {a.pose, "/user/hand/right/input/grip/pose"},
-                     {a.quit, "/user/hand/left/input/menu/click"},
-                     {a.quit, "/user/hand/right/input/menu/click"},
-                     {a.vibrate, "/user/hand/left/output/haptic"},
-                     {a.vibrate, "/user/hand/right/output/haptic"}}),
-            XR_SUCCESS);
-  EXPECT_EQ(suggest(client.instance, "/interaction_profiles/oculus/touch_controller",
-                    {{a.grab, "/user/hand/left/input/squeeze/value"},
-                     {a.grab, "/user/hand/right/input/squeeze/value"},
-                     {a.pose, "/user/hand/left/input/grip/pose"},
-                     {a.pose, "/user/hand/right/input/grip/pose"},
-                     {a.quit, "/user/hand/left/input/menu/click"},
-                     {a.vibrate, "/user/hand/left/output/haptic"},
-                     {a.vibrate, "/user/hand/right/output/haptic"}}),
-            XR_SUCCESS);
-  EXPECT_EQ(a.suggest_vive(client.instance), XR_SUCCESS);
-  EXPECT_EQ(suggest(client.instance, "/interaction_profiles/valve/index_controller",
-                    {{a.grab, "/user/hand/left/input/squeeze/force"},
-                     {a.grab, "/user/hand/right/input/squeeze/force"},
-                     {a.pose, "/user/hand/left/input/grip/pose"},
-                     {a.pose, "/user/hand/right/input/grip/pose"},
-                     {a.quit, "/user/hand/left/input/b/click"},
-                     {a.quit, "/user/hand/right/input/b/click"},
-                     {a.vibrate, "/user/hand/left/output/haptic"},
-                     {a.vibrate, "/user/hand/right/output/haptic"}}),
-            XR_SUCCESS);
-  EXPECT_EQ(suggest(client.instance, "/interaction_profiles/microsoft/motion_controller",
-                    {{a.grab, "/user/hand/left/input/squeeze/click"},
-                     {a.grab, "/user/hand/right/input/squeeze/click"},
-                     {a.pose, "/user/hand/left/input/grip/pose"},
-                     {a.pose, "/user/hand/right/input/grip/pose"},
-                     {a.quit, "/user/hand/left/input/menu/click"},
-                     {a.quit, "/user/hand/right/input/menu/click"},
-                     {a.vibrate, "/user/hand/left/output/haptic"},
-                     {a.vibrate, "/user/hand/right/output/haptic"}}),
-            XR_SUCCESS);
+  // hello_xr's suggested bindings, profile by profile (openxr_program.cpp InitializeActions), all
+  // into the one instance.
+  struct Profile {
+    const char* profile;
+    const char* grab_component;
+    const char* quit_component;
+    bool quit_on_right;
+  };
+  const Profile hello_xr_profiles[] = {
+      {"/interaction_profiles/khr/simple_controller", "select/click", "menu/click", true},
+      {"/interaction_profiles/oculus/touch_controller", "squeeze/value", "menu/click", false},  // menu: left only
+      {vive, "trigger/click", "menu/click", true},
+      {"/interaction_profiles/valve/index_controller", "squeeze/force", "b/click", true},
+      {"/interaction_profiles/microsoft/motion_controller", "squeeze/click", "menu/click", true},
+  };
+  for (const Profile& p : hello_xr_profiles)
+    EXPECT_EQ(a.suggest_hello_xr(client.instance, p.profile, p.grab_component, p.quit_component, p.quit_on_right),
+              XR_SUCCESS)
+        << p.profile;
 }
 
 TEST(SimxrActions, BindingsOutsideTheProfileAreUnsupported) {
@@ -175,11 +153,9 @@ TEST(SimxrActions, AttachOnceThenNoMoreActionsOrBindings) {
 }
 
 TEST(SimxrActions, ViveProfileIsCurrentAfterAttach) {
-  ReadySession ready;
-  ASSERT_TRUE(ready.focused);
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const ViveSession ready;
+  ASSERT_TRUE(ready.attached());
+  const HelloXrActions& a = ready.actions;
   const auto events = poll_event_types(ready.instance());
   EXPECT_EQ(std::count(events.begin(), events.end(), XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED), 1);
   for (const XrPath hand : {a.left, a.right}) {

@@ -32,12 +32,10 @@ TEST(SimxrConformanceAutomation, FunctionsNeedTheExtension) {
 }
 
 TEST(SimxrConformanceAutomation, ScriptedPressIsSeenOnceAsAChange) {
-  ReadySession ready(extensions);
-  ASSERT_TRUE(ready.focused);
+  const ViveSession ready(extensions);
+  ASSERT_TRUE(ready.attached());
   const Automation automation(ready.instance());
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const HelloXrActions& a = ready.actions;
   ASSERT_EQ(sync(ready.handle(), a.set), XR_SUCCESS);
   EXPECT_FALSE(boolean_state(ready.handle(), a.quit).currentState);
 
@@ -110,12 +108,10 @@ TEST(SimxrConformanceAutomation, SourcesCombineByLargestMagnitude) {
 }
 
 TEST(SimxrConformanceAutomation, SwitchedOffDeviceLosesItsProfile) {
-  ReadySession ready(extensions);
-  ASSERT_TRUE(ready.focused);
+  const ViveSession ready(extensions);
+  ASSERT_TRUE(ready.attached());
   const Automation automation(ready.instance());
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const HelloXrActions& a = ready.actions;
   (void)poll_event_types(ready.instance());
   const XrPath vive = path(ready.instance(), "/interaction_profiles/htc/vive_controller");
   ASSERT_EQ(automation.active(ready.handle(), vive, a.left, XR_FALSE), XR_SUCCESS);
@@ -136,23 +132,13 @@ TEST(SimxrConformanceAutomation, SwitchedOffDeviceLosesItsProfile) {
 }
 
 TEST(SimxrConformanceAutomation, ScriptedLocationMovesTheGrip) {
-  ReadySession ready(extensions);
-  ASSERT_TRUE(ready.focused);
+  const ViveSession ready(extensions);
+  ASSERT_TRUE(ready.attached());
   const Automation automation(ready.instance());
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
-  XrReferenceSpaceCreateInfo stage_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-  stage_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
-  stage_info.poseInReferenceSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace stage = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateReferenceSpace(ready.handle(), &stage_info, &stage), XR_SUCCESS);
-  XrActionSpaceCreateInfo grip_info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
-  grip_info.action = a.pose;
-  grip_info.subactionPath = a.right;
-  grip_info.poseInActionSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace grip = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateActionSpace(ready.handle(), &grip_info, &grip), XR_SUCCESS);
+  const HelloXrActions& a = ready.actions;
+  const XrSpace stage = reference_space(ready.handle(), XR_REFERENCE_SPACE_TYPE_STAGE);
+  const XrSpace grip = action_space(ready.handle(), a.pose, a.right);
+  for (const XrSpace made : {stage, grip}) ASSERT_NE(made, XR_NULL_HANDLE);
   const XrPosef stage_from_grip{{0, 0, 0, 1}, {1.0f, 2.0f, 3.0f}};
   ASSERT_EQ(automation.set_location(ready.handle(), a.right, path(ready.instance(), "/user/hand/right/input/grip/pose"),
                                     stage, stage_from_grip),

@@ -8,8 +8,6 @@
 namespace mesen::simxr::test {
 namespace {
 
-const std::vector<const char*> extensions{XR_MND_HEADLESS_EXTENSION_NAME, XR_EXT_EYE_GAZE_INTERACTION_EXTENSION_NAME};
-
 TEST(SimxrEyeGaze, InputExtensionsAreOffered) {
   use_sim_runtime();
   uint32_t count = 0;
@@ -22,29 +20,20 @@ TEST(SimxrEyeGaze, InputExtensionsAreOffered) {
 }
 
 TEST(SimxrEyeGaze, OffByDefault) {
-  ReadySession ready(extensions);
-  ASSERT_TRUE(ready.focused);
-  XrSystemEyeGazeInteractionPropertiesEXT gaze{XR_TYPE_SYSTEM_EYE_GAZE_INTERACTION_PROPERTIES_EXT};
-  gaze.supportsEyeGazeInteraction = XR_TRUE;
-  XrSystemProperties props{XR_TYPE_SYSTEM_PROPERTIES, &gaze};
+  const EyeGazeSession ready(eye_gaze_extensions);
+  ASSERT_TRUE(ready.attached());
+  const EyeGazeAction& gaze = ready.actions;
+  XrSystemEyeGazeInteractionPropertiesEXT gaze_props{XR_TYPE_SYSTEM_EYE_GAZE_INTERACTION_PROPERTIES_EXT};
+  gaze_props.supportsEyeGazeInteraction = XR_TRUE;  // so a runtime that leaves it alone fails
+  XrSystemProperties props{XR_TYPE_SYSTEM_PROPERTIES, &gaze_props};
   ASSERT_EQ(xrGetSystemProperties(ready.instance(), ready.client.system, &props), XR_SUCCESS);
-  EXPECT_FALSE(gaze.supportsEyeGazeInteraction);
+  EXPECT_FALSE(gaze_props.supportsEyeGazeInteraction);
 
-  const XrPath eyes = path(ready.instance(), "/user/eyes_ext");
-  const XrActionSet set = make_action_set(ready.instance(), "gaze", "Gaze");
-  const XrAction gaze_pose = make_action(set, "gaze_pose", XR_ACTION_TYPE_POSE_INPUT, {eyes});
-  ASSERT_EQ(suggest(ready.instance(), "/interaction_profiles/ext/eye_gaze_interaction",
-                    {{gaze_pose, "/user/eyes_ext/input/gaze_ext/pose"}}),
-            XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {set}), XR_SUCCESS);
   XrInteractionProfileState state{XR_TYPE_INTERACTION_PROFILE_STATE};
-  ASSERT_EQ(xrGetCurrentInteractionProfile(ready.handle(), eyes, &state), XR_SUCCESS);
+  ASSERT_EQ(xrGetCurrentInteractionProfile(ready.handle(), gaze.eyes, &state), XR_SUCCESS);
   EXPECT_EQ(state.interactionProfile, XR_NULL_PATH);
-  ASSERT_EQ(sync(ready.handle(), set), XR_SUCCESS);
-  const auto info = get_info(gaze_pose);
-  XrActionStatePose pose{XR_TYPE_ACTION_STATE_POSE};
-  ASSERT_EQ(xrGetActionStatePose(ready.handle(), &info, &pose), XR_SUCCESS);
-  EXPECT_FALSE(pose.isActive);
+  ASSERT_EQ(sync(ready.handle(), gaze.set), XR_SUCCESS);
+  EXPECT_FALSE(pose_state(ready.handle(), gaze.pose).isActive);
 }
 
 }  // namespace

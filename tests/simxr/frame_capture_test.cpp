@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "scoped_env.hpp"
 #include "vulkan_client.hpp"
 
 namespace mesen::simxr::test {
@@ -144,7 +145,7 @@ void capture_both_eyes(int64_t format) {
 
 // A capture that cannot be written is reported on stderr; the app's frame still counts.
 TEST(SimxrFrameCapture, UnwritableDirectoryLeavesTheFrameAlone) {
-  setenv("MESEN_SIMXR_CAPTURE_DIR", "/nonexistent/simxr/frames", 1);
+  const ScopedEnv capture_dir("MESEN_SIMXR_CAPTURE_DIR", "/nonexistent/simxr/frames");
   {
     StereoApp stereo;
     ASSERT_TRUE(stereo.start(16, 8, VK_FORMAT_R8G8B8A8_SRGB));
@@ -156,7 +157,6 @@ TEST(SimxrFrameCapture, UnwritableDirectoryLeavesTheFrameAlone) {
         << stderr_text;
     EXPECT_TRUE(stereo.app.validation_messages.empty()) << stereo.app.validation_messages.front();
   }
-  unsetenv("MESEN_SIMXR_CAPTURE_DIR");
 }
 
 TEST(SimxrFrameCapture, WritesBothEyesOfTheNthFrameInRgbaOrder) { capture_both_eyes(VK_FORMAT_R8G8B8A8_SRGB); }

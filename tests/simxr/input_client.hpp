@@ -1,5 +1,6 @@
 // Test helpers for the input system: a focused headless session, paths, the action set hello_xr
-// makes (grab, pose, vibrate, quit on both hands) and syncing it.
+// makes (grab, pose, vibrate, quit on both hands) and the eye gaze action, sessions with either
+// attached, syncing them and reading their states.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -33,22 +34,28 @@ F function(XrInstance instance, const char* name) {
 }
 
 // A headless session begun and run until FOCUSED (one frame), its events drained.
-struct ReadySession {
+struct ReadySession : BegunSession {
   explicit ReadySession(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME})
-      : client(extensions), session(client) {
-    if (session.create_result != XR_SUCCESS || begin_stereo(session.session) != XR_SUCCESS) return;
-    if (run_frame(session.session, &last_frame) != XR_SUCCESS) return;
-    const auto states = poll_states(client.instance);
+      : BegunSession(extensions) {
+    if (begin_result != XR_SUCCESS || run_frame(handle(), &last_frame) != XR_SUCCESS) return;
+    const auto states = poll_states(instance());
     focused = !states.empty() && states.back() == XR_SESSION_STATE_FOCUSED;
   }
-  XrInstance instance() const { return client.instance; }
-  XrSession handle() const { return session.session; }
 
-  Client client;
-  Session session;
   XrFrameState last_frame{XR_TYPE_FRAME_STATE};
   bool focused = false;
 };
+
+// A space at an action's pose (for one subaction path, or all); it goes with the session.
+inline XrSpace action_space(XrSession session, XrAction action, XrPath subaction_path = XR_NULL_PATH) {
+  XrActionSpaceCreateInfo info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
+  info.action = action;
+  info.subactionPath = subaction_path;
+  info.poseInActionSpace = {{0, 0, 0, 1}, {0, 0, 0}};
+  XrSpace space = XR_NULL_HANDLE;
+  EXPECT_EQ(xrCreateActionSpace(session, &info, &space), XR_SUCCESS);
+  return space;
+}
 
 inline XrActionSet make_action_set(XrInstance instance, const char* name, const char* localized, uint32_t priority = 0) {
   XrActionSetCreateInfo info{XR_TYPE_ACTION_SET_CREATE_INFO};
@@ -111,18 +118,26 @@ inline XrActionStateGetInfo get_info(XrAction action, XrPath subaction_path = XR
   return info;
 }
 
-inline XrActionStateBoolean boolean_state(XrSession session, XrAction action, XrPath subaction_path = XR_NULL_PATH) {
+// An action's state of type State, as the getter for it returns it.
+template <typename State>
+State action_state(XrSession session, XrAction action, XrPath subaction_path, XrStructureType type,
+                   XrResult (*get)(XrSession, const XrActionStateGetInfo*, State*)) {
   const auto info = get_info(action, subaction_path);
-  XrActionStateBoolean state{XR_TYPE_ACTION_STATE_BOOLEAN};
-  EXPECT_EQ(xrGetActionStateBoolean(session, &info, &state), XR_SUCCESS);
+  State state{type};
+  EXPECT_EQ(get(session, &info, &state), XR_SUCCESS);
   return state;
 }
 
+inline XrActionStateBoolean boolean_state(XrSession session, XrAction action, XrPath subaction_path = XR_NULL_PATH) {
+  return action_state(session, action, subaction_path, XR_TYPE_ACTION_STATE_BOOLEAN, xrGetActionStateBoolean);
+}
+
+inline XrActionStatePose pose_state(XrSession session, XrAction action, XrPath subaction_path = XR_NULL_PATH) {
+  return action_state(session, action, subaction_path, XR_TYPE_ACTION_STATE_POSE, xrGetActionStatePose);
+}
+
 inline XrActionStateFloat float_state(XrSession session, XrAction action, XrPath subaction_path = XR_NULL_PATH) {
-  const auto info = get_info(action, subaction_path);
-  XrActionStateFloat state{XR_TYPE_ACTION_STATE_FLOAT};
-  EXPECT_EQ(xrGetActionStateFloat(session, &info, &state), XR_SUCCESS);
-  return state;
+  return action_state(session, action, subaction_path, XR_TYPE_ACTION_STATE_FLOAT, xrGetActionStateFloat);
 }
 
 // The actions hello_xr makes, on both hands (its openxr_program.cpp InitializeActions).
@@ -135,17 +150,25 @@ struct HelloXrActions {
     vibrate = make_action(set, "vibrate_hand", XR_ACTION_TYPE_VIBRATION_OUTPUT, {left, right});
     quit = make_action(set, "quit_session", XR_ACTION_TYPE_BOOLEAN_INPUT, {left, right});
   }
+  // hello_xr's bindings for one profile, all of one pattern: grab and quit on a component of each
+  // hand's input (quit on the left hand only where the profile has it there only), the grip pose
+  // and the haptic output on both hands.
+  XrResult suggest_hello_xr(XrInstance instance, const char* profile, const std::string& grab_component,
+                            const std::string& quit_component, bool quit_on_right = true) const {
+    const std::string left_hand = "/user/hand/left/", right_hand = "/user/hand/right/";
+    const std::string paths[] = {left_hand + "input/" + grab_component, right_hand + "input/" + grab_component,
+                                 left_hand + "input/grip/pose",         right_hand + "input/grip/pose",
+                                 left_hand + "input/" + quit_component, right_hand + "input/" + quit_component,
+                                 left_hand + "output/haptic",           right_hand + "output/haptic"};
+    std::vector<std::pair<XrAction, const char*>> bindings{
+        {grab, paths[0].c_str()}, {grab, paths[1].c_str()}, {pose, paths[2].c_str()}, {pose, paths[3].c_str()},
+        {quit, paths[4].c_str()}, {quit, paths[5].c_str()}, {vibrate, paths[6].c_str()}, {vibrate, paths[7].c_str()}};
+    if (!quit_on_right) bindings.erase(bindings.begin() + 5);
+    return suggest(instance, profile, bindings);
+  }
   // hello_xr's Vive bindings.
   XrResult suggest_vive(XrInstance instance) const {
-    return suggest(instance, "/interaction_profiles/htc/vive_controller",
-                   {{grab, "/user/hand/left/input/trigger/click"},
-                    {grab, "/user/hand/right/input/trigger/click"},
-                    {pose, "/user/hand/left/input/grip/pose"},
-                    {pose, "/user/hand/right/input/grip/pose"},
-                    {quit, "/user/hand/left/input/menu/click"},
-                    {quit, "/user/hand/right/input/menu/click"},
-                    {vibrate, "/user/hand/left/output/haptic"},
-                    {vibrate, "/user/hand/right/output/haptic"}});
+    return suggest_hello_xr(instance, "/interaction_profiles/htc/vive_controller", "trigger/click", "menu/click");
   }
   XrPath left;
   XrPath right;
@@ -155,6 +178,61 @@ struct HelloXrActions {
   XrAction vibrate = XR_NULL_HANDLE;
   XrAction quit = XR_NULL_HANDLE;
 };
+
+// One pose action on the eyes and its binding in the eye gaze profile (XR_EXT_eye_gaze_interaction).
+struct EyeGazeAction {
+  explicit EyeGazeAction(XrInstance instance) : eyes(path(instance, "/user/eyes_ext")) {
+    set = make_action_set(instance, "gaze", "Gaze");
+    pose = make_action(set, "gaze_pose", XR_ACTION_TYPE_POSE_INPUT, {eyes});
+  }
+  XrResult suggest_eye_gaze(XrInstance instance) const {
+    return suggest(instance, "/interaction_profiles/ext/eye_gaze_interaction",
+                   {{pose, "/user/eyes_ext/input/gaze_ext/pose"}});
+  }
+  XrPath eyes;
+  XrActionSet set = XR_NULL_HANDLE;
+  XrAction pose = XR_NULL_HANDLE;
+};
+
+// A focused session with Actions made (HelloXrActions, EyeGazeAction), their bindings suggested
+// by suggest_bindings and their set attached: where an app stands when its frame loop starts
+// syncing. Nothing synced, no event polled yet.
+template <typename Actions, XrResult (Actions::*suggest_bindings)(XrInstance) const>
+struct AttachedSession : ReadySession {
+  explicit AttachedSession(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME})
+      : ReadySession(extensions), actions(instance()) {
+    if (!focused) return;
+    suggest_result = (actions.*suggest_bindings)(instance());
+    if (suggest_result == XR_SUCCESS) attach_result = attach(handle(), {actions.set});
+  }
+  // Which step failed, and with what, if one did.
+  ::testing::AssertionResult attached() const {
+    if (!focused) {
+      const ::testing::AssertionResult begun = ok();
+      return ::testing::AssertionFailure() << "not FOCUSED after one frame" << (begun ? "" : ": ") << begun.message();
+    }
+    if (suggest_result != XR_SUCCESS)
+      return ::testing::AssertionFailure() << "xrSuggestInteractionProfileBindings returned " << suggest_result;
+    if (attach_result != XR_SUCCESS)
+      return ::testing::AssertionFailure() << "xrAttachSessionActionSets returned " << attach_result;
+    return ::testing::AssertionSuccess();
+  }
+
+  Actions actions;
+  XrResult suggest_result = XR_ERROR_RUNTIME_FAILURE;
+  XrResult attach_result = XR_ERROR_RUNTIME_FAILURE;
+};
+
+// hello_xr's actions on its Vive bindings.
+using ViveSession = AttachedSession<HelloXrActions, &HelloXrActions::suggest_vive>;
+// The eye gaze pose action on the eye gaze profile; needs eye_gaze_extensions.
+using EyeGazeSession = AttachedSession<EyeGazeAction, &EyeGazeAction::suggest_eye_gaze>;
+
+// The input extensions a client enables besides headless.
+inline const std::vector<const char*> eye_gaze_extensions{XR_MND_HEADLESS_EXTENSION_NAME,
+                                                          XR_EXT_EYE_GAZE_INTERACTION_EXTENSION_NAME};
+inline const std::vector<const char*> tracker_extensions{XR_MND_HEADLESS_EXTENSION_NAME,
+                                                         XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME};
 
 // Every event type queued now, in order; interaction profile changes counted.
 inline std::vector<XrStructureType> poll_event_types(XrInstance instance) {

@@ -1,39 +1,16 @@
 // The input system driven by a scenario file (MESEN_SIMXR_SCENARIO): a scripted trigger press,
 // a tracker that drops out and comes back, eye gaze switched on.
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <string>
 
 #include "input_client.hpp"
-#include "scenario.hpp"
+#include "scoped_env.hpp"
 
 namespace mesen::simxr::test {
 namespace {
 
-// Points MESEN_SIMXR_SCENARIO at a file with this text for the test's life.
-struct ScenarioFile {
-  explicit ScenarioFile(const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = std::filesystem::path(::testing::TempDir()) /
-           ("simxr_input_" + std::string(info->test_suite_name()) + "_" + info->name() + ".toml");
-    std::ofstream(path) << text;
-    EXPECT_EQ(setenv("MESEN_SIMXR_SCENARIO", path.c_str(), 1), 0);
-  }
-  ~ScenarioFile() {
-    unsetenv("MESEN_SIMXR_SCENARIO");
-    std::filesystem::remove(path);
-  }
-  std::filesystem::path path;
-};
-
-const std::vector<const char*> tracker_extensions{XR_MND_HEADLESS_EXTENSION_NAME,
-                                                  XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME};
-
 // At 90 Hz on the virtual clock, frame n ends at t = n / 90 s.
 TEST(SimxrInputScenario, ScriptedTriggerPressIsOneRisingAndOneFallingEdge) {
-  const ScenarioFile file(R"(
+  const ScopedScenario scenario(R"(
 [[events]]
 t_s = 0.05
 kind = "press"
@@ -41,11 +18,9 @@ device = "right_controller"
 component = "trigger/click"
 duration_s = 0.05
 )");
-  ReadySession ready;
-  ASSERT_TRUE(ready.focused);
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const ViveSession ready;
+  ASSERT_TRUE(ready.attached());
+  const HelloXrActions& a = ready.actions;
   int rising = 0, falling = 0, frames_pressed = 0;
   for (int frame = 0; frame < 20; ++frame) {
     ASSERT_EQ(run_frame(ready.handle()), XR_SUCCESS);
@@ -64,7 +39,7 @@ duration_s = 0.05
 }
 
 TEST(SimxrInputScenario, TrackerDropoutChangesTheProfileAndReconnects) {
-  const ScenarioFile file(R"(
+  const ScopedScenario scenario(R"(
 [[trackers]]
 role = "waist"
 serial = "TRK-WAIST"
@@ -98,10 +73,7 @@ device = "waist"
   };
   const auto pose_active = [&] {
     EXPECT_EQ(sync(ready.handle(), set), XR_SUCCESS);
-    const auto info = get_info(pose);
-    XrActionStatePose state{XR_TYPE_ACTION_STATE_POSE};
-    EXPECT_EQ(xrGetActionStatePose(ready.handle(), &info, &state), XR_SUCCESS);
-    return state.isActive == XR_TRUE;
+    return pose_state(ready.handle(), pose).isActive == XR_TRUE;
   };
   const XrPath tracker_profile = path(ready.instance(), "/interaction_profiles/htc/vive_tracker_htcx");
   EXPECT_EQ(profile(), tracker_profile);
@@ -123,7 +95,7 @@ device = "waist"
 }
 
 TEST(SimxrInputScenario, EyeGazeFollowsTheScenario) {
-  const ScenarioFile file(R"(
+  const ScopedScenario scenario(R"(
 eye_gaze = true
 
 [devices.hmd]
@@ -131,35 +103,22 @@ motion = "still"
 position = [0.0, 1.5, 0.0]
 pitch_deg = -10
 )");
-  ReadySession ready({XR_MND_HEADLESS_EXTENSION_NAME, XR_EXT_EYE_GAZE_INTERACTION_EXTENSION_NAME});
-  ASSERT_TRUE(ready.focused);
-  XrSystemEyeGazeInteractionPropertiesEXT gaze{XR_TYPE_SYSTEM_EYE_GAZE_INTERACTION_PROPERTIES_EXT};
-  XrSystemProperties props{XR_TYPE_SYSTEM_PROPERTIES, &gaze};
+  const EyeGazeSession ready(eye_gaze_extensions);
+  ASSERT_TRUE(ready.attached());
+  const EyeGazeAction& gaze = ready.actions;
+  XrSystemEyeGazeInteractionPropertiesEXT gaze_props{XR_TYPE_SYSTEM_EYE_GAZE_INTERACTION_PROPERTIES_EXT};
+  XrSystemProperties props{XR_TYPE_SYSTEM_PROPERTIES, &gaze_props};
   ASSERT_EQ(xrGetSystemProperties(ready.instance(), ready.client.system, &props), XR_SUCCESS);
-  EXPECT_TRUE(gaze.supportsEyeGazeInteraction);
+  EXPECT_TRUE(gaze_props.supportsEyeGazeInteraction);
 
-  const XrPath eyes = path(ready.instance(), "/user/eyes_ext");
-  const XrActionSet set = make_action_set(ready.instance(), "gaze", "Gaze");
-  const XrAction gaze_pose = make_action(set, "gaze_pose", XR_ACTION_TYPE_POSE_INPUT, {eyes});
-  ASSERT_EQ(suggest(ready.instance(), "/interaction_profiles/ext/eye_gaze_interaction",
-                    {{gaze_pose, "/user/eyes_ext/input/gaze_ext/pose"}}),
-            XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {set}), XR_SUCCESS);
   XrInteractionProfileState state{XR_TYPE_INTERACTION_PROFILE_STATE};
-  ASSERT_EQ(xrGetCurrentInteractionProfile(ready.handle(), eyes, &state), XR_SUCCESS);
+  ASSERT_EQ(xrGetCurrentInteractionProfile(ready.handle(), gaze.eyes, &state), XR_SUCCESS);
   EXPECT_EQ(path_string(ready.instance(), state.interactionProfile), "/interaction_profiles/ext/eye_gaze_interaction");
-  ASSERT_EQ(sync(ready.handle(), set), XR_SUCCESS);
+  ASSERT_EQ(sync(ready.handle(), gaze.set), XR_SUCCESS);
 
-  XrReferenceSpaceCreateInfo stage_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-  stage_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
-  stage_info.poseInReferenceSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace stage = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateReferenceSpace(ready.handle(), &stage_info, &stage), XR_SUCCESS);
-  XrActionSpaceCreateInfo info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
-  info.action = gaze_pose;
-  info.poseInActionSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace gaze_space = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateActionSpace(ready.handle(), &info, &gaze_space), XR_SUCCESS);
+  const XrSpace stage = reference_space(ready.handle(), XR_REFERENCE_SPACE_TYPE_STAGE);
+  const XrSpace gaze_space = action_space(ready.handle(), gaze.pose);
+  for (const XrSpace made : {stage, gaze_space}) ASSERT_NE(made, XR_NULL_HANDLE);
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
   ASSERT_EQ(xrLocateSpace(gaze_space, stage, ready.last_frame.predictedDisplayTime, &location), XR_SUCCESS);
   EXPECT_TRUE(location.locationFlags & XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT);
@@ -172,15 +131,13 @@ pitch_deg = -10
 
 
 TEST(SimxrInputScenario, LostSessionGetsNoInput) {
-  const ScenarioFile file(R"(
+  const ScopedScenario scenario(R"(
 [session]
 lose_at_s = 0.03
 )");
-  ReadySession ready;
-  ASSERT_TRUE(ready.focused);
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const ViveSession ready;
+  ASSERT_TRUE(ready.attached());
+  const HelloXrActions& a = ready.actions;
   ASSERT_EQ(sync(ready.handle(), a.set), XR_SUCCESS);
   XrResult frame = XR_SUCCESS;
   for (int i = 0; i < 10 && frame == XR_SUCCESS; ++i) frame = run_frame(ready.handle());

@@ -11,25 +11,6 @@ namespace {
 
 constexpr float tolerance = 1e-5f;
 
-XrSpace reference_space(XrSession session, XrReferenceSpaceType type) {
-  XrReferenceSpaceCreateInfo info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-  info.referenceSpaceType = type;
-  info.poseInReferenceSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace space = XR_NULL_HANDLE;
-  EXPECT_EQ(xrCreateReferenceSpace(session, &info, &space), XR_SUCCESS);
-  return space;
-}
-
-XrSpace action_space(XrSession session, XrAction action, XrPath subaction_path) {
-  XrActionSpaceCreateInfo info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
-  info.action = action;
-  info.subactionPath = subaction_path;
-  info.poseInActionSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace space = XR_NULL_HANDLE;
-  EXPECT_EQ(xrCreateActionSpace(session, &info, &space), XR_SUCCESS);
-  return space;
-}
-
 TEST(SimxrInputState, WrongOrderTypeAndPathReturnTheSpecErrors) {
   ReadySession ready;
   ASSERT_TRUE(ready.focused);
@@ -163,26 +144,20 @@ TEST(SimxrInputState, GripIsWhereTheScenarioSaysAndAimIsTiltedAhead) {
 // Views located in a grip space: where the head is seen from the controller, and nowhere while
 // the grip is not located.
 TEST(SimxrInputState, ViewsLocateInAnActionSpace) {
-  ReadySession ready;
-  ASSERT_TRUE(ready.focused);
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const ViveSession ready;
+  ASSERT_TRUE(ready.attached());
+  const HelloXrActions& a = ready.actions;
   const XrSpace left_grip = action_space(ready.handle(), a.pose, a.left);
   const XrSpace view = reference_space(ready.handle(), XR_REFERENCE_SPACE_TYPE_VIEW);
   const XrTime time = ready.last_frame.predictedDisplayTime;
-  XrViewLocateInfo info{XR_TYPE_VIEW_LOCATE_INFO};
-  info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-  info.displayTime = time;
-  info.space = left_grip;
+  std::vector<XrView> views;
   XrViewState state{XR_TYPE_VIEW_STATE};
-  XrView views[2]{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}};
-  uint32_t count = 0;
-  ASSERT_EQ(xrLocateViews(ready.handle(), &info, &state, 2, &count, views), XR_SUCCESS);
+  ASSERT_EQ(locate_views(ready.handle(), left_grip, time, views, &state), XR_SUCCESS);
   EXPECT_EQ(state.viewStateFlags, 0u);  // not synced yet: the grip is not located
 
   ASSERT_EQ(sync(ready.handle(), a.set), XR_SUCCESS);
-  ASSERT_EQ(xrLocateViews(ready.handle(), &info, &state, 2, &count, views), XR_SUCCESS);
+  ASSERT_EQ(locate_views(ready.handle(), left_grip, time, views, &state), XR_SUCCESS);
+  ASSERT_EQ(views.size(), 2u);
   EXPECT_TRUE(state.viewStateFlags & XR_VIEW_STATE_POSITION_VALID_BIT);
   XrSpaceLocation head{XR_TYPE_SPACE_LOCATION};
   ASSERT_EQ(xrLocateSpace(view, left_grip, time, &head), XR_SUCCESS);
@@ -195,11 +170,9 @@ TEST(SimxrInputState, ViewsLocateInAnActionSpace) {
 using GetLastHaptic = XrResult(XRAPI_PTR*)(XrSession, XrHapticVibration*, XrBool32*, int64_t*);
 
 TEST(SimxrInputState, HapticsAreCheckedAndReachTheHand) {
-  ReadySession ready;
-  ASSERT_TRUE(ready.focused);
-  const HelloXrActions a(ready.instance());
-  ASSERT_EQ(a.suggest_vive(ready.instance()), XR_SUCCESS);
-  ASSERT_EQ(attach(ready.handle(), {a.set}), XR_SUCCESS);
+  const ViveSession ready;
+  ASSERT_TRUE(ready.attached());
+  const HelloXrActions& a = ready.actions;
   ASSERT_EQ(sync(ready.handle(), a.set), XR_SUCCESS);
   XrHapticVibration vibration{XR_TYPE_HAPTIC_VIBRATION};
   vibration.amplitude = 0.5f;

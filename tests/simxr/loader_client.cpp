@@ -46,6 +46,21 @@ Session::~Session() {
   if (session != XR_NULL_HANDLE) (void)xrDestroySession(session);  // nothing to do if it fails
 }
 
+BegunSession::BegunSession(const std::vector<const char*>& extensions) : client(extensions), session(client) {
+  if (session.create_result == XR_SUCCESS) begin_result = begin_stereo(session.session);
+}
+
+::testing::AssertionResult BegunSession::ok() const {
+  if (client.create_result != XR_SUCCESS)
+    return ::testing::AssertionFailure() << "xrCreateInstance returned " << client.create_result;
+  if (session.create_result != XR_SUCCESS)
+    return ::testing::AssertionFailure() << "xrCreateSession returned "
+                                         << result_name(client.instance, session.create_result);
+  if (begin_result != XR_SUCCESS)
+    return ::testing::AssertionFailure() << "xrBeginSession returned " << result_name(client.instance, begin_result);
+  return ::testing::AssertionSuccess();
+}
+
 std::vector<XrSessionState> poll_states(XrInstance instance) {
   std::vector<XrSessionState> states;
   for (;;) {
@@ -73,6 +88,30 @@ XrResult begin_stereo(XrSession session) {
   XrSessionBeginInfo begin{XR_TYPE_SESSION_BEGIN_INFO};
   begin.primaryViewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
   return xrBeginSession(session, &begin);
+}
+
+XrSpace reference_space(XrSession session, XrReferenceSpaceType type, const XrPosef& ref_from_space) {
+  XrReferenceSpaceCreateInfo info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+  info.referenceSpaceType = type;
+  info.poseInReferenceSpace = ref_from_space;
+  XrSpace space = XR_NULL_HANDLE;
+  EXPECT_EQ(xrCreateReferenceSpace(session, &info, &space), XR_SUCCESS) << type;
+  return space;
+}
+
+XrResult locate_views(XrSession session, XrSpace base, XrTime time, std::vector<XrView>& views,
+                      XrViewState* state_out) {
+  XrViewLocateInfo info{XR_TYPE_VIEW_LOCATE_INFO};
+  info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+  info.displayTime = time;
+  info.space = base;
+  XrViewState state{XR_TYPE_VIEW_STATE};
+  uint32_t count = 0;
+  views.assign(2, {XR_TYPE_VIEW});
+  const XrResult r = xrLocateViews(session, &info, &state, 2, &count, views.data());
+  views.resize(count);
+  if (state_out != nullptr) *state_out = state;
+  return r;
 }
 
 std::string result_name(XrInstance instance, XrResult result) {

@@ -5,6 +5,7 @@
 #include <time.h>  // before openxr_platform.h (XR_USE_TIMESPEC)
 #include <vulkan/vulkan.h>  // before openxr_platform.h (XR_USE_GRAPHICS_API_VULKAN)
 
+#include <gtest/gtest.h>
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform.h>
 
@@ -39,6 +40,21 @@ struct Session {
   XrSession session = XR_NULL_HANDLE;
 };
 
+// A client's headless session begun on the stereo view configuration: READY, no frame yet. What
+// most session tests start from.
+struct BegunSession {
+  explicit BegunSession(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME});
+
+  // Which of xrCreateInstance, xrCreateSession and xrBeginSession failed, and with what, if one did.
+  ::testing::AssertionResult ok() const;
+  XrInstance instance() const { return client.instance; }
+  XrSession handle() const { return session.session; }
+
+  Client client;
+  Session session;
+  XrResult begin_result = XR_ERROR_RUNTIME_FAILURE;  // of xrBeginSession
+};
+
 // The session states of every queued event, in order, until XR_EVENT_UNAVAILABLE.
 std::vector<XrSessionState> poll_states(XrInstance instance);
 
@@ -47,6 +63,14 @@ std::vector<XrSessionState> poll_states(XrInstance instance);
 XrResult run_frame(XrSession session, XrFrameState* frame_state_out = nullptr);
 
 XrResult begin_stereo(XrSession session);
+
+// A reference space of the session, at ref_from_space in its reference; it goes with the session.
+XrSpace reference_space(XrSession session, XrReferenceSpaceType type,
+                        const XrPosef& ref_from_space = {{0, 0, 0, 1}, {0, 0, 0}});
+
+// xrLocateViews of the stereo pair in base at time: views holds as many as it returned.
+XrResult locate_views(XrSession session, XrSpace base, XrTime time, std::vector<XrView>& views,
+                      XrViewState* state_out = nullptr);
 
 std::string result_name(XrInstance instance, XrResult result);
 

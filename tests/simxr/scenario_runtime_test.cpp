@@ -4,59 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <string>
 #include <vector>
 
 #include "loader_client.hpp"
+#include "scoped_env.hpp"
 
 namespace mesen::simxr::test {
 namespace {
 
 using States = std::vector<XrSessionState>;
 constexpr float tolerance = 1e-5f;
-
-// Writes a scenario file and names it in MESEN_SIMXR_SCENARIO while it lives (the runtime reads
-// it at xrCreateInstance).
-struct ScopedScenario {
-  explicit ScopedScenario(const std::string& toml) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = (std::filesystem::path(::testing::TempDir()) / (std::string("simxr_") + info->name() + ".toml")).string();
-    std::ofstream(path) << toml;
-    EXPECT_EQ(setenv("MESEN_SIMXR_SCENARIO", path.c_str(), 1), 0);
-  }
-  ~ScopedScenario() { EXPECT_EQ(unsetenv("MESEN_SIMXR_SCENARIO"), 0); }
-  std::string path;
-};
-
-struct ScopedEnv {
-  ScopedEnv(const char* name, const char* value) : name_(name) { EXPECT_EQ(setenv(name, value, 1), 0); }
-  ~ScopedEnv() { EXPECT_EQ(unsetenv(name_), 0); }
-  const char* name_;
-};
-
-XrSpace make_space(XrSession session, XrReferenceSpaceType type) {
-  XrReferenceSpaceCreateInfo info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-  info.referenceSpaceType = type;
-  info.poseInReferenceSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace space = XR_NULL_HANDLE;
-  EXPECT_EQ(xrCreateReferenceSpace(session, &info, &space), XR_SUCCESS);
-  return space;
-}
-
-XrResult locate_views(XrSession session, XrSpace base, XrTime time, std::vector<XrView>& views) {
-  XrViewLocateInfo info{XR_TYPE_VIEW_LOCATE_INFO};
-  info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-  info.displayTime = time;
-  info.space = base;
-  XrViewState state{XR_TYPE_VIEW_STATE};
-  uint32_t count = 0;
-  views.assign(2, {XR_TYPE_VIEW});
-  return xrLocateViews(session, &info, &state, 2, &count, views.data());
-}
 
 XrTime monotonic_ns() {
   timespec now{};
@@ -91,7 +49,7 @@ TEST(SimxrScenario, RateAndImageSizeComeFromTheScenario) {
     previous = frame.predictedDisplayTime;
   }
   // Square pixels at 800×600: tan(half width) / tan(half height) = 800 / 600.
-  const XrSpace view = make_space(session.session, XR_REFERENCE_SPACE_TYPE_VIEW);
+  const XrSpace view = reference_space(session.session, XR_REFERENCE_SPACE_TYPE_VIEW);
   std::vector<XrView> eyes;
   ASSERT_EQ(locate_views(session.session, view, previous, eyes), XR_SUCCESS);
   EXPECT_NEAR(std::tan(eyes[0].fov.angleRight) / std::tan(eyes[0].fov.angleUp), 800.0f / 600.0f, tolerance);
@@ -110,17 +68,15 @@ keyframes = [
 
 TEST(SimxrScenario, HeadMovesInLocateViewsAsTheScenarioSays) {
   ScopedScenario scenario(turning_head);
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
+  const BegunSession begun;
+  ASSERT_TRUE(begun.ok());
+  const XrSession session = begun.handle();
   // Frame n is displayed at the clock origin + n · 10 ms: frame 50 at t = 0.5 s.
   XrFrameState frame{XR_TYPE_FRAME_STATE};
-  for (int i = 0; i < 50; ++i) ASSERT_EQ(run_frame(session.session, &frame), XR_SUCCESS);
-  const XrSpace stage = make_space(session.session, XR_REFERENCE_SPACE_TYPE_STAGE);
+  for (int i = 0; i < 50; ++i) ASSERT_EQ(run_frame(session, &frame), XR_SUCCESS);
+  const XrSpace stage = reference_space(session, XR_REFERENCE_SPACE_TYPE_STAGE);
   std::vector<XrView> eyes;
-  ASSERT_EQ(locate_views(session.session, stage, frame.predictedDisplayTime, eyes), XR_SUCCESS);
+  ASSERT_EQ(locate_views(session, stage, frame.predictedDisplayTime, eyes), XR_SUCCESS);
   // Halfway: the head at (0.25, 1.2, 0) turned 45°; the left eye 31.5 mm to the head's left,
   // (−0.0315, 0, 0) turned 45° about +Y = (−0.0315 cos 45°, 0, +0.0315 sin 45°).
   const float c = 0.0315f * std::sqrt(0.5f);
@@ -132,24 +88,22 @@ TEST(SimxrScenario, HeadMovesInLocateViewsAsTheScenarioSays) {
   EXPECT_NEAR(eyes[0].pose.orientation.y, std::sin(std::numbers::pi_v<float> / 8), tolerance);
   EXPECT_NEAR(eyes[0].pose.orientation.w, std::cos(std::numbers::pi_v<float> / 8), tolerance);
   // After the last keyframe the head holds still there.
-  for (int i = 0; i < 60; ++i) ASSERT_EQ(run_frame(session.session, &frame), XR_SUCCESS);
-  ASSERT_EQ(locate_views(session.session, stage, frame.predictedDisplayTime, eyes), XR_SUCCESS);
+  for (int i = 0; i < 60; ++i) ASSERT_EQ(run_frame(session, &frame), XR_SUCCESS);
+  ASSERT_EQ(locate_views(session, stage, frame.predictedDisplayTime, eyes), XR_SUCCESS);
   EXPECT_NEAR(eyes[0].pose.position.x, 0.5f, tolerance);  // the left eye is now 31.5 mm towards +Z
   EXPECT_NEAR(eyes[0].pose.position.z, 0.0315f, tolerance);
 }
 
 TEST(SimxrScenario, LocateSpaceGivesTheHeadsVelocity) {
   ScopedScenario scenario(turning_head);
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
+  const BegunSession begun;
+  ASSERT_TRUE(begun.ok());
+  const XrSession session = begun.handle();
   XrFrameState frame{XR_TYPE_FRAME_STATE};
-  for (int i = 0; i < 25; ++i) ASSERT_EQ(run_frame(session.session, &frame), XR_SUCCESS);  // t = 0.25 s
-  const XrSpace view = make_space(session.session, XR_REFERENCE_SPACE_TYPE_VIEW);
-  const XrSpace stage = make_space(session.session, XR_REFERENCE_SPACE_TYPE_STAGE);
-  const XrSpace local = make_space(session.session, XR_REFERENCE_SPACE_TYPE_LOCAL);
+  for (int i = 0; i < 25; ++i) ASSERT_EQ(run_frame(session, &frame), XR_SUCCESS);  // t = 0.25 s
+  const XrSpace view = reference_space(session, XR_REFERENCE_SPACE_TYPE_VIEW);
+  const XrSpace stage = reference_space(session, XR_REFERENCE_SPACE_TYPE_STAGE);
+  const XrSpace local = reference_space(session, XR_REFERENCE_SPACE_TYPE_LOCAL);
   XrSpaceVelocity velocity{XR_TYPE_SPACE_VELOCITY};
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION, &velocity};
   ASSERT_EQ(xrLocateSpace(view, stage, frame.predictedDisplayTime, &location), XR_SUCCESS);
@@ -174,8 +128,8 @@ TEST(SimxrScenario, LocalIsTheStartingHeadGravityAligned) {
   ASSERT_EQ(client.create_result, XR_SUCCESS);
   Session session(client);
   ASSERT_EQ(session.create_result, XR_SUCCESS);
-  const XrSpace local = make_space(session.session, XR_REFERENCE_SPACE_TYPE_LOCAL);
-  const XrSpace stage = make_space(session.session, XR_REFERENCE_SPACE_TYPE_STAGE);
+  const XrSpace local = reference_space(session.session, XR_REFERENCE_SPACE_TYPE_LOCAL);
+  const XrSpace stage = reference_space(session.session, XR_REFERENCE_SPACE_TYPE_STAGE);
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
   ASSERT_EQ(xrLocateSpace(local, stage, 1'000'000'000, &location), XR_SUCCESS);
   EXPECT_NEAR(location.pose.position.x, 0.3f, tolerance);
@@ -192,25 +146,21 @@ TEST(SimxrScenario, LocalIsTheStartingHeadGravityAligned) {
 TEST(SimxrScenario, StopAfterFramesAndTheVariableThatWins) {
   {
     ScopedScenario scenario("[session]\nstop_after_frames = 3\n");
-    Client client;
-    ASSERT_EQ(client.create_result, XR_SUCCESS);
-    Session session(client);
-    ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
-    for (int i = 0; i < 2; ++i) ASSERT_EQ(run_frame(session.session), XR_SUCCESS);
-    (void)poll_states(client.instance);
-    ASSERT_EQ(run_frame(session.session), XR_SUCCESS);
-    EXPECT_EQ(poll_states(client.instance).back(), XR_SESSION_STATE_STOPPING);
+    const BegunSession begun;
+    ASSERT_TRUE(begun.ok());
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(run_frame(begun.handle()), XR_SUCCESS);
+    (void)poll_states(begun.instance());
+    ASSERT_EQ(run_frame(begun.handle()), XR_SUCCESS);
+    EXPECT_EQ(poll_states(begun.instance()).back(), XR_SESSION_STATE_STOPPING);
   }
   ScopedScenario scenario("[session]\nstop_after_frames = 3\n");
   ScopedEnv exit_after("MESEN_SIMXR_EXIT_AFTER_FRAMES", "2");
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
-  ASSERT_EQ(run_frame(session.session), XR_SUCCESS);
-  (void)poll_states(client.instance);
-  ASSERT_EQ(run_frame(session.session), XR_SUCCESS);
-  EXPECT_EQ(poll_states(client.instance).back(), XR_SESSION_STATE_STOPPING);
+  const BegunSession begun;
+  ASSERT_TRUE(begun.ok());
+  ASSERT_EQ(run_frame(begun.handle()), XR_SUCCESS);
+  (void)poll_states(begun.instance());
+  ASSERT_EQ(run_frame(begun.handle()), XR_SUCCESS);
+  EXPECT_EQ(poll_states(begun.instance()).back(), XR_SESSION_STATE_STOPPING);
 }
 
 TEST(SimxrScenario, SessionLossSendsLossPendingThenSessionLost) {
@@ -221,8 +171,8 @@ TEST(SimxrScenario, SessionLossSendsLossPendingThenSessionLost) {
   {
     Session session(client);
     ASSERT_EQ(session.create_result, XR_SUCCESS);
-    const XrSpace view = make_space(session.session, XR_REFERENCE_SPACE_TYPE_VIEW);
-    const XrSpace stage = make_space(session.session, XR_REFERENCE_SPACE_TYPE_STAGE);
+    const XrSpace view = reference_space(session.session, XR_REFERENCE_SPACE_TYPE_VIEW);
+    const XrSpace stage = reference_space(session.session, XR_REFERENCE_SPACE_TYPE_STAGE);
     ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
     XrFrameState frame{XR_TYPE_FRAME_STATE};
     for (int i = 0; i < 9; ++i) ASSERT_EQ(run_frame(session.session, &frame), XR_SUCCESS) << "frame " << i + 1;
@@ -257,16 +207,14 @@ TEST(SimxrScenario, SessionLossSendsLossPendingThenSessionLost) {
 
 TEST(SimxrScenario, RealClockFollowsMonotonicTime) {
   ScopedScenario scenario("clock = \"real\"\n[display]\nrate_hz = 90\n");
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
+  const BegunSession begun;
+  ASSERT_TRUE(begun.ok());
   constexpr XrDuration period = 11'111'111;
   XrTime previous = 0;
   for (int i = 0; i < 5; ++i) {
     const XrTime before = monotonic_ns();
     XrFrameState frame{XR_TYPE_FRAME_STATE};
-    ASSERT_EQ(run_frame(session.session, &frame), XR_SUCCESS);
+    ASSERT_EQ(run_frame(begun.handle(), &frame), XR_SUCCESS);
     const XrTime after = monotonic_ns();
     // Displayed one period after the boundary the wait returned at: after the call began, and
     // at most a period after it returned; strictly later than the frame before.

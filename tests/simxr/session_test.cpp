@@ -58,23 +58,21 @@ TEST(SimxrSession, FullLifecycleSendsEveryStateInOrder) {
 }
 
 TEST(SimxrSession, EventsNameTheSessionAndKeepTimeOrder) {
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(run_frame(session.session), XR_SUCCESS);
-  ASSERT_EQ(xrRequestExitSession(session.session), XR_SUCCESS);
+  const BegunSession begun;
+  ASSERT_TRUE(begun.ok());
+  const XrSession session = begun.handle();
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(run_frame(session), XR_SUCCESS);
+  ASSERT_EQ(xrRequestExitSession(session), XR_SUCCESS);
   XrTime previous = 0;
   int count = 0;
   for (;;) {
     XrEventDataBuffer event{XR_TYPE_EVENT_DATA_BUFFER};
-    const XrResult r = xrPollEvent(client.instance, &event);
+    const XrResult r = xrPollEvent(begun.instance(), &event);
     if (r == XR_EVENT_UNAVAILABLE) break;
     ASSERT_EQ(r, XR_SUCCESS);
     ASSERT_EQ(event.type, XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED);
     const auto& changed = reinterpret_cast<const XrEventDataSessionStateChanged&>(event);
-    EXPECT_EQ(changed.session, session.session);
+    EXPECT_EQ(changed.session, session);
     EXPECT_GT(changed.time, 0);
     EXPECT_GE(changed.time, previous);
     previous = changed.time;
@@ -110,14 +108,12 @@ TEST(SimxrSession, WrongStateCallsReturnTheSpecErrors) {
 }
 
 TEST(SimxrSession, ExitBeforeAnyFrameGoesThroughSynchronized) {
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  ASSERT_EQ(begin_stereo(session.session), XR_SUCCESS);
-  EXPECT_EQ(poll_states(client.instance), (States{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_READY}));
-  ASSERT_EQ(xrRequestExitSession(session.session), XR_SUCCESS);
-  EXPECT_EQ(poll_states(client.instance), (States{XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING}));
+  const BegunSession begun;
+  ASSERT_TRUE(begun.ok());
+  const XrSession session = begun.handle();
+  EXPECT_EQ(poll_states(begun.instance()), (States{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_READY}));
+  ASSERT_EQ(xrRequestExitSession(session), XR_SUCCESS);
+  EXPECT_EQ(poll_states(begun.instance()), (States{XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING}));
 }
 
 TEST(SimxrSession, DestroyedSessionIsAnInvalidHandle) {

@@ -11,32 +11,31 @@
 namespace mesen::simxr::test {
 namespace {
 
-struct Spaces {
-  explicit Spaces(XrSession session) : session_(session) {}
-  ~Spaces() {
+// A headless session, not begun (spaces need no frame loop); the spaces a test makes are destroyed
+// after it, each destruction checked, while the session still stands.
+struct SimxrSpaces : ::testing::Test {
+  void SetUp() override {
+    ASSERT_EQ(client.create_result, XR_SUCCESS);
+    ASSERT_EQ(session.create_result, XR_SUCCESS);
+  }
+  void TearDown() override {
     for (XrSpace s : made) EXPECT_EQ(xrDestroySpace(s), XR_SUCCESS);
   }
-  XrSpace make(XrReferenceSpaceType type, XrPosef ref_from_space = {{0, 0, 0, 1}, {0, 0, 0}}) {
-    XrReferenceSpaceCreateInfo info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-    info.referenceSpaceType = type;
-    info.poseInReferenceSpace = ref_from_space;
-    XrSpace space = XR_NULL_HANDLE;
-    EXPECT_EQ(xrCreateReferenceSpace(session_, &info, &space), XR_SUCCESS);
+  XrSpace make(XrReferenceSpaceType type, const XrPosef& ref_from_space = {{0, 0, 0, 1}, {0, 0, 0}}) {
+    const XrSpace space = reference_space(session.session, type, ref_from_space);
     if (space != XR_NULL_HANDLE) made.push_back(space);
     return space;
   }
-  XrSession session_;
+
+  Client client;
+  Session session{client};
   std::vector<XrSpace> made;
 };
 
 constexpr float tolerance = 1e-5f;
 constexpr XrTime some_time = 1'000'000'000;
 
-TEST(SimxrSpaces, ViewLocalAndStageAreOffered) {
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
+TEST_F(SimxrSpaces, ViewLocalAndStageAreOffered) {
   uint32_t count = 0;
   ASSERT_EQ(xrEnumerateReferenceSpaces(session.session, 0, &count, nullptr), XR_SUCCESS);
   std::vector<XrReferenceSpaceType> types(count);
@@ -51,15 +50,10 @@ TEST(SimxrSpaces, ViewLocalAndStageAreOffered) {
             XR_SPACE_BOUNDS_UNAVAILABLE);
 }
 
-TEST(SimxrSpaces, HeadStandsStill1200mmAboveTheStage) {
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  Spaces spaces(session.session);
-  const XrSpace view = spaces.make(XR_REFERENCE_SPACE_TYPE_VIEW);
-  const XrSpace local = spaces.make(XR_REFERENCE_SPACE_TYPE_LOCAL);
-  const XrSpace stage = spaces.make(XR_REFERENCE_SPACE_TYPE_STAGE);
+TEST_F(SimxrSpaces, HeadStandsStill1200mmAboveTheStage) {
+  const XrSpace view = make(XR_REFERENCE_SPACE_TYPE_VIEW);
+  const XrSpace local = make(XR_REFERENCE_SPACE_TYPE_LOCAL);
+  const XrSpace stage = make(XR_REFERENCE_SPACE_TYPE_STAGE);
 
   XrSpaceVelocity velocity{XR_TYPE_SPACE_VELOCITY};
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION, &velocity};
@@ -79,16 +73,11 @@ TEST(SimxrSpaces, HeadStandsStill1200mmAboveTheStage) {
   EXPECT_EQ(xrLocateSpace(view, stage, 0, &location), XR_ERROR_TIME_INVALID);
 }
 
-TEST(SimxrSpaces, OffsetInReferenceSpaceComposes) {
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  Spaces spaces(session.session);
+TEST_F(SimxrSpaces, OffsetInReferenceSpaceComposes) {
   // local_from_space: 1 m along +x, turned +90° about +y.
   const float h = std::sqrt(0.5f);
-  const XrSpace turned = spaces.make(XR_REFERENCE_SPACE_TYPE_LOCAL, {{0, h, 0, h}, {1, 0, 0}});
-  const XrSpace view = spaces.make(XR_REFERENCE_SPACE_TYPE_VIEW);
+  const XrSpace turned = make(XR_REFERENCE_SPACE_TYPE_LOCAL, {{0, h, 0, h}, {1, 0, 0}});
+  const XrSpace view = make(XR_REFERENCE_SPACE_TYPE_VIEW);
   // space_from_view = inverse(local_from_space) · local_from_view, local_from_view = identity:
   // rotating −(1,0,0) by −90° about y gives (0, 0, −1).
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
@@ -106,22 +95,12 @@ TEST(SimxrSpaces, OffsetInReferenceSpaceComposes) {
   EXPECT_EQ(xrCreateReferenceSpace(session.session, &bad, &space), XR_ERROR_POSE_INVALID);
 }
 
-TEST(SimxrSpaces, EyesAre63mmApartWithSquarePixelFov) {
-  Client client;
-  ASSERT_EQ(client.create_result, XR_SUCCESS);
-  Session session(client);
-  ASSERT_EQ(session.create_result, XR_SUCCESS);
-  Spaces spaces(session.session);
-  const XrSpace view = spaces.make(XR_REFERENCE_SPACE_TYPE_VIEW);
-  XrViewLocateInfo info{XR_TYPE_VIEW_LOCATE_INFO};
-  info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-  info.displayTime = some_time;
-  info.space = view;
+TEST_F(SimxrSpaces, EyesAre63mmApartWithSquarePixelFov) {
+  const XrSpace view = make(XR_REFERENCE_SPACE_TYPE_VIEW);
+  std::vector<XrView> views;
   XrViewState state{XR_TYPE_VIEW_STATE};
-  uint32_t count = 0;
-  std::vector<XrView> views(2, {XR_TYPE_VIEW});
-  ASSERT_EQ(xrLocateViews(session.session, &info, &state, 2, &count, views.data()), XR_SUCCESS);
-  ASSERT_EQ(count, 2u);
+  ASSERT_EQ(locate_views(session.session, view, some_time, views, &state), XR_SUCCESS);
+  ASSERT_EQ(views.size(), 2u);
   EXPECT_TRUE(state.viewStateFlags & XR_VIEW_STATE_POSITION_VALID_BIT);
   EXPECT_NEAR(views[0].pose.position.x, -0.0315f, tolerance);
   EXPECT_NEAR(views[1].pose.position.x, 0.0315f, tolerance);

@@ -6,12 +6,11 @@
 namespace mesen::simxr::test {
 namespace {
 
-const std::vector<const char*> extensions{XR_MND_HEADLESS_EXTENSION_NAME, XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME};
 constexpr const char* chest_role = "/user/vive_tracker_htcx/role/chest";
 constexpr const char* chest_serial = "/devices/htc/vive_tracker_htcx/serial/MESEN-TRK-CHEST";  // the defaults'
 
 TEST(SimxrViveTracker, ConnectedEventNamesTheRoleAndItsPathsStayValid) {
-  Client client(extensions);
+  Client client(tracker_extensions);
   ASSERT_EQ(client.create_result, XR_SUCCESS);
   XrEventDataBuffer event{XR_TYPE_EVENT_DATA_BUFFER};
   ASSERT_EQ(xrPollEvent(client.instance, &event), XR_SUCCESS);
@@ -41,7 +40,7 @@ TEST(SimxrViveTracker, WithoutTheExtensionNoEventsAndNoFunction) {
 }
 
 TEST(SimxrViveTracker, EnumeratesConnectedTrackersInTwoCalls) {
-  Client client(extensions);
+  Client client(tracker_extensions);
   ASSERT_EQ(client.create_result, XR_SUCCESS);
   const auto enumerate =
       function<PFN_xrEnumerateViveTrackerPathsHTCX>(client.instance, "xrEnumerateViveTrackerPathsHTCX");
@@ -58,7 +57,7 @@ TEST(SimxrViveTracker, EnumeratesConnectedTrackersInTwoCalls) {
 }
 
 TEST(SimxrViveTracker, ChestTakesTheTrackerProfileAndIsLocated) {
-  ReadySession ready(extensions);
+  ReadySession ready(tracker_extensions);
   ASSERT_TRUE(ready.focused);
   const XrPath chest = path(ready.instance(), chest_role);
   const XrPath waist = path(ready.instance(), "/user/vive_tracker_htcx/role/waist");
@@ -79,20 +78,10 @@ TEST(SimxrViveTracker, ChestTakesTheTrackerProfileAndIsLocated) {
   EXPECT_EQ(state.interactionProfile, XR_NULL_PATH);  // the default scenario has no waist tracker
 
   ASSERT_EQ(sync(ready.handle(), set), XR_SUCCESS);
-  XrReferenceSpaceCreateInfo stage_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-  stage_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
-  stage_info.poseInReferenceSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace stage = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateReferenceSpace(ready.handle(), &stage_info, &stage), XR_SUCCESS);
-  XrActionSpaceCreateInfo info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
-  info.action = pose;
-  info.subactionPath = chest;
-  info.poseInActionSpace = {{0, 0, 0, 1}, {0, 0, 0}};
-  XrSpace chest_space = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateActionSpace(ready.handle(), &info, &chest_space), XR_SUCCESS);
-  info.subactionPath = waist;
-  XrSpace waist_space = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateActionSpace(ready.handle(), &info, &waist_space), XR_SUCCESS);
+  const XrSpace stage = reference_space(ready.handle(), XR_REFERENCE_SPACE_TYPE_STAGE);
+  const XrSpace chest_space = action_space(ready.handle(), pose, chest);
+  const XrSpace waist_space = action_space(ready.handle(), pose, waist);
+  for (const XrSpace made : {stage, chest_space, waist_space}) ASSERT_NE(made, XR_NULL_HANDLE);
   XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
   ASSERT_EQ(xrLocateSpace(chest_space, stage, ready.last_frame.predictedDisplayTime, &location), XR_SUCCESS);
   const XrPosef expected = Scenario::defaults().pose("chest", 1.0 / 90.0).stage_from_device;
