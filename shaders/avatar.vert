@@ -12,15 +12,17 @@ layout(constant_id = 0) const bool outline = false;
 
 layout(location = 0) in vec3 position_mesh;  // bind pose, the mesh's frame
 layout(location = 1) in vec3 normal_mesh;
-layout(location = 2) in vec2 uv0;
+layout(location = 2) in vec2 uv0_mesh;
 layout(location = 3) in vec4 color_linear;
 layout(location = 4) in uvec4 joints;
 layout(location = 5) in vec4 weights;
+layout(location = 6) in vec2 uv1_mesh;
 
 layout(location = 0) out vec3 position_world;
 layout(location = 1) out vec3 normal_world;
-layout(location = 2) out vec2 uv;
+layout(location = 2) out vec2 uv0;
 layout(location = 3) out vec4 vertex_color;
+layout(location = 4) out vec2 uv1;
 
 void main() {
   vec3 p = position_mesh;
@@ -38,7 +40,8 @@ void main() {
   position_world = (world_from_mesh * vec4(p, 1.0)).xyz;
   // The 3×3 part stands in for its inverse transpose: joints carry rotation and uniform scale.
   normal_world = normalize(mat3(world_from_mesh) * n);
-  uv = uv0;
+  uv0 = uv0_mesh;
+  uv1 = uv1_mesh;
   vertex_color = color_linear;
 
   const Material material = materials[draw.material];

@@ -30,7 +30,21 @@ struct Material {
   vec4 surface;        // x: metallic, y: roughness, z: alpha cutoff (< 0: no mask), w: 1 = unlit
   vec4 outline_width;  // x: width (metres, or a share of the screen height), y: mode (0 none, 1 world,
                        // 2 screen), z: 1 = alphaMode BLEND (else the output is opaque)
+  vec4 uv_rows[8];     // per texture slot, KHR_texture_transform's two rows; rows[2 slot].w: 1 = TEXCOORD_1
 };
+
+// The texture slots of the material set, in uv_rows' order.
+#define SLOT_BASE_COLOR 0
+#define SLOT_SHADE_MULTIPLY 1
+#define SLOT_METALLIC_ROUGHNESS 2
+#define SLOT_EMISSIVE 3
+
+// Where a slot's texture is read: its UV set through its transform.
+vec2 slot_uv(Material m, int slot, vec2 uv0, vec2 uv1) {
+  const vec4 r0 = m.uv_rows[2 * slot], r1 = m.uv_rows[2 * slot + 1];
+  const vec3 uv = vec3(r0.w > 0.5 ? uv1 : uv0, 1.0);
+  return vec2(dot(r0.xyz, uv), dot(r1.xyz, uv));
+}
 layout(std430, set = 0, binding = 3) readonly buffer Materials { Material materials[]; };
 
 // Per primitive, per target, per vertex: position delta then normal delta (w unused).

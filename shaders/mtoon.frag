@@ -18,8 +18,9 @@ layout(set = 2, binding = 3) uniform sampler2D emissive_texture;        // sRGB 
 
 layout(location = 0) in vec3 position_world;
 layout(location = 1) in vec3 normal_world;
-layout(location = 2) in vec2 uv;
+layout(location = 2) in vec2 uv0;
 layout(location = 3) in vec4 vertex_color;
+layout(location = 4) in vec2 uv1;
 
 layout(location = 0) out vec4 color;
 
@@ -27,7 +28,7 @@ float linearstep(float a, float b, float t) { return clamp((t - a) / max(b - a, 
 
 void main() {
   const Material m = materials[draw.material];
-  const vec4 lit = m.base_color * texture(base_color_texture, uv) * vertex_color;
+  const vec4 lit = m.base_color * texture(base_color_texture, slot_uv(m, SLOT_BASE_COLOR, uv0, uv1)) * vertex_color;
   if (m.surface.z >= 0.0 && lit.a < m.surface.z) discard;  // alphaMode MASK
   // Double-sided materials light their back faces from the back; the outline's hull keeps the
   // surface's outward normal.
@@ -36,7 +37,7 @@ void main() {
   const vec3 to_light = -light.direction_world.xyz;
   const vec3 to_eye = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
 
-  const vec3 shade = m.shade_color.rgb * texture(shade_multiply_texture, uv).rgb;
+  const vec3 shade = m.shade_color.rgb * texture(shade_multiply_texture, slot_uv(m, SLOT_SHADE_MULTIPLY, uv0, uv1)).rgb;
   // In the shadow the ramp goes to the shade colour (MToon's colour for where the light does not
   // reach): the ramp is scaled by the light's visibility. The outline hull, outside the surface,
   // is not looked up.
@@ -62,7 +63,7 @@ void main() {
   } else {
     const float fresnel = pow(clamp(1.0 - dot(n, to_eye) + m.shading.z, 0.0, 1.0), max(m.rim.a, 1e-3));
     const vec3 rim = m.rim.rgb * fresnel * mix(vec3(1.0), arriving_all + light.ambient.rgb, m.shading.w);
-    rgb = lighting + rim + m.emissive.rgb * texture(emissive_texture, uv).rgb;
+    rgb = lighting + rim + m.emissive.rgb * texture(emissive_texture, slot_uv(m, SLOT_EMISSIVE, uv0, uv1)).rgb;
   }
   color = vec4(rgb, m.outline_width.z > 0.5 ? lit.a : 1.0);
 }

@@ -14,8 +14,9 @@ layout(set = 2, binding = 3) uniform sampler2D emissive_texture;            // s
 
 layout(location = 0) in vec3 position_world;
 layout(location = 1) in vec3 normal_world;
-layout(location = 2) in vec2 uv;
+layout(location = 2) in vec2 uv0;
 layout(location = 3) in vec4 vertex_color;
+layout(location = 4) in vec2 uv1;
 
 layout(location = 0) out vec4 color;
 
@@ -38,14 +39,14 @@ vec3 reflected(vec3 n, vec3 l, vec3 v, vec3 base, float metallic, float roughnes
 
 void main() {
   const Material m = materials[draw.material];
-  const vec4 base = m.base_color * texture(base_color_texture, uv) * vertex_color;
+  const vec4 base = m.base_color * texture(base_color_texture, slot_uv(m, SLOT_BASE_COLOR, uv0, uv1)) * vertex_color;
   if (m.surface.z >= 0.0 && base.a < m.surface.z) discard;  // alphaMode MASK
-  const vec3 emissive = m.emissive.rgb * texture(emissive_texture, uv).rgb;
+  const vec3 emissive = m.emissive.rgb * texture(emissive_texture, slot_uv(m, SLOT_EMISSIVE, uv0, uv1)).rgb;
   if (m.surface.w > 0.5) {
     color = vec4(base.rgb + emissive, m.outline_width.z > 0.5 ? base.a : 1.0);
     return;
   }
-  const vec4 mr = texture(metallic_roughness_texture, uv);
+  const vec4 mr = texture(metallic_roughness_texture, slot_uv(m, SLOT_METALLIC_ROUGHNESS, uv0, uv1));
   const float metallic = clamp(m.surface.x * mr.b, 0.0, 1.0);
   const float roughness = clamp(m.surface.y * mr.g, 0.04, 1.0);
   vec3 n = normalize(normal_world);

@@ -81,6 +81,17 @@ void convert_materials(LoadContext& ctx, const tinygltf::Model& in, const nlohma
     mat.unlit = src.extensions.count("KHR_materials_unlit") > 0;
     // From the JSON itself, as the VRM extensions (steps.hpp); its types were checked there.
     const nlohmann::json& raw = json.at("materials").at(i);
+    // KHR_texture_transform on the core textures (tinygltf keeps extensions as Values).
+    const JsonObject raw_material(ctx, raw, what);
+    const auto transform = [&](const std::optional<JsonObject>& parent, const char* key, TextureRef& ref) {
+      if (!parent) return;
+      if (const auto info = parent->object(key)) read_texture_transform(*info, ref);
+    };
+    transform(raw_material.object("pbrMetallicRoughness"), "baseColorTexture", mat.base_color_texture);
+    transform(raw_material.object("pbrMetallicRoughness"), "metallicRoughnessTexture", mat.metallic_roughness_texture);
+    transform(raw_material, "normalTexture", mat.normal_texture);
+    transform(raw_material, "occlusionTexture", mat.occlusion_texture);
+    transform(raw_material, "emissiveTexture", mat.emissive_texture);
     if (raw.contains("extensions") && raw["extensions"].contains("VRMC_materials_mtoon"))
       mat.mtoon = read_mtoon(JsonObject(ctx, raw["extensions"]["VRMC_materials_mtoon"], what + " VRMC_materials_mtoon"),
                              in.textures.size());

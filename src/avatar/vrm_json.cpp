@@ -109,6 +109,11 @@ glm::vec<N, float> read_vec(const JsonObject& o, const std::vector<const Json*>&
 }
 }  // namespace
 
+glm::vec2 JsonObject::vec2(const std::string& key, glm::vec2 fallback) const {
+  if (!has(key)) return fallback;
+  return read_vec<2>(*this, array(key), key);
+}
+
 glm::vec3 JsonObject::vec3(const std::string& key, glm::vec3 fallback) const {
   if (!has(key)) return fallback;
   return read_vec<3>(*this, array(key), key);
@@ -139,7 +144,19 @@ TextureRef JsonObject::texture(const std::string& key, std::size_t texture_count
   ref.texture = o->index("index", texture_count, "textures");
   ref.uv_set = o->integer("texCoord", 0);
   ref.scale = o->real("scale", 1.0f);
+  read_texture_transform(*o, ref);
   return ref;
+}
+
+void read_texture_transform(const JsonObject& texture_info, TextureRef& ref) {
+  const auto extensions = texture_info.object("extensions");
+  if (!extensions) return;
+  const auto t = extensions->object("KHR_texture_transform");
+  if (!t) return;
+  ref.offset = t->vec2("offset", ref.offset);
+  ref.rotation_rad = t->real("rotation", 0.0f);
+  ref.uv_scale = t->vec2("scale", ref.uv_scale);
+  ref.uv_set = t->integer("texCoord", ref.uv_set);
 }
 
 }  // namespace mesen::avatar::detail

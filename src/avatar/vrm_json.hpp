@@ -33,12 +33,13 @@ class JsonObject {
   int integer(const std::string& key, int fallback) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key, const std::string& fallback = "") const;
+  glm::vec2 vec2(const std::string& key, glm::vec2 fallback) const;  // [x, y]
   glm::vec3 vec3(const std::string& key, glm::vec3 fallback) const;  // [x, y, z]
   glm::vec4 vec4(const std::string& key, glm::vec4 fallback) const;
   glm::vec3 xyz(const std::string& key, glm::vec3 fallback) const;   // {"x":…, "y":…, "z":…} (VRM 0.x)
   // An index into a list of `count`: -1 when absent; fails when out of range.
   int index(const std::string& key, std::size_t count, const char* of_what) const;
-  // A glTF textureInfo ({index, texCoord, scale}) as a TextureRef.
+  // A glTF textureInfo ({index, texCoord, scale, extensions.KHR_texture_transform}) as a TextureRef.
   TextureRef texture(const std::string& key, std::size_t texture_count) const;
 
   [[noreturn]] void fail_field(const std::string& key, const std::string& problem) const;
@@ -49,6 +50,9 @@ class JsonObject {
   const Json* value_;
   std::string path_;
 };
+
+// A textureInfo's KHR_texture_transform (offset, rotation, scale, texCoord), if it has one.
+void read_texture_transform(const JsonObject& texture_info, TextureRef& ref);
 
 const char* json_type_name(const Json& v);
 // A number that is an integer (JSON 3 or 3.0) that fits an int; nullopt otherwise.

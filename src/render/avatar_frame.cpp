@@ -5,6 +5,7 @@
 #include "shadow_map.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace mesen::render {
@@ -59,6 +60,14 @@ bool has_outline(const avatar::Material& m) {
          m.mtoon->outline_width_factor > 0.0f;
 }
 
+// KHR_texture_transform's T · R · S as two rows acting on (u, v, 1), and the UV set in the first
+// row's w (the renderer has TEXCOORD_0 and _1; any other set reads TEXCOORD_0).
+void set_uv_rows(const avatar::TextureRef& ref, glm::vec4* rows) {
+  const float c = std::cos(ref.rotation_rad), s = std::sin(ref.rotation_rad);
+  rows[0] = {c * ref.uv_scale.x, s * ref.uv_scale.y, ref.offset.x, ref.uv_set == 1 ? 1.0f : 0.0f};
+  rows[1] = {-s * ref.uv_scale.x, c * ref.uv_scale.y, ref.offset.y, 0.0f};
+}
+
 }  // namespace
 
 GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors& colors) {
@@ -69,6 +78,10 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
   g.surface = {m.metallic_factor, m.roughness_factor, m.alpha_mode == avatar::AlphaMode::mask ? m.alpha_cutoff : -1.0f,
                m.unlit ? 1.0f : 0.0f};
   g.outline_width.z = m.alpha_mode == avatar::AlphaMode::blend ? 1.0f : 0.0f;
+  set_uv_rows(m.base_color_texture, &g.uv_rows[0]);
+  if (m.mtoon) set_uv_rows(m.mtoon->shade_multiply_texture, &g.uv_rows[2]);
+  set_uv_rows(m.metallic_roughness_texture, &g.uv_rows[4]);
+  set_uv_rows(m.emissive_texture, &g.uv_rows[6]);
   if (m.mtoon) {
     const avatar::MToon& t = *m.mtoon;
     g.rim = glm::vec4(colors.rim_color, t.parametric_rim_fresnel_power_factor);
@@ -178,13 +191,37 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
   return opaque;
 }
 
+namespace {
+
+// One primitive of one avatar: its avatar and material sets, its push constants, its vertex
+// streams (one buffer, an offset per stream) and its indices.
+void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const AvatarDraw& d) {
+  const GpuPrimitive& prim = *d.primitive;
+  const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
+  AvatarDrawConstants c{};
+  c.joint_base = d.joint_base;
+  c.morph_base = prim.morph_base;
+  c.vertex_count = prim.vertex_count;
+  c.active_base = d.active_base;
+  c.active_count = d.active_count;
+  c.material = d.material;
+  vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
+  VkBuffer buffers[GpuPrimitive::stream_count];
+  for (VkBuffer& b : buffers) b = prim.buffer.get();
+  vkCmdBindVertexBuffers(commands, 0, GpuPrimitive::stream_count, buffers, prim.offsets);
+  vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
+}
+
+}  // namespace
+
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          const std::vector<AvatarDraw>& draws, uint32_t views_offset, const TargetDesc& target,
                          uint32_t view_mask) {
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
-  AvatarDrawConstants c{};
   VkPipeline bound = VK_NULL_HANDLE;
   for (const AvatarDraw& d : draws) {
     const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend, view_mask);
@@ -197,21 +234,7 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                                : d.double_sided                    ? VK_CULL_MODE_NONE
                                                                    : VK_CULL_MODE_BACK_BIT);
     vkCmdSetDepthWriteEnable(commands, d.depth_write ? VK_TRUE : VK_FALSE);
-    const GpuPrimitive& prim = *d.primitive;
-    const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
-    c.joint_base = d.joint_base;
-    c.morph_base = prim.morph_base;
-    c.vertex_count = prim.vertex_count;
-    c.active_base = d.active_base;
-    c.active_count = d.active_count;
-    c.material = d.material;
-    vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
-    const VkBuffer buffers[6] = {prim.buffer.get(), prim.buffer.get(), prim.buffer.get(),
-                                 prim.buffer.get(), prim.buffer.get(), prim.buffer.get()};
-    vkCmdBindVertexBuffers(commands, 0, 6, buffers, prim.offsets);
-    vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
+    draw_primitive(commands, layout, d);
   }
 }
 
@@ -222,26 +245,11 @@ void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeli
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.shadow_pipeline());
   vkCmdSetDepthWriteEnable(commands, VK_TRUE);
-  AvatarDrawConstants c{};
   for (const AvatarDraw& d : draws) {
     if (d.blend || d.shading == AvatarShading::outline) continue;  // see-through, and the hull: no casters
     // One-sided surfaces cast with their back faces (their lit fronts never shadow themselves).
     vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_FRONT_BIT);
-    const GpuPrimitive& prim = *d.primitive;
-    const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
-    c.joint_base = d.joint_base;
-    c.morph_base = prim.morph_base;
-    c.vertex_count = prim.vertex_count;
-    c.active_base = d.active_base;
-    c.active_count = d.active_count;
-    c.material = d.material;
-    vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
-    const VkBuffer buffers[6] = {prim.buffer.get(), prim.buffer.get(), prim.buffer.get(),
-                                 prim.buffer.get(), prim.buffer.get(), prim.buffer.get()};
-    vkCmdBindVertexBuffers(commands, 0, 6, buffers, prim.offsets);
-    vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
+    draw_primitive(commands, layout, d);
   }
 }
 

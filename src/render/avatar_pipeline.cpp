@@ -1,6 +1,8 @@
 // Layouts and pipeline variants for avatars (avatar_pipeline.hpp).
 #include "avatar_pipeline.hpp"
 
+#include "gpu_avatar.hpp"
+
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "shader_code.hpp"
@@ -90,18 +92,20 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   stages[1].pSpecializationInfo = shading == AvatarShading::pbr ? nullptr : &specialization;
 
   // One stream per attribute (upload_avatar writes them one after another in one buffer).
-  const VkVertexInputBindingDescription bindings[6] = {
+  const VkVertexInputBindingDescription bindings[GpuPrimitive::stream_count] = {
       {0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX},
       {2, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}, {3, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
-      {4, sizeof(uint16_t) * 4, VK_VERTEX_INPUT_RATE_VERTEX}, {5, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX}};
-  const VkVertexInputAttributeDescription attributes[6] = {
+      {4, sizeof(uint16_t) * 4, VK_VERTEX_INPUT_RATE_VERTEX}, {5, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
+      {6, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}};
+  const VkVertexInputAttributeDescription attributes[GpuPrimitive::stream_count] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},    {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
       {2, 2, VK_FORMAT_R32G32_SFLOAT, 0},       {3, 3, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-      {4, 4, VK_FORMAT_R16G16B16A16_UINT, 0},   {5, 5, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+      {4, 4, VK_FORMAT_R16G16B16A16_UINT, 0},   {5, 5, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {6, 6, VK_FORMAT_R32G32_SFLOAT, 0}};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertex_input.vertexBindingDescriptionCount = 6;
+  vertex_input.vertexBindingDescriptionCount = GpuPrimitive::stream_count;
   vertex_input.pVertexBindingDescriptions = bindings;
-  vertex_input.vertexAttributeDescriptionCount = 6;
+  vertex_input.vertexAttributeDescriptionCount = GpuPrimitive::stream_count;
   vertex_input.pVertexAttributeDescriptions = attributes;
   VkPipelineInputAssemblyStateCreateInfo input_assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   input_assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

@@ -39,8 +39,12 @@ struct GpuMaterial {
   glm::vec4 shading{0.0f};        // shift, toony, rim lift, rim lighting mix
   glm::vec4 surface{0.0f};        // metallic, roughness, alpha cutoff (< 0: none), unlit
   glm::vec4 outline_width{0.0f};  // width, mode (0 none, 1 world, 2 screen), 1 = blended
+  // Per texture slot (base colour, shade multiply, metallic-roughness, emissive), two rows of its
+  // KHR_texture_transform: (a, b, offset u, uv set), (c, d, offset v, 0).
+  glm::vec4 uv_rows[8] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0},
+                          {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
 };
-static_assert(sizeof(GpuMaterial) == 128);
+static_assert(sizeof(GpuMaterial) == 256);
 
 struct ActiveMorph {
   uint32_t target = 0;

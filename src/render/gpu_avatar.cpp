@@ -53,6 +53,9 @@ GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, con
   append(bytes, influences.joints);
   g.offsets[5] = bytes.size();
   append(bytes, influences.weights);
+  g.offsets[6] = bytes.size();
+  // Without TEXCOORD_1, a texture asking for it reads TEXCOORD_0.
+  append(bytes, prim.uv1.size() == n ? prim.uv1 : or_fill(prim.uv0, n, glm::vec2(0.0f)));
   g.indices_offset = bytes.size();
   append(bytes, indices);
   g.index_count = static_cast<uint32_t>(indices.size());

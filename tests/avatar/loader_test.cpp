@@ -200,5 +200,43 @@ TEST(AvatarLoader, SparseAccessorReplacesElements) {
   EXPECT_EQ(deltas[1], glm::vec3(0.0f));
 }
 
+// One triangle with TEXCOORD_0 and _1, its material's base colour texture carrying this
+// KHR_texture_transform object.
+std::string one_textured_triangle(const std::string& transform) {
+  GltfBuilder b;
+  const int p = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+  const int uv0 = b.floats({0, 0, 1, 0, 0, 1}, "VEC2");
+  const int uv1 = b.floats({0, 0, 0.5f, 0, 0, 0.5f}, "VEC2");
+  return b.gltf_text(fmt::format(
+      "\"extensionsUsed\": [\"KHR_texture_transform\"], \"nodes\": [{{\"mesh\": 0}}], "
+      "\"meshes\": [{{\"primitives\": [{{\"attributes\": {{\"POSITION\": {}, \"TEXCOORD_0\": {}, \"TEXCOORD_1\": {}}}, "
+      "\"material\": 0}}]}}], \"textures\": [{{}}], "
+      "\"materials\": [{{\"pbrMetallicRoughness\": {{\"baseColorTexture\": {{\"index\": 0, "
+      "\"extensions\": {{\"KHR_texture_transform\": {}}}}}}}}}]",
+      p, uv0, uv1, transform));
+}
+
+TEST(AvatarLoader, TextureTransformsAndTheSecondUvSetAreRead) {
+  const std::string text = one_textured_triangle(R"({"offset": [0.5, 0.25], "rotation": 1.5, "scale": [2, 3], "texCoord": 1})");
+  const AvatarModel m = load_avatar_from_memory(std::vector<std::uint8_t>(text.begin(), text.end()), "transformed.gltf");
+  const TextureRef& ref = m.materials.at(0).base_color_texture;
+  EXPECT_EQ(ref.texture, 0);
+  EXPECT_EQ(ref.uv_set, 1) << "KHR_texture_transform's texCoord overrides the textureInfo's";
+  EXPECT_EQ(ref.offset, glm::vec2(0.5f, 0.25f));
+  EXPECT_FLOAT_EQ(ref.rotation_rad, 1.5f);
+  EXPECT_EQ(ref.uv_scale, glm::vec2(2.0f, 3.0f));
+  EXPECT_EQ(m.meshes[0].primitives[0].uv1.at(1), glm::vec2(0.5f, 0.0f));
+}
+
+TEST(AvatarLoader, ABadTextureTransformIsRefusedNamingItsField) {
+  const std::string text = one_textured_triangle(R"({"offset": "far"})");
+  try {
+    load_avatar_from_memory(std::vector<std::uint8_t>(text.begin(), text.end()), "bad_transform.gltf");
+    FAIL() << "accepted";
+  } catch (const AvatarError& e) {
+    EXPECT_NE(std::string(e.what()).find("KHR_texture_transform.offset"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mesen::avatar

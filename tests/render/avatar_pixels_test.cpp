@@ -9,6 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
 namespace mesen::render::test {
@@ -203,6 +204,49 @@ TEST_F(AvatarPixels, UnlitTextureShowsItsSrgbCodesThroughANearestSampler) {
     EXPECT_NEAR(left[c], texels.rgba8[size_t(c)], 1) << "channel " << c;
     EXPECT_NEAR(right[c], texels.rgba8[size_t(4 + c)], 1) << "channel " << c;
   }
+}
+
+TEST_F(AvatarPixels, TextureTransformsAndTheSecondUvSetPickTheTexel) {
+  // The 2×1 texture of the test above, every face vertex at u = 0.25 (its left texel) in
+  // TEXCOORD_0 and 0.75 (its right texel) in TEXCOORD_1. KHR_texture_transform's offset of +0.5,
+  // a half turn (with REPEAT), or texCoord 1 each show the right texel instead.
+  avatar::Image texels;
+  texels.width = 2;
+  texels.height = 1;
+  texels.rgba8 = {200, 100, 50, 255, 30, 160, 220, 255};
+  model.images.push_back(texels);
+  avatar::Texture texture;
+  texture.image = 0;
+  texture.mag_filter = texture.min_filter = 9728;
+  model.textures.push_back(texture);
+  model.materials[1].base_color_texture.texture = 0;
+  model.materials[1].base_color_factor = glm::vec4(1.0f);
+  model.materials[1].unlit = true;
+  avatar::Primitive& face = model.meshes[1].primitives[0];
+  face.uv0.assign(face.positions_m.size(), glm::vec2(0.25f, 0.5f));
+  face.uv1.assign(face.positions_m.size(), glm::vec2(0.75f, 0.5f));
+  const View view = front_on(head_m, 1.0f);
+  const auto face_red = [&](const avatar::TextureRef& ref) {
+    model.materials[1].base_color_texture = ref;
+    Scene scene = scene_with({});
+    scene.avatars[0].avatar = renderer->add_avatar(model);
+    return int(at(render(scene, view, width_px, height_px), view, head_m + glm::vec3(0.0f, 0.05f, 0.05f))[0]);
+  };
+  avatar::TextureRef plain;
+  plain.texture = 0;
+  EXPECT_NEAR(face_red(plain), 200, 1) << "the left texel";
+  avatar::TextureRef shifted = plain;
+  shifted.offset = {0.5f, 0.0f};
+  EXPECT_NEAR(face_red(shifted), 30, 1) << "offset";
+  avatar::TextureRef turned = plain;
+  turned.rotation_rad = glm::pi<float>();
+  EXPECT_NEAR(face_red(turned), 30, 1) << "rotation: (0.25, 0.5) → (−0.25, −0.5), repeated";
+  avatar::TextureRef second = plain;
+  second.uv_set = 1;
+  EXPECT_NEAR(face_red(second), 30, 1) << "TEXCOORD_1";
+  avatar::TextureRef scaled = plain;
+  scaled.uv_scale = {3.0f, 1.0f};
+  EXPECT_NEAR(face_red(scaled), 30, 1) << "scale: 0.75";
 }
 
 TEST_F(AvatarPixels, AFarTextureIsFilteredThroughItsMipLevels) {

@@ -67,8 +67,13 @@ struct Mesh {
 
 struct TextureRef {
   int texture = -1;  // -1: none
-  int uv_set = 0;
+  int uv_set = 0;    // TEXCOORD_<uv_set> (KHR_texture_transform's texCoord, when given, is here)
   float scale = 1.0f;  // normalTexture.scale, occlusionTexture.strength
+  // KHR_texture_transform: uv' = T(offset) · R(rotation) · S(uv_scale) · uv, its matrices
+  // (rotation counter-clockwise in UV space, which runs down the image).
+  glm::vec2 offset{0.0f};
+  float rotation_rad = 0.0f;
+  glm::vec2 uv_scale{1.0f};
 };
 
 enum class AlphaMode { opaque, mask, blend };
