@@ -14,7 +14,7 @@ set(MESEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(MESEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${MESEN_SHADER_OUT})
 set(MESEN_SHADER_HEADERS)
-foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag)
+foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag caster.frag)
   string(REPLACE "." "_" symbol ${shader})
   set(header ${MESEN_SHADER_OUT}/${shader}.h)
   add_custom_command(

@@ -159,6 +159,7 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
         d.material = material_base + prim.material;
         d.shading = material.mtoon ? AvatarShading::mtoon : AvatarShading::pbr;
         d.double_sided = material.double_sided;
+        d.masked = material.alpha_mode == avatar::AlphaMode::mask;
         if (material.alpha_mode == avatar::AlphaMode::blend) {
           d.blend = true;
           d.depth_write = material.mtoon && material.mtoon->transparent_with_z_write;
@@ -243,10 +244,15 @@ void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeli
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.shadow_pipeline());
   vkCmdSetDepthWriteEnable(commands, VK_TRUE);
+  VkPipeline bound = VK_NULL_HANDLE;
   for (const AvatarDraw& d : draws) {
     if (d.blend || d.shading == AvatarShading::outline) continue;  // see-through, and the hull: no casters
+    const VkPipeline p = pipeline.shadow_pipeline(d.masked);
+    if (p != bound) {
+      vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+      bound = p;
+    }
     // One-sided surfaces cast with their back faces (their lit fronts never shadow themselves).
     vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_FRONT_BIT);
     draw_primitive(commands, layout, d);

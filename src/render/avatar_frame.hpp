@@ -35,6 +35,7 @@ struct AvatarDraw {
   uint32_t material = 0;  // into this frame's materials
   AvatarShading shading = AvatarShading::pbr;
   bool blend = false;
+  bool masked = false;  // alphaMode MASK: casts through shaders/caster.frag
   bool double_sided = false;
   bool depth_write = true;
 };

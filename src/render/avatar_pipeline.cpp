@@ -30,6 +30,7 @@ AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
   vertex_ = make_shader_module(d, avatar_vert_spirv(), "vkCreateShaderModule (avatar.vert)");
   mtoon_ = make_shader_module(d, mtoon_frag_spirv(), "vkCreateShaderModule (mtoon.frag)");
   pbr_ = make_shader_module(d, pbr_frag_spirv(), "vkCreateShaderModule (pbr.frag)");
+  caster_ = make_shader_module(d, caster_frag_spirv(), "vkCreateShaderModule (caster.frag)");
 
   const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   frame_set_layout_ = make_set_layout(d,
@@ -66,16 +67,18 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
                                     uint32_t view_mask) {
   const auto key = std::make_tuple(samples, shading, blend, view_mask);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
-  return pipelines_.emplace(key, make(samples, shading, blend, view_mask, false)).first->second.get();
+  return pipelines_.emplace(key, make(samples, shading, blend, view_mask, Pass::colour)).first->second.get();
 }
 
-VkPipeline AvatarPipeline::shadow_pipeline() {
-  if (!shadow_) shadow_ = make(VK_SAMPLE_COUNT_1_BIT, AvatarShading::pbr, false, 0, true);
-  return shadow_.get();
+VkPipeline AvatarPipeline::shadow_pipeline(bool masked) {
+  UniquePipeline& p = masked ? masked_shadow_ : shadow_;
+  if (!p) p = make(VK_SAMPLE_COUNT_1_BIT, AvatarShading::pbr, false, 0, masked ? Pass::masked_shadow : Pass::shadow);
+  return p.get();
 }
 
 UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
-                                    uint32_t view_mask, bool depth_only) {
+                                    uint32_t view_mask, Pass pass) {
+  const bool depth_only = pass != Pass::colour;
 
   const VkBool32 outline = shading == AvatarShading::outline ? VK_TRUE : VK_FALSE;
   const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
@@ -87,7 +90,7 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   stages[0].pName = "main";
   stages[0].pSpecializationInfo = &specialization;
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = shading == AvatarShading::pbr ? pbr_.get() : mtoon_.get();
+  stages[1].module = pass == Pass::masked_shadow ? caster_.get() : shading == AvatarShading::pbr ? pbr_.get() : mtoon_.get();
   stages[1].pName = "main";
   stages[1].pSpecializationInfo = shading == AvatarShading::pbr ? nullptr : &specialization;
 
@@ -158,7 +161,7 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   rendering.depthAttachmentFormat = depth_only ? ShadowMap::format : OffscreenTarget::depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = depth_only ? 1 : 2;  // depth only: no fragment shader
+  info.stageCount = pass == Pass::shadow ? 1 : 2;  // opaque casters: no fragment shader
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &input_assembly;

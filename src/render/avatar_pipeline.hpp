@@ -66,8 +66,9 @@ class AvatarPipeline {
   // Made on first use.
   VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask);
   // Depth only into ShadowMap's format, skinned and morphed as the views see it, with a
-  // slope-scaled bias; cull mode per draw (back faces only for one-sided materials).
-  VkPipeline shadow_pipeline();
+  // slope-scaled bias; cull mode per draw (back faces only for one-sided materials). `masked`:
+  // with shaders/caster.frag, so alphaMode MASK texels under the cutoff cast nothing.
+  VkPipeline shadow_pipeline(bool masked = false);
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frame_set_layout() const { return frame_set_layout_.get(); }
   VkDescriptorSetLayout avatar_set_layout() const { return avatar_set_layout_.get(); }
@@ -83,10 +84,11 @@ class AvatarPipeline {
   UniqueDescriptorSetLayout material_set_layout_;
   UniquePipelineLayout layout_;
   std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t>, UniquePipeline> pipelines_;
-  UniquePipeline shadow_;
+  UniqueShaderModule caster_;
+  UniquePipeline shadow_, masked_shadow_;
 
-  UniquePipeline make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask,
-                      bool depth_only);
+  enum class Pass { colour, shadow, masked_shadow };
+  UniquePipeline make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask, Pass pass);
 };
 
 }  // namespace mesen::render

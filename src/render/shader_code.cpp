@@ -4,6 +4,7 @@
 #include "mesen/render/vk_check.hpp"
 
 #include "avatar.vert.h"
+#include "caster.frag.h"
 #include "lit.frag.h"
 #include "mesh.vert.h"
 #include "mtoon.frag.h"
@@ -16,6 +17,7 @@ std::span<const uint32_t> lit_frag_spirv() { return lit_frag; }
 std::span<const uint32_t> avatar_vert_spirv() { return avatar_vert; }
 std::span<const uint32_t> mtoon_frag_spirv() { return mtoon_frag; }
 std::span<const uint32_t> pbr_frag_spirv() { return pbr_frag; }
+std::span<const uint32_t> caster_frag_spirv() { return caster_frag; }
 
 UniqueShaderModule make_shader_module(VkDevice device, std::span<const uint32_t> spirv, const char* what) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};

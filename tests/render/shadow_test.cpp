@@ -1,7 +1,8 @@
 // The one shadowing light against geometry worked out on the CPU (not from the renderer): a box
 // on a ground plane lit from a known direction throws a footprint whose ground pixels get the
 // ambient only, so they are darker than the lit ground by ambient / (ambient + colour·cosθ);
-// ground outside the footprint stays lit; a skinned (GPU-posed) arm casts too.
+// ground outside the footprint stays lit; a skinned (GPU-posed) arm casts too, unless its
+// masked texels are cut out.
 #include "mesen/render/shapes.hpp"
 #include "test_avatar.hpp"
 #include "test_scenes.hpp"
@@ -107,6 +108,28 @@ TEST_F(ShadowPixels, TheSkinnedArmCastsOnTheGround) {
   const int beside_arm = red_at(image, view, {0.35f, 0.0f, 0.3f});
   EXPECT_NEAR(below_arm, srgb_code(ground_albedo * ambient), 2);
   EXPECT_NEAR(beside_arm, srgb_code(ground_albedo * (ambient + light_level)), 2);
+}
+
+TEST_F(ShadowPixels, MaskedTexelsUnderTheCutoffCastNothing) {
+  // The same arm with its material alphaMode MASK: at alpha 0.3 under a cutoff of 0.5 it is cut
+  // out, so its strip on the ground is lit; at 0.7 it is drawn and casts as before.
+  Scene scene = box_on_ground(true);
+  scene.instances.pop_back();
+  scene.light.direction_world = glm::vec3(0.0f, -1.0f, 0.0f);
+  avatar::AvatarModel model = load_test_avatar();
+  avatar::Material& arm = model.materials.at(0);
+  arm.alpha_mode = avatar::AlphaMode::mask;
+  arm.alpha_cutoff = 0.5f;
+  View view;
+  view.world_from_view = look_at({0.45f, 2.5f, 1.5f}, {0.45f, 0.0f, 0.0f});
+  view.fov = symmetric_fov(glm::radians(50.0f), float(width_px) / float(height_px));
+  const auto below_arm = [&](float alpha) {
+    arm.base_color_factor.a = alpha;
+    scene.avatars = {{renderer->add_avatar(model), {}}};
+    return red_at(render(scene, view, width_px, height_px), view, {0.35f, 0.0f, 0.0f});
+  };
+  EXPECT_NEAR(below_arm(0.3f), srgb_code(ground_albedo * (ambient + light_level)), 2) << "cut out: no shadow";
+  EXPECT_NEAR(below_arm(0.7f), srgb_code(ground_albedo * ambient), 2) << "kept: its shadow";
 }
 
 }  // namespace
