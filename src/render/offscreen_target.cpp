@@ -37,7 +37,10 @@ void record_barriers(VkCommandBuffer commands, const VkImageMemoryBarrier2* barr
 
 }  // namespace
 
-OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_(desc), device_(&device) {
+namespace {
+
+// The checks both constructors make.
+void check_desc(Device& device, const TargetDesc& desc) {
   const VkPhysicalDeviceLimits& limits = device.properties().limits;
   if (desc.width_px == 0 || desc.height_px == 0 || desc.width_px > limits.maxFramebufferWidth ||
       desc.height_px > limits.maxFramebufferHeight)
@@ -52,17 +55,47 @@ OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_
   if (desc.layers != 1 && desc.layers != 2)
     throw std::runtime_error("offscreen target " + size_text(desc) + ": 1 layer, or 2 for stereo, not " +
                              std::to_string(desc.layers));
+}
+
+}  // namespace
+
+OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_(desc), device_(&device) {
+  check_desc(device, desc);
+  make_images(device, true);
+}
+
+OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc, const ExternalImage& output)
+    : desc_(desc), device_(&device) {
+  check_desc(device, desc);
+  final_layout_ = output.final_layout;
+  if (output.image == VK_NULL_HANDLE) throw std::runtime_error("offscreen target " + size_text(desc) + ": the external image is null");
+  VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view_info.image = output.image;
+  view_info.viewType = desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+  view_info.format = color_format;
+  view_info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, desc.layers};
+  VkImageView view = VK_NULL_HANDLE;
+  vk_check(vkCreateImageView(device.device(), &view_info, nullptr, &view), "vkCreateImageView (external target image)");
+  external_view_ = UniqueImageView(device.device(), view);
+  output_image_ = output.image;
+  output_view_ = view;
+  make_images(device, false);
+}
+
+void OffscreenTarget::make_images(Device& device, bool own_output) {
+  const TargetDesc& desc = desc_;
   const bool msaa = desc.samples != VK_SAMPLE_COUNT_1_BIT;
   // TRANSFER_DST: a stereo target's layers drawn one by one are copied in (begin_rendering_layer).
   const VkImageUsageFlags output_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                          VK_IMAGE_USAGE_SAMPLED_BIT |
                                          (desc.layers > 1 ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_DST_BIT) : 0u);
-  color_ = make_image(device,
-                      {desc.width_px, desc.height_px, color_format,
-                       msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) : output_usage, desc.samples,
-                       VK_IMAGE_ASPECT_COLOR_BIT, desc.layers},
-                      "colour target " + size_text(desc));
-  if (msaa)
+  if (msaa || own_output)
+    color_ = make_image(device,
+                        {desc.width_px, desc.height_px, color_format,
+                         msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) : output_usage, desc.samples,
+                         VK_IMAGE_ASPECT_COLOR_BIT, desc.layers},
+                        "colour target " + size_text(desc));
+  if (msaa && own_output)
     resolve_ = make_image(device,
                           {desc.width_px, desc.height_px, color_format, output_usage, VK_SAMPLE_COUNT_1_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, desc.layers},
@@ -71,6 +104,11 @@ OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_
                       {desc.width_px, desc.height_px, depth_format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                        desc.samples, VK_IMAGE_ASPECT_DEPTH_BIT, desc.layers},
                       "depth target " + size_text(desc));
+  if (own_output) {
+    const Image& out = resolve_ ? *resolve_ : *color_;
+    output_image_ = out.get();
+    output_view_ = out.view.get();
+  }
 }
 
 void OffscreenTarget::begin_rendering_layer(VkCommandBuffer commands, const glm::vec4& clear_linear,
@@ -97,15 +135,14 @@ void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t lay
   region.extent = {desc_.width_px, desc_.height_px, 1};
   vkCmdCopyImage(commands, layer_scratch_->output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output_image(),
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-  // As end_rendering leaves a target: TRANSFER_SRC_OPTIMAL, the copy visible to transfers.
-  VkImageMemoryBarrier2 to_src = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layer, 1);
-  to_src.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  to_src.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  to_src.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  to_src.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-  record_barriers(commands, &to_src, 1);
+  // As end_rendering leaves a target: in its final layout, the copy visible to what reads it.
+  VkImageMemoryBarrier2 to_final = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, final_layout_, layer, 1);
+  to_final.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  to_final.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  to_final.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  to_final.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
+  record_barriers(commands, &to_final, 1);
 }
 
 void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4& clear_linear) const {
@@ -115,9 +152,11 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   // that read the last frame's output (write after read) and the last depth writes.
   VkImageMemoryBarrier2 barriers[3];
   uint32_t count = 0;
-  for (const Image* image : {&color_, resolve_ ? &*resolve_ : nullptr}) {
-    if (image == nullptr) continue;
-    VkImageMemoryBarrier2 b = image_barrier(image->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  // The image drawn into (multisampled, or the output itself) and, with MSAA, the output resolved into.
+  const VkImage drawn = color_ ? color_->get() : output_image_;
+  for (const VkImage image : {drawn, drawn != output_image_ ? output_image_ : VK_NULL_HANDLE}) {
+    if (image == VK_NULL_HANDLE) continue;
+    VkImageMemoryBarrier2 b = image_barrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, first_layer, layer_count);
     b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     b.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -134,15 +173,16 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   record_barriers(commands, barriers, count);
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = color_.view.get();
+  const bool msaa = desc_.samples != VK_SAMPLE_COUNT_1_BIT;
+  color.imageView = color_ ? color_->view.get() : output_view_;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   // With MSAA only the resolved image is kept.
-  color.storeOp = resolve_ ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+  color.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
   color.clearValue.color = {{clear_linear.r, clear_linear.g, clear_linear.b, clear_linear.a}};
-  if (resolve_) {
+  if (msaa) {
     color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-    color.resolveImageView = resolve_->view.get();
+    color.resolveImageView = output_view_;
     color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   }
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -167,12 +207,16 @@ void OffscreenTarget::end_rendering(VkCommandBuffer commands) const {
   vkCmdEndRendering(commands);
   // Resolves count as colour attachment writes in the colour output stage (spec 8.8).
   VkImageMemoryBarrier2 b = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                          first_layer, layer_count);
+                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, final_layout_, first_layer, layer_count);
   b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   b.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+  if (final_layout_ == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) {
+    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+  } else {  // handed on (an XR compositor): visible to anything after this submission
+    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+  }
   record_barriers(commands, &b, 1);
 }
 
@@ -183,12 +227,29 @@ RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32
                             std::to_string(desc.layers));
   const VkDeviceSize bytes = VkDeviceSize(desc.width_px) * desc.height_px * 4;
   Buffer staging = make_buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "readback buffer");
+  const VkImageLayout final_layout = target.final_layout();
   device.submit_and_wait([&](VkCommandBuffer commands) {
+    // An external image rests in its own layout: into TRANSFER_SRC for the copy and back.
+    VkImageMemoryBarrier2 to_src = image_barrier(target.output_image(), VK_IMAGE_ASPECT_COLOR_BIT, final_layout,
+                                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layer, 1);
+    to_src.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    to_src.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
+    to_src.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    to_src.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+    if (final_layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) record_barriers(commands, &to_src, 1);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
     region.imageExtent = {desc.width_px, desc.height_px, 1};
     vkCmdCopyImageToBuffer(commands, target.output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1,
                            &region);
+    if (final_layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) {
+      VkImageMemoryBarrier2 back = image_barrier(target.output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, final_layout, layer, 1);
+      back.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+      back.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+      back.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+      record_barriers(commands, &back, 1);
+    }
     VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     to_host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
     to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;

@@ -3,9 +3,9 @@
 // stereo target drawn once with multiview (view i into layer i: left eye 0, right eye 1, as
 // OpenXR's array swapchain images). Bookworm's lavapipe has no headless surface, so CI renders
 // here. An HMD swapchain image is the same thing with its output image made elsewhere: the
-// images' users go through handles (output_image(), output_view()), so wrapping one is a
-// constructor that takes a VkImage instead of making it (and leaves it in the layout the
-// runtime wants rather than TRANSFER_SRC_OPTIMAL).
+// second constructor wraps it (ExternalImage), and the target then makes only what the runtime
+// does not give (the multisampled colour image, depth) and leaves the image in the layout the
+// runtime wants.
 #pragma once
 
 #include "mesen/render/device.hpp"
@@ -26,6 +26,17 @@ struct TargetDesc {
   uint32_t layers = 1;  // 1, or 2 for stereo with multiview (VK_KHR_multiview, core in 1.1)
 };
 
+// An output image the target does not own: an OpenXR swapchain image (xrEnumerateSwapchainImages
+// with XrSwapchainImageVulkan2KHR), R8G8B8A8_SRGB, TargetDesc::layers array layers, made with
+// COLOR_ATTACHMENT usage, and TRANSFER_SRC to read it back, TRANSFER_DST where stereo is drawn
+// layer by layer (renderer.hpp, StereoMode). It must outlive the target.
+struct ExternalImage {
+  VkImage image = VK_NULL_HANDLE;
+  // Where end_rendering leaves it: OpenXR wants Vulkan swapchain images released in
+  // COLOR_ATTACHMENT_OPTIMAL (XR_KHR_vulkan_enable2, "Swapchain Image Layout").
+  VkImageLayout final_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+};
+
 class OffscreenTarget {
  public:
   static constexpr VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -33,24 +44,26 @@ class OffscreenTarget {
 
   // Throws when the device cannot render at this size or sample count.
   OffscreenTarget(Device& device, const TargetDesc& desc);
+  // Renders into `output` (and, with MSAA, resolves into it); the same checks, and a null image
+  // is refused.
+  OffscreenTarget(Device& device, const TargetDesc& desc, const ExternalImage& output);
 
   const TargetDesc& desc() const { return desc_; }
   // The views a pipeline drawing here must name (VkPipelineRenderingCreateInfo::viewMask): 0
   // for one layer, 0b11 for two.
   uint32_t view_mask() const { return desc_.layers > 1 ? (1u << desc_.layers) - 1u : 0u; }
-  // The single-sample colour image that holds the finished picture (the resolve image with MSAA).
-  const Image& output() const { return resolve_ ? *resolve_ : color_; }
-  // The output's handles, whoever owns the image: this target today; an OpenXR swapchain image
-  // (desc.layers layers) wrapped by a constructor taking its VkImage is the next step, and the
-  // renderer and readback use only these.
-  VkImage output_image() const { return output().get(); }
-  VkImageView output_view() const { return output().view.get(); }
+  // The single-sample colour image that holds the finished picture (the resolve image with MSAA,
+  // or the external image), whoever owns it, and the layout end_rendering leaves it in.
+  VkImage output_image() const { return output_image_; }
+  VkImageView output_view() const { return output_view_; }
+  VkImageLayout final_layout() const { return final_layout_; }
 
   // Records the barriers into attachment layouts and vkCmdBeginRendering, clearing colour to
   // clear_linear (linear RGBA; the sRGB format encodes it) and depth to 1 (far).
   void begin_rendering(VkCommandBuffer commands, const glm::vec4& clear_linear) const;
-  // Records vkCmdEndRendering and the barrier that leaves output() in TRANSFER_SRC_OPTIMAL, its
-  // colour writes visible to transfers (readback, copies to swapchain images).
+  // Records vkCmdEndRendering and the barrier that leaves the output in final_layout():
+  // TRANSFER_SRC_OPTIMAL for the target's own image, its colour writes visible to transfers
+  // (readback, copies); an external image's layout, visible to whatever comes next.
   void end_rendering(VkCommandBuffer commands) const;
   // The same for one layer of a stereo target on its own (viewMask 0), for drivers whose
   // multiview is not to be trusted (renderer.hpp, StereoMode): drawn into a one-layer scratch
@@ -60,18 +73,26 @@ class OffscreenTarget {
   void end_rendering_layer(VkCommandBuffer commands, uint32_t layer) const;
 
  private:
+  void make_images(Device& device, bool own_output);
+
   TargetDesc desc_;
-  Image color_;                  // rendered into: multisampled when desc_.samples > 1
-  std::optional<Image> resolve_;  // with MSAA only
+  std::optional<Image> color_;    // rendered into: multisampled when desc_.samples > 1; none when
+                                  // an external image is drawn into directly
+  std::optional<Image> resolve_;  // the target's own output with MSAA
   Image depth_;
+  UniqueImageView external_view_;  // of an external output image
+  VkImage output_image_ = VK_NULL_HANDLE;
+  VkImageView output_view_ = VK_NULL_HANDLE;
+  VkImageLayout final_layout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   Device* device_ = nullptr;
   mutable std::unique_ptr<OffscreenTarget> layer_scratch_;  // one layer, for begin_rendering_layer
 };
 
-// Copies output() to the host (after the frames that drew it have finished). A stereo target
+// Copies the output to the host (after the frames that drew it have finished), from and back to
+// its final layout. A stereo target
 // comes back side by side, layer 0 (the left eye) on the left, as simxr's capture lays it out.
 RgbaImage read_rgba8(Device& device, const OffscreenTarget& target);
-// One layer of output() (throws std::out_of_range past the last).
+// One layer of the output (throws std::out_of_range past the last).
 RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32_t layer);
 
 }  // namespace mesen::render
