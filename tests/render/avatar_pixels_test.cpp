@@ -173,23 +173,30 @@ TEST_F(AvatarPixels, BlendedSurfacesGoOverEveryOpaqueOne) {
   EXPECT_TRUE(has_linear_color(at(image, view, {0.0f, 1.67f, 0.05f}), 0.5f * face_color + 0.5f * glm::vec3(clear_linear), 3));
 }
 
-TEST_F(AvatarPixels, UnlitTextureShowsItsSrgbCodesThroughANearestSampler) {
-  // A 2×1 texture on the face, u = 0.25 on its left half and 0.75 on its right: an sRGB image
-  // decodes to linear and the sRGB target encodes back, so an unlit surface shows the texels'
-  // own codes; glTF's NEAREST (9728) keeps the two apart where LINEAR would mix them.
+// The face (material 1) unlit, white, with a 2×1 sRGB texture through a NEAREST sampler with
+// this wrap mode (glTF codes): the left texel (200, 100, 50), the right (30, 160, 220).
+avatar::Image add_two_texel_texture(avatar::AvatarModel& model, int wrap) {
   avatar::Image texels;
   texels.width = 2;
   texels.height = 1;
   texels.rgba8 = {200, 100, 50, 255, 30, 160, 220, 255};
   model.images.push_back(texels);
   avatar::Texture texture;
-  texture.image = 0;
+  texture.image = static_cast<int>(model.images.size() - 1);
   texture.mag_filter = texture.min_filter = 9728;
-  texture.wrap_s = texture.wrap_t = 33071;
+  texture.wrap_s = texture.wrap_t = wrap;
   model.textures.push_back(texture);
-  model.materials[1].base_color_texture.texture = 0;
+  model.materials[1].base_color_texture.texture = static_cast<int>(model.textures.size() - 1);
   model.materials[1].base_color_factor = glm::vec4(1.0f);
   model.materials[1].unlit = true;
+  return texels;
+}
+
+TEST_F(AvatarPixels, UnlitTextureShowsItsSrgbCodesThroughANearestSampler) {
+  // A 2×1 texture on the face, u = 0.25 on its left half and 0.75 on its right: an sRGB image
+  // decodes to linear and the sRGB target encodes back, so an unlit surface shows the texels'
+  // own codes; glTF's NEAREST (9728) keeps the two apart where LINEAR would mix them.
+  const avatar::Image texels = add_two_texel_texture(model, 33071);
   avatar::Primitive& face = model.meshes[1].primitives[0];
   face.uv0.clear();
   for (const glm::vec3& p : face.positions_m) face.uv0.emplace_back(p.x > 0.0f ? 0.75f : 0.25f, 0.5f);
@@ -210,18 +217,7 @@ TEST_F(AvatarPixels, TextureTransformsAndTheSecondUvSetPickTheTexel) {
   // The 2×1 texture of the test above, every face vertex at u = 0.25 (its left texel) in
   // TEXCOORD_0 and 0.75 (its right texel) in TEXCOORD_1. KHR_texture_transform's offset of +0.5,
   // a half turn (with REPEAT), or texCoord 1 each show the right texel instead.
-  avatar::Image texels;
-  texels.width = 2;
-  texels.height = 1;
-  texels.rgba8 = {200, 100, 50, 255, 30, 160, 220, 255};
-  model.images.push_back(texels);
-  avatar::Texture texture;
-  texture.image = 0;
-  texture.mag_filter = texture.min_filter = 9728;
-  model.textures.push_back(texture);
-  model.materials[1].base_color_texture.texture = 0;
-  model.materials[1].base_color_factor = glm::vec4(1.0f);
-  model.materials[1].unlit = true;
+  add_two_texel_texture(model, 10497);
   avatar::Primitive& face = model.meshes[1].primitives[0];
   face.uv0.assign(face.positions_m.size(), glm::vec2(0.25f, 0.5f));
   face.uv1.assign(face.positions_m.size(), glm::vec2(0.75f, 0.5f));

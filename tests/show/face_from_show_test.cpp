@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "bundled_host.hpp"
 #include "mesen/avatar/load.hpp"
 
 namespace mesen::show {
@@ -16,10 +17,7 @@ namespace {
 
 using avatar::HumanoidBone;
 
-const avatar::AvatarModel& host() {
-  static const avatar::AvatarModel model = avatar::load_avatar(std::string(MESEN_ASSETS_DIR) + "/avatars/host.vrm");
-  return model;
-}
+const avatar::AvatarModel& host() { return test::bundled_host(); }
 
 // Where the head's forward (+Z of the model frame at rest) points once posed, in the model frame.
 glm::vec3 head_forward(const avatar::AvatarPose& pose) {

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "bundled_host.hpp"
 #include "mesen/avatar/load.hpp"
 
 namespace mesen::show {
@@ -12,10 +13,7 @@ namespace {
 
 using avatar::HumanoidBone;
 
-const avatar::AvatarModel& host() {
-  static const avatar::AvatarModel model = avatar::load_avatar(std::string(MESEN_ASSETS_DIR) + "/avatars/host.vrm");
-  return model;
-}
+const avatar::AvatarModel& host() { return test::bundled_host(); }
 
 glm::vec3 node_position(const glm::mat4& world_from_model, const avatar::EvaluatedPose& e, int node) {
   return glm::vec3(world_from_model * e.model_from_node[size_t(node)][3]);

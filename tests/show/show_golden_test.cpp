@@ -9,6 +9,7 @@
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/renderer.hpp"
 #include "mesen/render/view.hpp"
+#include "lavapipe_device.hpp"
 #include "showrender/show_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -27,11 +28,7 @@ class ShowGolden : public ::testing::Test {
     models = nullptr;
   }
   void SetUp() override {
-    render::DeviceOptions options;
-    options.app_name = "show_golden_tests";
-    options.preference = render::DevicePreference::software_only;
-    options.validation = true;
-    device = std::make_unique<render::Device>(options);
+    device = show::test::lavapipe_device("show_golden_tests");
     renderer = std::make_unique<render::Renderer>(*device);
     scene = upload_show(*renderer, *models, seated_poses(*models, {}));
   }

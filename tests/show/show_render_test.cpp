@@ -6,6 +6,7 @@
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/renderer.hpp"
 #include "mesen/render/view.hpp"
+#include "lavapipe_device.hpp"
 #include "showrender/show_scene.hpp"
 
 namespace mesen::app {
@@ -16,11 +17,7 @@ constexpr uint32_t width_px = 320, height_px = 180;
 class ShowRender : public ::testing::Test {
  protected:
   void SetUp() override {
-    render::DeviceOptions options;
-    options.app_name = "show_render_tests";
-    options.preference = render::DevicePreference::software_only;
-    options.validation = true;
-    device = std::make_unique<render::Device>(options);
+    device = show::test::lavapipe_device("show_render_tests");
   }
   void TearDown() override {
     std::string all;
