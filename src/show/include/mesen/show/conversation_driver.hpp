@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -49,6 +50,7 @@ class ConversationDriver {
   std::vector<gaze::SeatPoints> points_;
   std::vector<speech::VoiceFrame> voice_;
   std::vector<gaze::GazeOutput> gaze_;
+  std::unique_ptr<bool[]> speaking_;  // per seat, as span<const bool> (vector<bool> has none)
   long hops_ = 0;
 };
 
