@@ -66,15 +66,19 @@ void add_limbs(Builder& b, const CharacterSpec& spec, const Landmarks& lm) {
                             0.034F * s * lg),
           Slot::top, 0.015F * s, {upper.c_str(), lower.c_str(), hand.c_str()});
     // Mitten hands (palm down in the T-pose) with a thumb toward the front: fingers would be
-    // finer than the body's 1 cm mesh.
+    // finer than the body's 1 cm mesh, so the finger bones bend strips of the mitten instead.
     const glm::vec3 wrist{side * lm.wrist_x_m, y, 0.0F};
     b.add("wrist", cone(wrist - glm::vec3(side * 0.01F * s, 0.0F, 0.0F), wrist + glm::vec3(side * 0.03F * s, 0.0F, 0.0F),
                         0.028F * s * lg, 0.03F * s * lg),
           Slot::skin, 0.01F * s, {lower.c_str(), hand.c_str()});
-    b.add("palm", ellipsoid(wrist + glm::vec3(side * 0.065F * s, -0.002F * s, 0.0F), glm::vec3(0.062F, 0.024F, 0.046F) * s),
+    // The finger bones share the hand's skin (skin_weights.cpp splits the hand's weight).
+    const MittenShape& m = kMitten;
+    b.add("palm", ellipsoid(wrist + glm::vec3(side * m.palm_center_m.x * s, m.palm_center_m.y * s, 0.0F), m.palm_radii_m * s),
           Slot::skin, 0.02F * s, {hand.c_str()});
-    b.add("thumb", cone(wrist + glm::vec3(side * 0.03F, -0.006F, 0.03F) * s, wrist + glm::vec3(side * 0.075F, -0.01F, 0.066F) * s,
-                        0.016F * s, 0.012F * s),
+    b.add("thumb",
+          cone(wrist + glm::vec3(side * m.thumb_base_m.x, m.thumb_base_m.y, m.thumb_base_m.z) * s,
+               wrist + glm::vec3(side * m.thumb_tip_m.x, m.thumb_tip_m.y, m.thumb_tip_m.z) * s, m.thumb_base_radius_m * s,
+               m.thumb_tip_radius_m * s),
           Slot::skin, 0.012F * s, {hand.c_str()});
   }
   for (const float side : {1.0F, -1.0F}) {

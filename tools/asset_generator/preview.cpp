@@ -1,5 +1,6 @@
-// Avatars drawn in the rest pose with morph weights applied on the CPU and the eyes turned
-// about their bones; the studio drawn in an orthographic three-quarter view.
+// Avatars drawn in the rest pose with morph weights applied on the CPU, the eyes turned about
+// their bones and, for the hands, the fingers posed by skinning; the studio drawn in an
+// orthographic three-quarter view.
 #include "preview.hpp"
 
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "raster.hpp"
 
@@ -16,7 +18,24 @@ namespace {
 struct FacePose {
   std::map<std::string, float> weights;  // "mesh/target" → weight
   float eye_yaw_deg = 0.0F;              // + turns the eyes toward the avatar's left (+x)
+  std::map<std::string, glm::quat> bone_rotations;  // by bone name, about the model's axes
 };
+
+// Linear blend skinning (glTF 2.0 §3.7.3) with the rest pose's identity rotations replaced by
+// the pose's: one model_from_bind matrix per bone.
+std::vector<glm::mat4> model_from_bind(const Skeleton& sk, const std::map<std::string, glm::quat>& rotations) {
+  std::vector<glm::mat4> model_from_bone(sk.bones.size()), out(sk.bones.size());
+  for (std::size_t k = 0; k < sk.bones.size(); ++k) {
+    const Bone& b = sk.bones[k];
+    const auto r = rotations.find(b.name);
+    const glm::mat4 turn = r == rotations.end() ? glm::mat4(1.0F) : glm::mat4_cast(r->second);
+    const glm::vec3 from_parent = b.parent < 0 ? b.joint_m : b.joint_m - sk.bones[static_cast<std::size_t>(b.parent)].joint_m;
+    const glm::mat4 parent = b.parent < 0 ? glm::mat4(1.0F) : model_from_bone[static_cast<std::size_t>(b.parent)];
+    model_from_bone[k] = parent * glm::translate(glm::mat4(1.0F), from_parent) * turn;
+    out[k] = model_from_bone[k] * glm::translate(glm::mat4(1.0F), -b.joint_m);
+  }
+  return out;
+}
 
 std::vector<ShadedTriangle> avatar_triangles(const BuiltAvatar& a, const FacePose& pose) {
   std::vector<ShadedTriangle> out;
@@ -31,6 +50,15 @@ std::vector<ShadedTriangle> avatar_triangles(const BuiltAvatar& a, const FacePos
         const auto w = pose.weights.find(mesh.name + "/" + mesh.target_names[t]);
         if (w == pose.weights.end()) continue;
         for (std::size_t v = 0; v < p.size(); ++v) p[v] += w->second * prim.target_deltas_m[t][v];
+      }
+      if (!pose.bone_rotations.empty()) {
+        const std::vector<glm::mat4> skin = model_from_bind(a.skeleton, pose.bone_rotations);
+        for (std::size_t v = 0; v < p.size(); ++v) {
+          glm::mat4 blend(0.0F);
+          for (int k = 0; k < 4; ++k) blend += prim.influences[v].weights[k] * skin[prim.influences[v].joints[k]];
+          p[v] = glm::vec3(blend * glm::vec4(p[v], 1.0F));
+          n[v] = glm::vec3(blend * glm::vec4(n[v], 0.0F));
+        }
       }
       if (mesh.name == "eyes")
         for (std::size_t v = 0; v < p.size(); ++v) {
@@ -61,7 +89,7 @@ glm::mat4 side_view() { return glm::lookAtRH(glm::vec3(10.0F, 0.0F, 0.0F), glm::
 }  // namespace
 
 void write_avatars_preview(const std::vector<BuiltAvatar>& avatars, const std::string& png_path) {
-  const int width = 2000, height = 1360;
+  const int width = 2000, height = 1800;
   Canvas canvas(width, height, {0.93F, 0.93F, 0.95F}, {0.78F, 0.79F, 0.84F});
   const glm::vec3 light{-0.4F, 0.6F, 0.7F};  // from the upper left front, toward the light
   const float body_ppm = 455.0F;
@@ -77,10 +105,10 @@ void write_avatars_preview(const std::vector<BuiltAvatar>& avatars, const std::s
   }
   // Faces: neutral, then talking and blinking with the eyes turned, then smiling.
   const FacePose poses[] = {
-      {{}, 0.0F},
-      {{{"mouth/aa", 1.0F}, {"eyelids/blinkRight", 1.0F}}, 25.0F},
-      {{{"mouth/smile", 1.0F}, {"eyelids/blink", 0.35F}, {"mouth/ee", 0.4F}}, -20.0F},
-      {{{"eyelids/blink", 1.0F}, {"mouth/ou", 1.0F}, {"eyelids/browsUp", 1.0F}}, 0.0F},
+      {{}, 0.0F, {}},
+      {{{"mouth/aa", 1.0F}, {"eyelids/blinkRight", 1.0F}}, 25.0F, {}},
+      {{{"mouth/smile", 1.0F}, {"eyelids/blink", 0.35F}, {"mouth/ee", 0.4F}}, -20.0F, {}},
+      {{{"eyelids/blink", 1.0F}, {"mouth/ou", 1.0F}, {"eyelids/browsUp", 1.0F}}, 0.0F, {}},
   };
   const char* captions[] = {"neutral", "aa, blinkRight, look left 25°", "happy-ish, look right 20°", "blink, ou, brows up"};
   x = 0;
@@ -92,6 +120,25 @@ void write_avatars_preview(const std::vector<BuiltAvatar>& avatars, const std::s
       canvas.label(x + k * 250 + 8, 1352, captions[k], 15);
     }
     canvas.label(x + 20, 935, a.spec.title + ": face", 24);
+    x += 1000;
+  }
+  // The left hand's finger bones: the mitten at rest and curled.
+  const glm::quat index_curl = glm::angleAxis(glm::radians(-60.0F), glm::vec3(0.0F, 0.0F, 1.0F));
+  const glm::quat finger_curl = glm::angleAxis(glm::radians(-45.0F), glm::vec3(0.0F, 0.0F, 1.0F));
+  const glm::quat thumb_in = glm::angleAxis(glm::radians(-40.0F), glm::vec3(0.0F, 1.0F, 0.0F));
+  FacePose curled{{}, 0.0F, {{"leftIndexProximal", index_curl}, {"leftIndexIntermediate", index_curl}}};
+  for (const char* finger : {"Middle", "Ring", "Little"})
+    for (const char* phalanx : {"Proximal", "Intermediate", "Distal"}) curled.bone_rotations[std::string("left") + finger + phalanx] = finger_curl;
+  curled.bone_rotations["leftThumbProximal"] = thumb_in;
+  x = 0;
+  for (const BuiltAvatar& a : avatars) {
+    const glm::vec2 hand{a.landmarks.wrist_x_m + 0.07F * a.landmarks.s, a.landmarks.shoulder_y_m};
+    for (int k = 0; k < 2; ++k) {
+      Viewport view{x + 500 + k * 250, 1380, 250, 400, front_view(), 1500.0F, hand};
+      canvas.draw(avatar_triangles(a, k == 0 ? FacePose{} : curled), view, light);
+      canvas.label(x + 500 + k * 250 + 8, 1792, k == 0 ? "left hand, rest" : "index 60°+60°, fingers 45°×3", 15);
+    }
+    canvas.label(x + 20, 1375, a.spec.title + ": finger bones", 24);
     x += 1000;
   }
   canvas.write_png(png_path);

@@ -57,6 +57,44 @@ int Skeleton::index(std::string_view name) const {
   throw std::out_of_range("no bone named " + std::string(name));
 }
 
+namespace {
+
+// VRM 1.0's finger bones (humanoid.md, "Fingers") laid in the mitten (kMitten): four chains side
+// by side across its width, from knuckles about the palm's middle to just short of its rim, and
+// the thumb along the mitten's thumb. Phalanges split a finger about 45 : 30 : 25, as in a hand.
+template <typename Add>
+void add_fingers(const Landmarks& lm, Add&& add) {
+  const MittenShape& m = kMitten;
+  const float s = lm.s;
+  struct Finger {
+    const char* name;
+    float z;        // across the palm, in palm half-widths (+ toward the thumb)
+    float knuckle;  // the knuckle's offset from the palm's centre, in palm half-lengths
+  };
+  const Finger fingers[] = {{"Index", 0.62F, 0.0F}, {"Middle", 0.21F, 0.03F}, {"Ring", -0.21F, 0.0F}, {"Little", -0.62F, -0.08F}};
+  for (const float side : {1.0F, -1.0F}) {
+    auto n = [&](const std::string& part) { return std::string(side > 0.0F ? "left" : "right") + part; };
+    const glm::vec3 wrist{side * lm.wrist_x_m, lm.shoulder_y_m, 0.0F};
+    auto at = [&](glm::vec3 in_hand_m) { return wrist + glm::vec3(side * in_hand_m.x, in_hand_m.y, in_hand_m.z) * s; };
+    const glm::vec3 base = m.thumb_base_m, along = m.thumb_tip_m - m.thumb_base_m;
+    add(n("ThumbMetacarpal").c_str(), n("Hand").c_str(), at(base - 0.15F * along), at(base + 0.3F * along));
+    add(n("ThumbProximal").c_str(), n("ThumbMetacarpal").c_str(), at(base + 0.3F * along), at(base + 0.65F * along));
+    add(n("ThumbDistal").c_str(), n("ThumbProximal").c_str(), at(base + 0.65F * along), at(m.thumb_tip_m));
+    for (const Finger& f : fingers) {
+      const glm::vec3 c = m.palm_center_m, r = m.palm_radii_m;
+      const float knuckle_x = c.x + r.x * f.knuckle;
+      const float tip_x = c.x + r.x * std::sqrt(1.0F - f.z * f.z) - 0.006F;  // the rim, less a finger pad
+      auto joint = [&](float t) { return at({knuckle_x + t * (tip_x - knuckle_x), c.y, f.z * r.z}); };
+      const std::string proximal = n(std::string(f.name) + "Proximal"), intermediate = n(std::string(f.name) + "Intermediate");
+      add(proximal.c_str(), n("Hand").c_str(), joint(0.0F), joint(0.45F));
+      add(intermediate.c_str(), proximal.c_str(), joint(0.45F), joint(0.75F));
+      add(n(std::string(f.name) + "Distal").c_str(), intermediate.c_str(), joint(0.75F), joint(1.0F));
+    }
+  }
+}
+
+}  // namespace
+
 Skeleton make_skeleton(const Landmarks& lm) {
   Skeleton sk;
   auto add = [&](const char* name, const char* parent, glm::vec3 joint_m, glm::vec3 tail_m) {
@@ -96,6 +134,7 @@ Skeleton make_skeleton(const Landmarks& lm) {
     add(n("Foot").c_str(), n("LowerLeg").c_str(), {x, lm.ankle_y_m, 0.0F}, {x, toes_y, lm.toes_z_m});
     add(n("Toes").c_str(), n("Foot").c_str(), {x, toes_y, lm.toes_z_m}, {x, toes_y, lm.toe_tip_z_m});
   }
+  add_fingers(lm, add);
   return sk;
 }
 

@@ -32,6 +32,18 @@ struct Landmarks {
 
 Landmarks make_landmarks(const CharacterSpec& spec);
 
+// The mitten hand at scale 1, in metres from the wrist joint, for the left hand (+x toward the
+// fingertips, +z the thumb's side, palm down in the T-pose; the right hand mirrors x).
+// body_shape.cpp builds the mitten from these and make_skeleton lays the finger bones in it.
+struct MittenShape {
+  glm::vec3 palm_center_m{0.065F, -0.002F, 0.0F};
+  glm::vec3 palm_radii_m{0.062F, 0.024F, 0.046F};
+  glm::vec3 thumb_base_m{0.03F, -0.006F, 0.03F};
+  glm::vec3 thumb_tip_m{0.075F, -0.01F, 0.066F};
+  float thumb_base_radius_m = 0.016F, thumb_tip_radius_m = 0.012F;
+};
+inline const MittenShape kMitten;
+
 struct Bone {
   std::string name;  // the VRM 1.0 humanBones key, also the node's name
   int parent = -1;
@@ -44,6 +56,8 @@ struct Skeleton {
   int index(std::string_view name) const;  // throws std::out_of_range for an unknown name
 };
 
+// The 24 body bones, then VRM 1.0's 30 finger bones (left hand, right hand: thumbMetacarpal,
+// thumbProximal, thumbDistal, then index, middle, ring, little: Proximal, Intermediate, Distal).
 Skeleton make_skeleton(const Landmarks& lm);
 
 }  // namespace mesen::assets

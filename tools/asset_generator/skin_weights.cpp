@@ -1,6 +1,7 @@
 // Distance-based skinning: the bones of every part within a blend distance of the nearest one
 // compete, each weighted 1/(d² + σ²)² by its distance d to the vertex (σ sets how soft a joint
-// bends). Only arithmetic and sqrt, so weights are bit-identical everywhere.
+// bends); a hand's share is then split among its finger bones the same way, on a finer scale.
+// Only arithmetic and sqrt, so weights are bit-identical everywhere.
 #include "skin_weights.hpp"
 
 #include <algorithm>
@@ -14,6 +15,42 @@ float segment_distance_m(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
   const float len2 = glm::dot(ab, ab);
   const float t = len2 > 0.0F ? std::clamp(glm::dot(p - a, ab) / len2, 0.0F, 1.0F) : 0.0F;
   return glm::length(p - (a + t * ab));
+}
+
+// The hand's share of a vertex, split between the hand and its finger bones (the mitten has no
+// separate fingers; each finger bone bends a strip of it). The hand's own skin is the fan of its
+// metacarpals, from the wrist to each child's joint; every bone scores 1/(d² + σ²)² with σ much
+// smaller than the body's, and distances across the palm's thickness (y in the T-pose) count
+// less, so a strip follows its finger on both the back and the palm of the mitten.
+void split_hand_share(const Skeleton& sk, int hand, glm::vec3 p_m, std::vector<float>& score) {
+  std::vector<int> fingers;  // the hand's descendants (parents come before children)
+  for (std::size_t k = 0; k < sk.bones.size(); ++k) {
+    const int parent = sk.bones[k].parent;
+    if (parent == hand || std::find(fingers.begin(), fingers.end(), parent) != fingers.end()) fingers.push_back(static_cast<int>(k));
+  }
+  if (fingers.empty()) return;
+  const Bone& h = sk.bones[static_cast<std::size_t>(hand)];
+  const glm::vec3 thin{1.0F, 0.3F, 1.0F};
+  const glm::vec3 p = p_m * thin;
+  constexpr float kSigmaM = 0.007F;
+  auto weight = [&](float d) {
+    const float q = d * d + kSigmaM * kSigmaM;
+    return 1.0F / (q * q);
+  };
+  float hand_d = std::numeric_limits<float>::max();
+  for (const int f : fingers)
+    if (sk.bones[static_cast<std::size_t>(f)].parent == hand)
+      hand_d = std::min(hand_d, segment_distance_m(p, h.joint_m * thin, sk.bones[static_cast<std::size_t>(f)].joint_m * thin));
+  std::vector<float> local(fingers.size());
+  float total = weight(hand_d);
+  for (std::size_t k = 0; k < fingers.size(); ++k) {
+    const Bone& b = sk.bones[static_cast<std::size_t>(fingers[k])];
+    local[k] = weight(segment_distance_m(p, b.joint_m * thin, b.tail_m * thin));
+    total += local[k];
+  }
+  const float share = score[static_cast<std::size_t>(hand)];
+  score[static_cast<std::size_t>(hand)] = share * weight(hand_d) / total;
+  for (std::size_t k = 0; k < fingers.size(); ++k) score[static_cast<std::size_t>(fingers[k])] = share * local[k] / total;
 }
 
 }  // namespace
@@ -45,6 +82,10 @@ Influences skin_influences(const Body& body, const Skeleton& sk, glm::vec3 p_m) 
       const float q = d * d + kSigmaM * kSigmaM;
       score[static_cast<std::size_t>(bone)] = 1.0F / (q * q);
     }
+  }
+  for (const char* hand : {"leftHand", "rightHand"}) {
+    const int h = sk.index(hand);
+    if (score[static_cast<std::size_t>(h)] > 0.0F) split_hand_share(sk, h, p_m, score);
   }
   std::vector<int> order(sk.bones.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
