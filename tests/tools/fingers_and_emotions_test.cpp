@@ -1,7 +1,8 @@
-// The default avatars' finger bones, read with the project's own loader and posed with its pose
-// code (avatar::evaluate_pose, skinned on the CPU as the renderer's shader does): every VRM 1.0
-// finger bone is there and runs out from the hand, and a finger bone bends its strip of the
-// mitten and leaves the palm.
+// The default avatars' finger bones and their angry and sad expressions, read with the
+// project's own loader and posed with its pose code (avatar::evaluate_pose, skinned on the CPU
+// as the renderer's shader does): every VRM 1.0 finger bone is there and runs out from the hand,
+// a finger bone bends its strip of the mitten and leaves the palm, and the new expressions are
+// presets that move the face the way their names say.
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -149,6 +150,58 @@ TEST_P(DefaultAvatarHands, RotatingLeftIndexProximalBendsTheIndexStripAndLeavesT
   EXPECT_GT(tip_moved_m / static_cast<float>(tip_vertices), 0.02F);
   EXPECT_LT(tip_dy_m, 0.0F) << "the finger curls down, toward the palm";
   EXPECT_LT(far_side_moved_m, 0.002F);
+}
+
+TEST_P(DefaultAvatarHands, AngryAndSadArePresetsWhoseBindsMoveFaceVertices) {
+  for (const char* name : {"angry", "sad"}) {
+    const int e = model.find_expression(name);
+    ASSERT_GE(e, 0) << name;
+    const mesen::avatar::Expression& expression = model.expressions[static_cast<std::size_t>(e)];
+    EXPECT_TRUE(expression.is_preset) << name;
+    EXPECT_FALSE(expression.is_binary) << name;
+    // Like happy, they own the face: blinking and visemes blend into them.
+    EXPECT_EQ(expression.override_blink, mesen::avatar::ExpressionOverride::blend) << name;
+    EXPECT_EQ(expression.override_mouth, mesen::avatar::ExpressionOverride::blend) << name;
+    ASSERT_GE(expression.morph_target_binds.size(), 2U) << name;
+    std::set<std::string> meshes;
+    for (const mesen::avatar::MorphTargetBind& bind : expression.morph_target_binds) {
+      const mesen::avatar::Node& node = model.nodes.at(static_cast<std::size_t>(bind.node));
+      ASSERT_GE(node.mesh, 0);
+      float largest_m = 0.0F;
+      for (const mesen::avatar::Primitive& prim : model.meshes[static_cast<std::size_t>(node.mesh)].primitives)
+        for (const glm::vec3& d : prim.morph_targets.at(static_cast<std::size_t>(bind.index)).position_deltas_m)
+          largest_m = std::max(largest_m, glm::length(d));
+      EXPECT_GT(largest_m, 0.001F) << name << " binds a target that barely moves";
+      meshes.insert(node.name);
+    }
+    EXPECT_TRUE(meshes.count(GetParam() + "_eyelids")) << name << " moves no brow";
+    EXPECT_TRUE(meshes.count(GetParam() + "_mouth")) << name << " moves no mouth";
+  }
+}
+
+// The brows' inner ends (nearest the nose): down for anger, up for sadness (the brow targets are
+// the first bind on the eyelids mesh).
+TEST_P(DefaultAvatarHands, AngerLowersAndSadnessRaisesTheBrowsInnerEnds) {
+  for (const auto& [name, sign] : {std::pair{"angry", -1.0F}, std::pair{"sad", 1.0F}}) {
+    const mesen::avatar::Expression& expression = model.expressions[static_cast<std::size_t>(model.find_expression(name))];
+    const mesen::avatar::MorphTargetBind& brows = expression.morph_target_binds.at(0);
+    const mesen::avatar::Node& node = model.nodes[static_cast<std::size_t>(brows.node)];
+    ASSERT_EQ(node.name, GetParam() + "_eyelids") << name;
+    const mesen::avatar::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
+    int inner = 0;
+    for (const mesen::avatar::Primitive& prim : mesh.primitives) {
+      if (model.materials[static_cast<std::size_t>(prim.material)].name != "hair") continue;  // the brows
+      float innermost_m = 1.0F;
+      for (const glm::vec3& p : prim.positions_m) innermost_m = std::min(innermost_m, std::abs(p.x));
+      const std::vector<glm::vec3>& d = prim.morph_targets.at(static_cast<std::size_t>(brows.index)).position_deltas_m;
+      for (std::size_t v = 0; v < prim.positions_m.size(); ++v) {
+        if (std::abs(prim.positions_m[v].x) > innermost_m + 0.002F) continue;
+        EXPECT_GT(sign * d[v].y, 0.003F) << name << ": inner brow vertex moves " << d[v].y << " m in y";
+        ++inner;
+      }
+    }
+    EXPECT_GE(inner, 4) << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(HostAndGuest, DefaultAvatarHands, ::testing::Values("host", "guest"));

@@ -133,7 +133,7 @@ Mesh make_eyes(const Landmarks& lm, const Skeleton& sk) {
 Mesh make_eyelids(const Landmarks& lm, const Skeleton& sk, const Body& body) {
   Mesh mesh;
   mesh.name = "eyelids";
-  mesh.target_names = {"blink", "blinkLeft", "blinkRight", "browsUp"};
+  mesh.target_names = {"blink", "blinkLeft", "blinkRight", "browsUp", "browsAngry", "browsSad"};
   constexpr int kTargets = static_cast<int>(LidTarget::count);
   const int head = sk.index("head");
   const float r = lm.eye_radius_m;
@@ -153,6 +153,8 @@ Mesh make_eyelids(const Landmarks& lm, const Skeleton& sk, const Body& body) {
     prim.target_deltas_m[1].push_back(side > 0.0F ? blink : glm::vec3(0.0F));
     prim.target_deltas_m[2].push_back(side < 0.0F ? blink : glm::vec3(0.0F));
     prim.target_deltas_m[3].push_back(brow_delta_m);
+    for (int t = static_cast<int>(LidTarget::brows_angry); t < kTargets; ++t)  // the brows' alone
+      prim.target_deltas_m[static_cast<std::size_t>(t)].push_back(glm::vec3(0.0F));
   };
 
   const int columns = 16;
@@ -216,7 +218,8 @@ Mesh make_eyelids(const Landmarks& lm, const Skeleton& sk, const Body& body) {
       add_quad_grid(lids, base, columns, rows);
     }
     // Brow: a tapered arc on the skin above the eye. It dips a little with a blink and rises
-    // for surprise.
+    // for surprise; anger pulls its inner end down and in (a frown's knit), sadness lifts the
+    // inner end and lets the outer end fall (the oblique brow of grief).
     {
       const float hr = lm.head_radius_m;
       const int segments = 10;
@@ -227,10 +230,18 @@ Mesh make_eyelids(const Landmarks& lm, const Skeleton& sk, const Body& body) {
         const float arch = 0.05F * hr * (1.0F - (2.0F * u - 0.8F) * (2.0F * u - 0.8F));
         const float y_mid = lm.left_eye_m.y + 2.05F * r + arch - 0.02F * hr * u;
         const float half_m = (0.035F - 0.02F * u) * hr;
+        const float inner = 1.0F - u;
+        const glm::vec2 angry_m{-side * 0.14F * r * inner, (-0.45F * inner + 0.12F * u) * r};
+        const glm::vec2 sad_m{-side * 0.06F * r * inner, (0.36F * inner - 0.10F * u) * r};
         for (const float dy : {half_m, -half_m}) {
           const float y = y_mid + dy;
           const float z = surface_z_m(body, x, y, lm.head_center_m.z + 2.0F * hr) + 0.0015F;
           const glm::vec3 p{x, y, z};
+          // The knit brows stay on the skin: each moved vertex is put back on the surface.
+          auto on_skin = [&](glm::vec2 d_m) {
+            const glm::vec2 q = glm::vec2(x, y) + d_m;
+            return glm::vec3(q, surface_z_m(body, q.x, q.y, lm.head_center_m.z + 2.0F * hr) + 0.0015F) - p;
+          };
           const glm::vec3 blink_dip{0.0F, -0.15F * r, 0.0F};
           const glm::vec3 up{0.0F, 0.25F * r, 0.0F};
           brows.positions_m.push_back(p);
@@ -240,6 +251,8 @@ Mesh make_eyelids(const Landmarks& lm, const Skeleton& sk, const Body& body) {
           brows.target_deltas_m[1].push_back(side > 0.0F ? blink_dip : glm::vec3(0.0F));
           brows.target_deltas_m[2].push_back(side < 0.0F ? blink_dip : glm::vec3(0.0F));
           brows.target_deltas_m[3].push_back(up);
+          brows.target_deltas_m[4].push_back(on_skin(angry_m));
+          brows.target_deltas_m[5].push_back(on_skin(sad_m));
         }
       }
       for (int k = 0; k < segments; ++k) {
@@ -274,6 +287,8 @@ constexpr MouthShape kMouthShapes[] = {
     {0.42F, 0.05F, 0.13F, 0.03F},     // ee
     {0.24F, 0.08F, 0.17F, 0.0F},      // oh
     {0.40F, 0.02F, 0.10F, 0.09F},     // smile
+    {0.26F, 0.008F, 0.012F, -0.05F},  // frown: narrower, corners down
+    {0.36F, 0.03F, 0.08F, -0.04F},    // grimace: wide and tense, corners down, teeth showing
 };
 
 }  // namespace
@@ -281,7 +296,7 @@ constexpr MouthShape kMouthShapes[] = {
 Mesh make_mouth(const Landmarks& lm, const Skeleton& sk, const Body& body) {
   Mesh mesh;
   mesh.name = "mouth";
-  mesh.target_names = {"aa", "ih", "ou", "ee", "oh", "smile"};
+  mesh.target_names = {"aa", "ih", "ou", "ee", "oh", "smile", "frown", "grimace"};
   constexpr int kTargets = static_cast<int>(MouthTarget::count);
   const int head = sk.index("head");
   const float hr = lm.head_radius_m;

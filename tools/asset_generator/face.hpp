@@ -1,5 +1,6 @@
 // The face's separate meshes: eyeballs that the eye bones turn, eyelids and brows whose morph
-// targets blink, and a mouth whose morph targets make the five visemes (and a smile).
+// targets blink and knit, and a mouth whose morph targets make the five visemes (and a smile, a
+// frown and a grimace).
 #pragma once
 
 #include "body.hpp"
@@ -9,8 +10,8 @@
 namespace mesen::assets {
 
 // Morph target order of the two face meshes (the VRM expressions bind these indices).
-enum class LidTarget : int { blink, blink_left, blink_right, brows_up, count };
-enum class MouthTarget : int { aa, ih, ou, ee, oh, smile, count };
+enum class LidTarget : int { blink, blink_left, blink_right, brows_up, brows_angry, brows_sad, count };
+enum class MouthTarget : int { aa, ih, ou, ee, oh, smile, frown, grimace, count };
 
 // Both eyeballs: white, iris, pupil and a catch-light, each eye rigid on its eye bone.
 Mesh make_eyes(const Landmarks& lm, const Skeleton& sk);

@@ -122,7 +122,7 @@ void write_avatars_preview(const std::vector<BuiltAvatar>& avatars, const std::s
     canvas.label(x + 20, 935, a.spec.title + ": face", 24);
     x += 1000;
   }
-  // The left hand's finger bones: the mitten at rest and curled.
+  // Anger and sadness, and the left hand's finger bones: the mitten at rest and curled.
   const glm::quat index_curl = glm::angleAxis(glm::radians(-60.0F), glm::vec3(0.0F, 0.0F, 1.0F));
   const glm::quat finger_curl = glm::angleAxis(glm::radians(-45.0F), glm::vec3(0.0F, 0.0F, 1.0F));
   const glm::quat thumb_in = glm::angleAxis(glm::radians(-40.0F), glm::vec3(0.0F, 1.0F, 0.0F));
@@ -132,13 +132,21 @@ void write_avatars_preview(const std::vector<BuiltAvatar>& avatars, const std::s
   curled.bone_rotations["leftThumbProximal"] = thumb_in;
   x = 0;
   for (const BuiltAvatar& a : avatars) {
+    const glm::vec3 c = a.landmarks.head_center_m;
+    const FacePose faces[] = {{{{"eyelids/browsAngry", 1.0F}, {"eyelids/blink", 0.2F}, {"mouth/grimace", 1.0F}}, 0.0F, {}},
+                              {{{"eyelids/browsSad", 1.0F}, {"eyelids/blink", 0.25F}, {"mouth/frown", 1.0F}}, 0.0F, {}}};
+    for (int k = 0; k < 2; ++k) {
+      Viewport face{x + k * 250, 1380, 250, 400, front_view(), 860.0F, {c.x, c.y - 0.04F}};
+      canvas.draw(avatar_triangles(a, faces[k]), face, light);
+      canvas.label(x + k * 250 + 8, 1792, k == 0 ? "angry" : "sad", 15);
+    }
     const glm::vec2 hand{a.landmarks.wrist_x_m + 0.07F * a.landmarks.s, a.landmarks.shoulder_y_m};
     for (int k = 0; k < 2; ++k) {
       Viewport view{x + 500 + k * 250, 1380, 250, 400, front_view(), 1500.0F, hand};
       canvas.draw(avatar_triangles(a, k == 0 ? FacePose{} : curled), view, light);
       canvas.label(x + 500 + k * 250 + 8, 1792, k == 0 ? "left hand, rest" : "index 60°+60°, fingers 45°×3", 15);
     }
-    canvas.label(x + 20, 1375, a.spec.title + ": finger bones", 24);
+    canvas.label(x + 20, 1375, a.spec.title + ": angry, sad; finger bones", 24);
     x += 1000;
   }
   canvas.write_png(png_path);

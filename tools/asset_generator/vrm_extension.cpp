@@ -122,6 +122,14 @@ Value vrm_extension(const BuiltAvatar& avatar, const AvatarNodes& nodes) {
                                  "blend", "none", "none");
   preset["surprised"] = expression({bind(lids, lid(LidTarget::brows_up), 1.0), bind(mouth, mt(MouthTarget::oh), 0.6)}, false,
                                    "none", "none", "blend");
+  // Anger: knit brows, narrowed lids, a grimace; sadness: brows raised at the middle, heavy
+  // lids, corners down. Both own the lids and the mouth as happy does.
+  preset["angry"] = expression({bind(lids, lid(LidTarget::brows_angry), 1.0), bind(lids, lid(LidTarget::blink), 0.2),
+                                bind(mouth, mt(MouthTarget::grimace), 1.0)},
+                               false, "blend", "none", "blend");
+  preset["sad"] = expression({bind(lids, lid(LidTarget::brows_sad), 1.0), bind(lids, lid(LidTarget::blink), 0.25),
+                              bind(mouth, mt(MouthTarget::frown), 1.0)},
+                             false, "blend", "none", "blend");
   preset["neutral"] = expression({}, false, "none", "none", "none");
   Object expressions;
   expressions["preset"] = Value(preset);
