@@ -70,7 +70,8 @@ vec3 punctual_light(uint i, vec3 position_world, vec3 normal_world, out vec3 to_
     const float t = clamp((cos_theta - light.punctual[i].cone.x) * light.punctual[i].cone.y, 0.0, 1.0);
     attenuation *= t * t;
   }
-  if (light.shadow.z > 0.5 && uint(light.shadow.w + 0.5) == i + 1u && attenuation > 0.0)
+  if (attenuation <= 0.0) return vec3(0.0);
+  if (light.shadow.z > 0.5 && uint(light.shadow.w + 0.5) == i + 1u)
     attenuation *= shadow_visibility(position_world, normal_world, to_light, sqrt(distance2));
   return light.punctual[i].color.rgb * attenuation;
 }

@@ -50,6 +50,7 @@ void main() {
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light_i;
     const vec3 arriving = punctual_light(i, position_world, n, to_light_i);
+    if (arriving == vec3(0.0)) continue;  // outside its cone or range
     const float shading_i = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light_i) + m.shading.x);
     direct += mix(shade, lit.rgb, shading_i) * arriving;
     arriving_all += arriving;

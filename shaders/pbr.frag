@@ -58,6 +58,7 @@ void main() {
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light;
     const vec3 arriving = punctual_light(i, position_world, n, to_light);
+    if (arriving == vec3(0.0)) continue;  // outside its cone or range (most of the set, for most spots)
     direct += reflected(n, to_light, v, base.rgb, metallic, roughness, arriving);
   }
   const vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
