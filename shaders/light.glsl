@@ -1,8 +1,9 @@
-// The one directional light and its shadow map, and up to 8 unshadowed point and spot lights
-// (mirrored by src/render/light_uniforms.hpp): set 0 binding 0, and the map at SHADOW_BINDING,
-// which the including shader defines. The map belongs to the directional light or to one spot
-// (shadow.w). light_visibility gives 1 where the directional light reaches a point and 0 where
-// a caster hides it; punctual_light gives what light i brings there, its shadow included.
+// The directional light, up to 8 point and spot lights, and the one shadow map (mirrored by
+// src/render/light_uniforms.hpp): set 0 binding 0, and the map at SHADOW_BINDING, which the
+// including shader defines. The map belongs to the directional light or to one of the spots
+// (shadow.w); the other lights cast nothing. light_visibility gives 1 where the directional
+// light reaches a point and 0 where a caster hides it; punctual_light gives what light i brings
+// there before its shadow and punctual_visibility that shadow.
 
 #define MAX_PUNCTUAL_LIGHTS 8
 struct PunctualLight {
@@ -52,16 +53,17 @@ float light_visibility(vec3 position_world, vec3 normal_world) {
 
 // Light i at a point: its colour there, and to_light the unit direction toward it. The inverse
 // square law with KHR_lights_punctual's range window clamp(1 − (d/range)⁴, 0, 1)² and its spot
-// falloff t², t = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1); times its
-// visibility where it casts the shadows (normal_world as light_visibility's).
-vec3 punctual_light(uint i, vec3 position_world, vec3 normal_world, out vec3 to_light) {
+// falloff t², t = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1). Its shadow is
+// apart (punctual_visibility), so MToon can take it through its ramp as it takes the
+// directional light's.
+vec3 punctual_light(uint i, vec3 position_world, out vec3 to_light) {
   const vec3 d = light.punctual[i].position_range.xyz - position_world;
   const float distance2 = max(dot(d, d), 1e-4);
   to_light = d * inversesqrt(distance2);
   float attenuation = 1.0 / distance2;
-  const float range = light.punctual[i].position_range.w;
-  if (range > 0.0) {
-    const float r2 = distance2 / (range * range);
+  const float range_m = light.punctual[i].position_range.w;
+  if (range_m > 0.0) {
+    const float r2 = distance2 / (range_m * range_m);
     const float window = clamp(1.0 - r2 * r2, 0.0, 1.0);
     attenuation *= window * window;
   }
@@ -70,8 +72,13 @@ vec3 punctual_light(uint i, vec3 position_world, vec3 normal_world, out vec3 to_
     const float t = clamp((cos_theta - light.punctual[i].cone.x) * light.punctual[i].cone.y, 0.0, 1.0);
     attenuation *= t * t;
   }
-  if (attenuation <= 0.0) return vec3(0.0);
-  if (light.shadow.z > 0.5 && uint(light.shadow.w + 0.5) == i + 1u)
-    attenuation *= shadow_visibility(position_world, normal_world, to_light, sqrt(distance2));
   return light.punctual[i].color.rgb * attenuation;
+}
+
+// 1 where light i reaches the point, 0 where a caster hides it; 1 for every light but the one
+// that casts the shadows (normal_world and to_light as shadow_visibility's).
+float punctual_visibility(uint i, vec3 position_world, vec3 normal_world, vec3 to_light) {
+  if (light.shadow.z < 0.5 || uint(light.shadow.w + 0.5) != i + 1u) return 1.0;
+  return shadow_visibility(position_world, normal_world, to_light,
+                           distance(light.punctual[i].position_range.xyz, position_world));
 }

@@ -20,8 +20,10 @@ void main() {
   vec3 irradiance = light.ambient.rgb + light.color.rgb * lambert * visibility;
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light;
-    const vec3 arriving = punctual_light(i, position_world, n, to_light);
-    irradiance += arriving * max(dot(n, to_light), 0.0);
+    const vec3 arriving = punctual_light(i, position_world, to_light);
+    const float lambert_i = max(dot(n, to_light), 0.0);
+    if (arriving == vec3(0.0) || lambert_i == 0.0) continue;
+    irradiance += arriving * lambert_i * punctual_visibility(i, position_world, n, to_light);
   }
   color = vec4(albedo.rgb * irradiance, albedo.a);
 }

@@ -45,13 +45,16 @@ void main() {
   const float shading =
       linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x) * visibility;
   vec3 direct = mix(shade, lit.rgb, shading) * light.color.rgb;
-  // Each punctual light through the same ramp (MToon's additional lights; unshadowed).
+  // Each punctual light through the same ramp (MToon's additional lights), its shadow (the one
+  // shadowing spot's) scaling the ramp as the directional light's does.
   vec3 arriving_all = light.color.rgb;
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light_i;
-    const vec3 arriving = punctual_light(i, position_world, n, to_light_i);
+    const vec3 arriving = punctual_light(i, position_world, to_light_i);
     if (arriving == vec3(0.0)) continue;  // outside its cone or range
-    const float shading_i = linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light_i) + m.shading.x);
+    const float visibility_i = outline ? 1.0 : punctual_visibility(i, position_world, n, to_light_i);
+    const float shading_i =
+        linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light_i) + m.shading.x) * visibility_i;
     direct += mix(shade, lit.rgb, shading_i) * arriving;
     arriving_all += arriving;
   }

@@ -57,9 +57,11 @@ void main() {
   vec3 direct = reflected(n, l, v, base.rgb, metallic, roughness, light.color.rgb * visibility);
   for (uint i = 0; i < light.punctual_count.x; ++i) {
     vec3 to_light;
-    const vec3 arriving = punctual_light(i, position_world, n, to_light);
-    if (arriving == vec3(0.0)) continue;  // outside its cone or range (most of the set, for most spots)
-    direct += reflected(n, to_light, v, base.rgb, metallic, roughness, arriving);
+    const vec3 arriving = punctual_light(i, position_world, to_light);
+    // Outside its cone or range (most of the set, for most spots), or behind the surface.
+    if (arriving == vec3(0.0) || dot(n, to_light) <= 0.0) continue;
+    direct += reflected(n, to_light, v, base.rgb, metallic, roughness,
+                        arriving * punctual_visibility(i, position_world, n, to_light));
   }
   const vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
   const vec3 ambient = mix(base.rgb, f0, metallic) * light.ambient.rgb;

@@ -123,8 +123,9 @@ Device::Device(const DeviceOptions& options) {
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
-    // Also required of every 1.3 device: the masked shadow caster (shaders/caster.frag) reads
-    // only the vertex outputs it needs, which maintenance4 allows without a warning.
+    // Also required of every 1.3 device. The masked shadow caster (shaders/caster.frag) reads
+    // only some of avatar.vert's outputs; without maintenance4 the validation layer warns about
+    // the others (UNASSIGNED-CoreValidation-Shader-OutputNotConsumed), with it it does not.
     features13.maintenance4 = VK_TRUE;
     // Multiview (stereo targets, gl_ViewIndex in the shaders) is core in Vulkan 1.1 and every
     // 1.1 device must support the feature (spec, "Feature Requirements"), so no check is needed.

@@ -228,6 +228,8 @@ void Renderer::set_scene(const Scene& scene) {
   check_scene(scene);
   if (const std::string problem = check_avatars(scene.avatars, impl_->avatars.size()); !problem.empty())
     throw std::invalid_argument("scene " + problem);
+  // The lights, as render() will use them: too many, bad ones, two shadow casters.
+  light_uniforms(scene.light, scene.punctual_lights, shadow_caster(scene.light, scene.punctual_lights), {}, 1);
   auto next = std::make_unique<GpuScene>();
   for (size_t m = 0; m < scene.meshes.size(); ++m) next->meshes.push_back(upload(device_, scene.meshes[m], m));
   next->materials = scene.materials;

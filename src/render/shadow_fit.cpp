@@ -91,12 +91,12 @@ ShadowProjection fit_spot_shadow(const glm::vec3& position_world, const glm::vec
     in_light.add_transformed(light_from_world, bounds);
     far_m = std::max(far_m, -in_light.min_m.z * 1.01f);  // it looks down −Z: the most negative z is the farthest
   }
-  const float half_angle = std::min(outer_cone_rad, spot_shadow_max_half_angle_rad);
-  const Fov fov{-half_angle, half_angle, half_angle, -half_angle};
+  const float half_angle_rad = std::min(outer_cone_rad, spot_shadow_max_half_angle_rad);
+  const Fov fov{-half_angle_rad, half_angle_rad, half_angle_rad, -half_angle_rad};
   ShadowProjection s;
   s.clip_from_world = clip_from_view(fov, spot_shadow_near_m, far_m) * light_from_world;
   s.texture_from_world = texture_from_clip() * s.clip_from_world;
-  s.texel_m = 2.0f * std::tan(half_angle) / float(map_size_px);
+  s.texel_m = 2.0f * std::tan(half_angle_rad) / float(map_size_px);
   s.perspective = true;
   return s;
 }

@@ -18,8 +18,10 @@ gaze::SpeechStateRules rules_of(const gaze::GazePreset& preset) {
 
 int checked_seats(const ConversationSetup& setup) {
   if (setup.seats.empty()) throw std::invalid_argument("a conversation needs at least one seat");
-  if (setup.sample_rate_hz < 8000)
-    throw std::invalid_argument("a conversation's audio at " + std::to_string(setup.sample_rate_hz) + " Hz: 8000 Hz or more");
+  // The detector hops 10 ms of whole samples, and its frames' times are hop × 10 ms.
+  if (setup.sample_rate_hz < 8000 || setup.sample_rate_hz % 100 != 0)
+    throw std::invalid_argument("a conversation's audio at " + std::to_string(setup.sample_rate_hz) +
+                                " Hz: 8000 Hz or more, a multiple of 100 (resample it first)");
   return static_cast<int>(setup.seats.size());
 }
 

@@ -64,10 +64,10 @@ std::vector<std::pair<std::string, float>> camera_fovs(const std::string& file, 
     if (perspective == nullptr || !perspective->is_object() || !perspective->contains("yfov") || !(*perspective)["yfov"].is_number())
       throw std::runtime_error(file + ": camera " + std::to_string(c) + " of node '" + name +
                                "' is not a perspective camera with a yfov (orthographic cameras are not broadcast shots)");
-    const float yfov_rad = (*perspective)["yfov"].get<float>();
-    if (!(yfov_rad > 0.0f && yfov_rad < 3.1f))
+    const double yfov_rad = (*perspective)["yfov"].get<double>();  // double: narrowing a huge one is undefined
+    if (!(yfov_rad > 0.0 && yfov_rad < 3.1))
       throw std::runtime_error(file + ": camera of node '" + name + "' has yfov " + std::to_string(yfov_rad) + " rad, expected 0…π");
-    fovs.emplace_back(name, yfov_rad);
+    fovs.emplace_back(name, static_cast<float>(yfov_rad));
   }
   return fovs;
 }
@@ -76,9 +76,10 @@ float number_or(const nlohmann::json& object, const char* key, float fallback, c
   const auto it = object.find(key);
   if (it == object.end()) return fallback;
   if (!it->is_number()) throw std::runtime_error(what + ": '" + key + "' is not a number");
-  const float v = it->get<float>();
-  if (!std::isfinite(v)) throw std::runtime_error(what + ": '" + key + "' is not finite");
-  return v;
+  // As a double first: a double past float's range would make the narrowing undefined.
+  const double v = it->get<double>();
+  if (!std::isfinite(v) || std::abs(v) > 1e30) throw std::runtime_error(what + ": '" + key + "' is not finite");
+  return static_cast<float>(v);
 }
 
 // One KHR_lights_punctual light, checked: its type, colour, intensity, range and cones.
@@ -97,9 +98,11 @@ SetLightSource light_source(const nlohmann::json& light, const std::string& what
   if (const auto color = light.find("color"); color != light.end()) {
     if (!color->is_array() || color->size() != 3 || !(*color)[0].is_number() || !(*color)[1].is_number() || !(*color)[2].is_number())
       throw std::runtime_error(what + ": 'color' is not three numbers");
-    s.color = {(*color)[0].get<float>(), (*color)[1].get<float>(), (*color)[2].get<float>()};
-    if (!(s.color.r >= 0.0f && s.color.g >= 0.0f && s.color.b >= 0.0f && s.color.r <= 1e6f && s.color.g <= 1e6f && s.color.b <= 1e6f))
-      throw std::runtime_error(what + ": 'color' must be finite and not negative");
+    for (int c = 0; c < 3; ++c) {
+      const double v = (*color)[size_t(c)].get<double>();
+      if (!(v >= 0.0 && v <= 1e6)) throw std::runtime_error(what + ": 'color' must be finite and not negative");
+      s.color[c] = static_cast<float>(v);
+    }
   }
   s.intensity = number_or(light, "intensity", 1.0f, what);
   s.range_m = number_or(light, "range", 0.0f, what);

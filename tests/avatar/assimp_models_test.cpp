@@ -87,5 +87,28 @@ TEST(AssimpValidFiles, SimpleSkinAndMorphCube) {
   EXPECT_GT(boxed.images[0].width, 0);
 }
 
+TEST(AssimpValidFiles, KhronosTextureTransformTestReadsEachTransform) {
+  // glTF-Sample-Models' TextureTransformTest: one material per transform on the base colour.
+  const std::string path = kDir + "/textureTransform/TextureTransformTest.gltf";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "assimp-testmodels not installed";
+  const AvatarModel m = load_avatar(path);
+  const auto by_name = [&](const std::string& name) -> const TextureRef& {
+    for (const Material& mat : m.materials)
+      if (mat.name == name) return mat.base_color_texture;
+    ADD_FAILURE() << "no material " << name;
+    return m.materials.at(0).base_color_texture;
+  };
+  EXPECT_EQ(by_name("Offset U").offset, glm::vec2(0.5f, 0.0f));
+  EXPECT_EQ(by_name("Offset V").offset, glm::vec2(0.0f, 0.5f));
+  EXPECT_FLOAT_EQ(by_name("Rotation").rotation_rad, 0.39269908f);
+  EXPECT_EQ(by_name("Scale").uv_scale, glm::vec2(1.5f, 1.5f));
+  const TextureRef& all = by_name("All");
+  EXPECT_EQ(all.offset, glm::vec2(-0.2f, -0.1f));
+  EXPECT_FLOAT_EQ(all.rotation_rad, 0.3f);
+  EXPECT_EQ(all.uv_scale, glm::vec2(1.5f, 1.5f));
+  EXPECT_EQ(by_name("Correct").offset, glm::vec2(0.0f)) << "no transform: identity";
+  EXPECT_EQ(by_name("Correct").uv_scale, glm::vec2(1.0f));
+}
+
 }  // namespace
 }  // namespace mesen::avatar

@@ -243,6 +243,19 @@ TEST_F(AvatarPixels, TextureTransformsAndTheSecondUvSetPickTheTexel) {
   avatar::TextureRef scaled = plain;
   scaled.uv_scale = {3.0f, 1.0f};
   EXPECT_NEAR(face_red(scaled), 30, 1) << "scale: 0.75";
+  // A quarter turn tells R from its transpose: with v = 0.75, u' = cos·u + sin·v = 0.75 (the right
+  // texel), where the transpose would give −0.75, repeated to 0.25 (the left one).
+  face.uv0.assign(face.positions_m.size(), glm::vec2(0.25f, 0.75f));
+  avatar::TextureRef quarter = plain;
+  quarter.rotation_rad = glm::half_pi<float>();
+  EXPECT_NEAR(face_red(quarter), 30, 1) << "a quarter turn";
+  // The order T · R · S: with scale 0.5 and offset u 0.25 the quarter turn gives
+  // u' = 0.5 · 0.75 + 0.25 = 0.625 (right); offsetting first (S · R · T) would move v, not u,
+  // giving 0.5 · 0.75 = 0.375 (left).
+  avatar::TextureRef all = quarter;
+  all.uv_scale = {0.5f, 0.5f};
+  all.offset = {0.25f, 0.0f};
+  EXPECT_NEAR(face_red(all), 30, 1) << "T · R · S";
 }
 
 TEST_F(AvatarPixels, AFarTextureIsFilteredThroughItsMipLevels) {

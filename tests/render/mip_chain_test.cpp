@@ -57,8 +57,8 @@ TEST(MipChain, TransparentTexelsDoNotBleedTheirColour) {
   const MipLevel one = mip_chain(texels.data(), 2, 2, true)[0];
   EXPECT_EQ(one.rgba, (std::vector<uint8_t>{255, 0, 0, 128}));
   // All transparent: their plain mean.
-  const std::vector<uint8_t> clear = {255, 0, 0, 0, 255, 0, 0, 0};
-  EXPECT_EQ(mip_chain(clear.data(), 2, 1, false)[0].rgba, (std::vector<uint8_t>{255, 0, 0, 0}));
+  const std::vector<uint8_t> clear = {255, 0, 0, 0, 0, 255, 0, 0};
+  EXPECT_EQ(mip_chain(clear.data(), 2, 1, false)[0].rgba, (std::vector<uint8_t>{128, 128, 0, 0}));
 }
 
 TEST(MipChain, AnOddSidesLastTexelJoinsThePairBeforeIt) {

@@ -129,27 +129,31 @@ TEST_F(PunctualLights, AShadowingSpotsCasterHidesTheFloorBelowIt) {
   EXPECT_GT(red_at(without, 1.0f), 100);
   EXPECT_NEAR(red_at(with_shadow, 0.0f), red_at(without, 0.0f), 1);
   EXPECT_GT(red_at(with_shadow, 0.0f), 150);
-  // A point light with casts_shadows, or two casters, are refused by name.
+  // Two casters (the spot and the directional light) are refused by name.
   scene.punctual_lights[0].casts_shadows = true;
   scene.light.casts_shadows = true;
-  renderer->set_scene(scene);
-  OffscreenTarget target(*device, {size_px, size_px, VK_SAMPLE_COUNT_1_BIT});
-  const ViewTarget vt{view(), &target};
-  EXPECT_EQ(renderer->render({&vt, 1}), VK_ERROR_UNKNOWN);
-  EXPECT_NE(renderer->last_error().find("both cast shadows"), std::string::npos) << renderer->last_error();
+  try {
+    renderer->set_scene(scene);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("both cast shadows"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(PunctualLights, MoreLightsThanTheLimitAreRefusedByName) {
   Scene scene = floor_lit_by(overhead());
   scene.punctual_lights.resize(max_punctual_lights + 1, overhead());
+  try {
+    renderer->set_scene(scene);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("9 punctual lights, at most 8"), std::string::npos) << e.what();
+  }
+  scene.punctual_lights.resize(1);
   renderer->set_scene(scene);
   OffscreenTarget target(*device, {size_px, size_px, VK_SAMPLE_COUNT_1_BIT});
   const ViewTarget vt{view(), &target};
-  EXPECT_EQ(renderer->render({&vt, 1}), VK_ERROR_UNKNOWN);
-  EXPECT_NE(renderer->last_error().find("9 punctual lights, at most 8"), std::string::npos) << renderer->last_error();
-  scene.punctual_lights.resize(1);
-  renderer->set_scene(scene);
-  EXPECT_EQ(renderer->render({&vt, 1}), VK_SUCCESS) << "the renderer goes on after a refused frame";
+  EXPECT_EQ(renderer->render({&vt, 1}), VK_SUCCESS) << "the renderer goes on after a refused scene";
   EXPECT_EQ(renderer->finish(), VK_SUCCESS);
 }
 

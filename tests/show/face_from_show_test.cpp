@@ -46,6 +46,19 @@ TEST(FaceFromShow, TheHeadTurnsByTheGazesYawAndPitchOverNeckAndHead) {
   EXPECT_NEAR(glm::degrees(std::asin(head_forward(up).y)), 15.0f, 0.5f) << "pitch + looks up";
 }
 
+TEST(FaceFromShow, AYawAndPitchTogetherPointTheHeadThereWithinADegree) {
+  // Neck and head each take their share of both angles; composed, the two turns are not exactly
+  // one turn by the whole angles, but close.
+  gaze::GazeOutput out;
+  out.head_yaw_deg = 30.0;
+  out.head_pitch_deg = 15.0;
+  avatar::AvatarPose pose;
+  apply_gaze(out, host(), pose);
+  const glm::vec3 f = head_forward(pose);
+  EXPECT_NEAR(glm::degrees(std::atan2(f.x, f.z)), 30.0f, 1.0f);
+  EXPECT_NEAR(glm::degrees(std::asin(f.y)), 15.0f, 1.0f);
+}
+
 TEST(FaceFromShow, TheTurnComesOnTopOfTheSeatedPose) {
   avatar::AvatarPose pose;
   pose.set_rotation(HumanoidBone::head, glm::angleAxis(glm::radians(10.0f), glm::vec3(0.0f, 1.0f, 0.0f)));

@@ -41,11 +41,15 @@ TEST(ShowMoment, OptionsGoOverTheMoment) {
   PoseOptions options;
   options.moment = ShowMoment{4.5};
   options.expressions = {{"aa", 0.0f}, {"blink", 1.0f}};
-  options.look = avatar::LookAngles{5.0f, 0.0f};
+  options.look_yaw_deg = 5.0f;
   const std::vector<avatar::AvatarPose> poses = seated_poses(models(), options);
   EXPECT_EQ(poses[0].expression_weights.at("aa"), 0.0f);
   EXPECT_EQ(poses[0].expression_weights.at("blink"), 1.0f);
   EXPECT_EQ(poses[0].look->yaw_deg, 5.0f);
+  // The pitch not given stays the gaze's.
+  PoseOptions gaze_only;
+  gaze_only.moment = ShowMoment{4.5};
+  EXPECT_EQ(poses[0].look->pitch_deg, seated_poses(models(), gaze_only)[0].look->pitch_deg);
 }
 
 TEST(ShowMoment, WithoutAMomentTheAvatarsSitStill) {

@@ -49,8 +49,8 @@ void run(const Args& args) {
   const PictureSize size = parse_picture_size(args.size);
   PoseOptions pose_options;
   if (!args.expressions.empty()) pose_options.expressions = parse_expression_list(args.expressions);
-  if (args.look_yaw_deg || args.look_pitch_deg)
-    pose_options.look = avatar::LookAngles{args.look_yaw_deg.value_or(0.0f), args.look_pitch_deg.value_or(0.0f)};
+  pose_options.look_yaw_deg = args.look_yaw_deg;
+  pose_options.look_pitch_deg = args.look_pitch_deg;
   if (args.time_s) pose_options.moment = ShowMoment{*args.time_s, args.conversation, args.seed};
 
   const ShowModels models = load_show_models(args.set, args.avatars.empty() ? bundled_avatar_paths() : args.avatars);

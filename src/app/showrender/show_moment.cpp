@@ -19,8 +19,14 @@ std::string bundled_conversation_path() { return std::string(MESEN_ASSET_DIR) + 
 void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
                     std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment) {
   if (avatars.empty()) return;
-  const speech::AudioClip clip = speech::read_audio_file(moment.audio_path);
+  if (poses.size() != avatars.size())
+    throw std::invalid_argument(fmt::format("pose_at_moment: {} poses for {} avatars", poses.size(), avatars.size()));
+  speech::AudioClip clip = speech::read_audio_file(moment.audio_path);
   const std::string file = fmt::format("conversation audio '{}'", moment.audio_path);
+  if (clip.sample_rate_hz < 8000)
+    throw std::runtime_error(fmt::format("{}: {} Hz, the speaker detector needs 8000 Hz or more", file, clip.sample_rate_hz));
+  // The detector works in 10 ms hops of whole samples: 22 050 Hz and the like go to 48 kHz.
+  if (clip.sample_rate_hz % 100 != 0) clip = speech::resample(clip, 48000);
   if (clip.channels < static_cast<int>(avatars.size()))
     throw std::runtime_error(fmt::format("{}: {} channel{} for {} avatars (channel k is seat k's mic)", file, clip.channels,
                                          clip.channels == 1 ? "" : "s", avatars.size()));
@@ -37,13 +43,14 @@ void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::Avatar
 
   std::vector<speech::AudioClip> mics;
   for (size_t k = 0; k < avatars.size(); ++k) mics.push_back(speech::channel_of(clip, static_cast<int>(k)));
-  const size_t hop = static_cast<size_t>(driver.hop_samples());
+  const size_t hop_samples = static_cast<size_t>(driver.hop_samples());
   // Whole hops up to the time (never past the clip's last whole hop).
   const long hops = std::min(static_cast<long>(std::floor(moment.time_s / driver.hop_s() + 1e-9)),
-                             static_cast<long>(clip.frames() / hop));
+                             static_cast<long>(clip.frames() / hop_samples));
   std::vector<std::span<const float>> spans(avatars.size());
   for (long h = 0; h < hops; ++h) {
-    for (size_t k = 0; k < mics.size(); ++k) spans[k] = std::span<const float>(mics[k].samples).subspan(size_t(h) * hop, hop);
+    for (size_t k = 0; k < mics.size(); ++k)
+      spans[k] = std::span<const float>(mics[k].samples).subspan(size_t(h) * hop_samples, hop_samples);
     driver.push(spans);
   }
   if (hops == 0) return;  // the very start: nobody has looked or spoken yet

@@ -47,7 +47,12 @@ std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const Pos
   if (options.moment) pose_at_moment(models.set, models.avatars, poses, *options.moment);
   for (avatar::AvatarPose& pose : poses) {
     for (const auto& [name, weight] : options.expressions) pose.expression_weights[name] = weight;
-    if (options.look) pose.look = options.look;
+    if (options.look_yaw_deg || options.look_pitch_deg) {
+      avatar::LookAngles look = pose.look.value_or(avatar::LookAngles{});
+      if (options.look_yaw_deg) look.yaw_deg = *options.look_yaw_deg;
+      if (options.look_pitch_deg) look.pitch_deg = *options.look_pitch_deg;
+      pose.look = look;
+    }
   }
   return poses;
 }

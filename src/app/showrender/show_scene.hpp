@@ -35,7 +35,8 @@ struct PoseOptions {
   // they sit still, looking ahead.
   std::optional<ShowMoment> moment;
   std::vector<std::pair<std::string, float>> expressions;  // name → weight 0…1, for every avatar (over the moment's)
-  std::optional<avatar::LookAngles> look;                  // eyes relative to the head (over the moment's)
+  // The eyes relative to the head, each angle over the moment's (the other one kept).
+  std::optional<float> look_yaw_deg, look_pitch_deg;
 };
 
 // Checks that every avatar has every expression named; throws naming the first that lacks one

@@ -40,7 +40,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Checks and uploads the scene (setup: throws naming what is wrong). The previous scene's
+  // Checks and uploads the scene (setup: throws std::invalid_argument naming what is wrong: an
+  // avatar it does not hold, more than max_punctual_lights, a bad light, two shadow casters).
+  // The previous scene's
   // buffers go once the frames that draw them have finished.
   void set_scene(const Scene& scene);
   // Uploads an avatar (setup: throws naming the avatar and the problem) and returns the handle
