@@ -17,12 +17,14 @@ layout(location = 3) in vec4 color_linear;
 layout(location = 4) in uvec4 joints;
 layout(location = 5) in vec4 weights;
 layout(location = 6) in vec2 uv1_mesh;
+layout(location = 7) in vec4 tangent_mesh;  // xyz, w the handedness (glTF)
 
 layout(location = 0) out vec3 position_world;
 layout(location = 1) out vec3 normal_world;
 layout(location = 2) out vec2 uv0;
 layout(location = 3) out vec4 vertex_color;
 layout(location = 4) out vec2 uv1;
+layout(location = 5) out vec4 tangent_world;
 
 void main() {
   vec3 p = position_mesh;
@@ -40,6 +42,7 @@ void main() {
   position_world = (world_from_mesh * vec4(p, 1.0)).xyz;
   // The 3×3 part stands in for its inverse transpose: joints carry rotation and uniform scale.
   normal_world = normalize(mat3(world_from_mesh) * n);
+  tangent_world = vec4(normalize(mat3(world_from_mesh) * tangent_mesh.xyz), tangent_mesh.w);
   uv0 = uv0_mesh;
   uv1 = uv1_mesh;
   vertex_color = color_linear;

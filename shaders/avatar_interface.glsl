@@ -30,7 +30,8 @@ struct Material {
   vec4 surface;        // x: metallic, y: roughness, z: alpha cutoff (< 0: no mask), w: 1 = unlit
   vec4 outline_width;  // x: width (metres, or a share of the screen height), y: mode (0 none, 1 world,
                        // 2 screen), z: 1 = alphaMode BLEND (else the output is opaque)
-  vec4 uv_rows[8];     // per texture slot, KHR_texture_transform's two rows; rows[2 slot].w: 1 = TEXCOORD_1
+  vec4 uv_rows[10];    // per texture slot, KHR_texture_transform's two rows; rows[2 slot].w: 1 = TEXCOORD_1
+  vec4 normal_map;     // x: normalTexture.scale, y: 1 = has a normal map
 };
 
 // The texture slots of the material set, in uv_rows' order.
@@ -38,6 +39,7 @@ struct Material {
 #define SLOT_SHADE_MULTIPLY 1
 #define SLOT_METALLIC_ROUGHNESS 2
 #define SLOT_EMISSIVE 3
+#define SLOT_NORMAL 4
 
 // Where a slot's texture is read: its UV set through its transform.
 vec2 slot_uv(Material m, int slot, vec2 uv0, vec2 uv1) {
@@ -58,3 +60,16 @@ layout(push_constant) uniform Draw {
   uint active_count;
   uint material;      // into materials
 } draw;
+
+// The shading normal: the surface's own (unit length) bent by the material's tangent-space
+// normal map (glTF 2.0 §3.9.3: x and y scaled by normalTexture.scale) where it has one, then
+// times facing (−1 on a back face: the whole tangent frame turns with it, as Khronos' sample
+// viewer does). tangent_world: xyz the tangent, w the handedness.
+vec3 shading_normal(Material m, sampler2D normal_texture, vec3 n, vec4 tangent_world, float facing, vec2 uv0, vec2 uv1) {
+  if (m.normal_map.y < 0.5) return n * facing;
+  const vec3 t = normalize(tangent_world.xyz - n * dot(n, tangent_world.xyz));
+  const vec3 b = cross(n, t) * tangent_world.w;
+  vec3 ts = texture(normal_texture, slot_uv(m, SLOT_NORMAL, uv0, uv1)).xyz * 2.0 - 1.0;
+  ts.xy *= m.normal_map.x;
+  return normalize(mat3(t, b, n) * ts) * facing;
+}

@@ -14,6 +14,7 @@ layout(constant_id = 0) const bool outline = false;
 
 layout(set = 2, binding = 0) uniform sampler2D base_color_texture;     // sRGB view: reads linear
 layout(set = 2, binding = 1) uniform sampler2D shade_multiply_texture;  // sRGB view
+layout(set = 2, binding = 4) uniform sampler2D normal_texture;  // linear: tangent-space normals
 layout(set = 2, binding = 3) uniform sampler2D emissive_texture;        // sRGB view
 
 layout(location = 0) in vec3 position_world;
@@ -21,6 +22,7 @@ layout(location = 1) in vec3 normal_world;
 layout(location = 2) in vec2 uv0;
 layout(location = 3) in vec4 vertex_color;
 layout(location = 4) in vec2 uv1;
+layout(location = 5) in vec4 tangent_world;
 
 layout(location = 0) out vec4 color;
 
@@ -32,8 +34,9 @@ void main() {
   if (m.surface.z >= 0.0 && lit.a < m.surface.z) discard;  // alphaMode MASK
   // Double-sided materials light their back faces from the back; the outline's hull keeps the
   // surface's outward normal.
-  vec3 n = normalize(normal_world);
-  if (!outline && !gl_FrontFacing) n = -n;
+  const vec3 n = outline ? normalize(normal_world)
+                         : shading_normal(m, normal_texture, normalize(normal_world), tangent_world,
+                                          gl_FrontFacing ? 1.0 : -1.0, uv0, uv1);
   const vec3 to_light = -light.direction_world.xyz;
   const vec3 to_eye = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
 

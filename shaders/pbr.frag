@@ -10,6 +10,7 @@
 
 layout(set = 2, binding = 0) uniform sampler2D base_color_texture;          // sRGB view
 layout(set = 2, binding = 2) uniform sampler2D metallic_roughness_texture;  // linear: G rough, B metal
+layout(set = 2, binding = 4) uniform sampler2D normal_texture;  // linear: tangent-space normals
 layout(set = 2, binding = 3) uniform sampler2D emissive_texture;            // sRGB view
 
 layout(location = 0) in vec3 position_world;
@@ -17,6 +18,7 @@ layout(location = 1) in vec3 normal_world;
 layout(location = 2) in vec2 uv0;
 layout(location = 3) in vec4 vertex_color;
 layout(location = 4) in vec2 uv1;
+layout(location = 5) in vec4 tangent_world;
 
 layout(location = 0) out vec4 color;
 
@@ -49,8 +51,8 @@ void main() {
   const vec4 mr = texture(metallic_roughness_texture, slot_uv(m, SLOT_METALLIC_ROUGHNESS, uv0, uv1));
   const float metallic = clamp(m.surface.x * mr.b, 0.0, 1.0);
   const float roughness = clamp(m.surface.y * mr.g, 0.04, 1.0);
-  vec3 n = normalize(normal_world);
-  if (!gl_FrontFacing) n = -n;
+  const vec3 n = shading_normal(m, normal_texture, normalize(normal_world), tangent_world, gl_FrontFacing ? 1.0 : -1.0,
+                                uv0, uv1);
   const vec3 l = -light.direction_world.xyz;
   const vec3 v = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
   const float visibility = dot(n, l) > 0.0 ? light_visibility(position_world, n) : 0.0;

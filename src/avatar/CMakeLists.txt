@@ -27,6 +27,7 @@ add_library(mesen_avatar
   pose.cpp
   two_bone_ik.cpp
   influences.cpp
+  tangents.cpp
   summary.cpp
 )
 target_include_directories(mesen_avatar PUBLIC include)

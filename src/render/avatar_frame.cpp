@@ -82,6 +82,8 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
   if (m.mtoon) set_uv_rows(m.mtoon->shade_multiply_texture, &g.uv_rows[2]);
   set_uv_rows(m.metallic_roughness_texture, &g.uv_rows[4]);
   set_uv_rows(m.emissive_texture, &g.uv_rows[6]);
+  set_uv_rows(m.normal_texture, &g.uv_rows[8]);
+  if (m.normal_texture.texture >= 0) g.normal_map = {m.normal_texture.scale, 1.0f, 0.0f, 0.0f};
   if (m.mtoon) {
     const avatar::MToon& t = *m.mtoon;
     g.rim = glm::vec4(colors.rim_color, t.parametric_rim_fresnel_power_factor);

@@ -99,12 +99,12 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
       {0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX},
       {2, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}, {3, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
       {4, sizeof(uint16_t) * 4, VK_VERTEX_INPUT_RATE_VERTEX}, {5, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
-      {6, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}};
+      {6, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}, {7, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX}};
   const VkVertexInputAttributeDescription attributes[GpuPrimitive::stream_count] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},    {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
       {2, 2, VK_FORMAT_R32G32_SFLOAT, 0},       {3, 3, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
       {4, 4, VK_FORMAT_R16G16B16A16_UINT, 0},   {5, 5, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-      {6, 6, VK_FORMAT_R32G32_SFLOAT, 0}};
+      {6, 6, VK_FORMAT_R32G32_SFLOAT, 0},       {7, 7, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertex_input.vertexBindingDescriptionCount = GpuPrimitive::stream_count;
   vertex_input.pVertexBindingDescriptions = bindings;

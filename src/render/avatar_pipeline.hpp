@@ -39,12 +39,13 @@ struct GpuMaterial {
   glm::vec4 shading{0.0f};        // shift, toony, rim lift, rim lighting mix
   glm::vec4 surface{0.0f};        // metallic, roughness, alpha cutoff (< 0: none), unlit
   glm::vec4 outline_width{0.0f};  // width, mode (0 none, 1 world, 2 screen), 1 = blended
-  // Per texture slot (base colour, shade multiply, metallic-roughness, emissive), two rows of its
-  // KHR_texture_transform: (a, b, offset u, uv set), (c, d, offset v, 0).
-  glm::vec4 uv_rows[8] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0},
-                          {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+  // Per texture slot (base colour, shade multiply, metallic-roughness, emissive, normal), two
+  // rows of its KHR_texture_transform: (a, b, offset u, uv set), (c, d, offset v, 0).
+  glm::vec4 uv_rows[10] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0},
+                           {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+  glm::vec4 normal_map{0.0f};  // x: normalTexture.scale, y: 1 = the material has a normal map
 };
-static_assert(sizeof(GpuMaterial) == 256);
+static_assert(sizeof(GpuMaterial) == 304);
 
 struct ActiveMorph {
   uint32_t target = 0;
@@ -59,7 +60,7 @@ enum class AvatarShading { pbr, mtoon, outline };
 // 2 metallic-roughness, 3 emissive textures.
 class AvatarPipeline {
  public:
-  static constexpr uint32_t material_texture_count = 4;
+  static constexpr uint32_t material_texture_count = 5;  // base, shade multiply, metallic-roughness, emissive, normal
 
   explicit AvatarPipeline(Device& device);
 

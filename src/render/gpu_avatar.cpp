@@ -4,6 +4,7 @@
 
 #include "gpu_avatar_materials.hpp"
 #include "mesen/avatar/pose.hpp"
+#include "mesen/avatar/tangents.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "upload.hpp"
 
@@ -25,7 +26,7 @@ std::vector<T> or_fill(const std::vector<T>& values, size_t n, const T& fill) {
   return values.size() == n ? values : std::vector<T>(n, fill);
 }
 
-GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, const std::string& what) {
+GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, int normal_uv_set, const std::string& what) {
   GpuPrimitive g;
   const size_t n = prim.positions_m.size();
   g.vertex_count = static_cast<uint32_t>(n);
@@ -56,6 +57,9 @@ GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, con
   g.offsets[6] = bytes.size();
   // Without TEXCOORD_1, a texture asking for it reads TEXCOORD_0.
   append(bytes, prim.uv1.size() == n ? prim.uv1 : or_fill(prim.uv0, n, glm::vec2(0.0f)));
+  g.offsets[7] = bytes.size();
+  // The normal map's UV set decides the tangents; the file's TANGENT wins where it has one.
+  append(bytes, avatar::vertex_tangents(prim, normal_uv_set));
   g.indices_offset = bytes.size();
   append(bytes, indices);
   g.index_count = static_cast<uint32_t>(indices.size());
@@ -84,8 +88,10 @@ std::unique_ptr<GpuAvatar> upload_avatar(Device& device, const AvatarPipeline& p
     std::vector<GpuPrimitive>& prims = g->meshes.emplace_back();
     for (size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
       const avatar::Primitive& prim = model.meshes[m].primitives[p];
-      GpuPrimitive gp = upload_primitive(device, prim, name + " mesh " + std::to_string(m) + " primitive " +
-                                                           std::to_string(p));
+      const bool has_material = prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size();
+      const int normal_uv_set = has_material ? model.materials[static_cast<size_t>(prim.material)].normal_texture.uv_set : 0;
+      GpuPrimitive gp = upload_primitive(device, prim, normal_uv_set,
+                                         name + " mesh " + std::to_string(m) + " primitive " + std::to_string(p));
       gp.morph_base = static_cast<uint32_t>(deltas.size());
       append_deltas(deltas, prim);
       gp.material = prim.material >= 0 ? static_cast<uint32_t>(prim.material)

@@ -17,8 +17,9 @@ namespace mesen::render {
 // | indices (offsets below; positions at 0).
 struct GpuPrimitive {
   Buffer buffer;
-  // Positions, normals, TEXCOORD_0, colours, joints, weights, TEXCOORD_1: AvatarPipeline's bindings.
-  static constexpr uint32_t stream_count = 7;
+  // Positions, normals, TEXCOORD_0, colours, joints, weights, TEXCOORD_1, tangents:
+  // AvatarPipeline's bindings.
+  static constexpr uint32_t stream_count = 8;
   VkDeviceSize offsets[stream_count] = {};  // per vertex stream, in AvatarPipeline's binding order
   VkDeviceSize indices_offset = 0;
   uint32_t vertex_count = 0;

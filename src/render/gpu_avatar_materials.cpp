@@ -72,7 +72,7 @@ struct Slot {
 std::array<Slot, AvatarPipeline::material_texture_count> slots_of(const avatar::Material& m) {
   return {Slot{m.base_color_texture, true},
           Slot{m.mtoon ? m.mtoon->shade_multiply_texture : avatar::TextureRef{}, true},
-          Slot{m.metallic_roughness_texture, false}, Slot{m.emissive_texture, true}};
+          Slot{m.metallic_roughness_texture, false}, Slot{m.emissive_texture, true}, Slot{m.normal_texture, false}};
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ mesen_test(avatar_unit_tests unit
   humanoid_names_test.cpp
   pose_test.cpp
   two_bone_ik_test.cpp
+  tangents_test.cpp
 )
 target_link_libraries(avatar_unit_tests PRIVATE mesen_avatar mesen_avatar_test_files)
 # Debian's assimp-testmodels (valid samples and the broken glTF2 files); tests skip without it.

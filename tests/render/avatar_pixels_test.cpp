@@ -258,6 +258,50 @@ TEST_F(AvatarPixels, TextureTransformsAndTheSecondUvSetPickTheTexel) {
   EXPECT_NEAR(face_red(all), 30, 1) << "T · R · S";
 }
 
+TEST_F(AvatarPixels, ANormalMapTurnsTheShadingNormalAlongTheTangent) {
+  // The face's front (normal +Z) with UVs running along +X and down the image along −Y (so its
+  // tangent is +X, the image's top +Y) and a 1×1 normal map of tangent-space (1, 0, 0): the
+  // shading normal becomes +X. A light from +X with no
+  // ambient grazes the bare face (N·L = 0: black) and lights the mapped one; scale 0 (glTF's
+  // normalTexture.scale) flattens the map back to the surface's normal.
+  avatar::Image flat;
+  flat.width = flat.height = 1;
+  flat.rgba8 = {255, 128, 128, 255};
+  model.images.push_back(flat);
+  avatar::Texture texture;
+  texture.image = 0;
+  model.textures.push_back(texture);
+  avatar::Material& face_material = model.materials[1];
+  face_material.metallic_factor = 0.0f;
+  face_material.roughness_factor = 1.0f;
+  avatar::Primitive& face = model.meshes[1].primitives[0];
+  face.uv0.clear();
+  for (const glm::vec3& p : face.positions_m) face.uv0.emplace_back(p.x, -p.y);
+  const View view = front_on(head_m, 1.0f);
+  const auto face_red = [&](bool mapped, float scale) {
+    face_material.normal_texture.texture = mapped ? 0 : -1;
+    face_material.normal_texture.scale = scale;
+    Scene scene = scene_with({}, {-1, 0, 0}, 0.0f);
+    scene.avatars[0].avatar = renderer->add_avatar(model);
+    return int(at(render(scene, view, width_px, height_px), view, head_m + glm::vec3(0.0f, 0.03f, 0.05f))[0]);
+  };
+  EXPECT_LT(face_red(false, 1.0f), 5) << "no map: the light grazes the face";
+  EXPECT_GT(face_red(true, 1.0f), 150) << "mapped: the normal faces the light";
+  EXPECT_LT(face_red(true, 0.0f), 5) << "scale 0: the surface's own normal";
+  // Green up (glTF: +Y of the map toward the image's top, here the world's +Y): a map of (0, 1, 0)
+  // faces a light from above, and not one from below.
+  model.images[0].rgba8 = {128, 255, 128, 255};
+  const auto lit_from = [&](glm::vec3 travel) {
+    face_material.normal_texture = avatar::TextureRef{};
+    face_material.normal_texture.texture = 0;
+    Scene scene = scene_with({}, travel, 0.0f);
+    scene.avatars[0].avatar = renderer->add_avatar(model);
+    return int(at(render(scene, view, width_px, height_px), view, head_m + glm::vec3(0.0f, 0.03f, 0.05f))[0]);
+  };
+  EXPECT_GT(lit_from({0, -1, 0}), 150) << "lit from above";
+  EXPECT_LT(lit_from({0, 1, 0}), 5) << "lit from below";
+}
+
 TEST_F(AvatarPixels, AFarTextureIsFilteredThroughItsMipLevels) {
   // A 64×64 black-and-white checkerboard repeated ~150 times across the face: many texels a
   // pixel. Through the mip levels (glTF's default minification, trilinear) the face is the grey
