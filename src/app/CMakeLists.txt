@@ -48,3 +48,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 configure_file(commands/sim_runtime_example.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim_runtime_example.hpp @ONLY)
 target_include_directories(mesen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(mesen mesen_simxr)
+
+# The bundled conversation, made by the mesen just built when it is missing
+# (cmake/bundled_conversation.cmake says why it is not committed).
+add_custom_target(bundled_conversation ALL
+  COMMAND ${CMAKE_COMMAND} -DMESEN=$<TARGET_FILE:mesen> -DDIR=${PROJECT_SOURCE_DIR}/assets/conversation
+          -P ${PROJECT_SOURCE_DIR}/cmake/bundled_conversation.cmake
+  COMMENT "Checking assets/conversation/two_mics.flac"
+  VERBATIM)
+add_dependencies(bundled_conversation mesen)
