@@ -59,7 +59,11 @@ layout(push_constant) uniform Draw {
   uint active_base;   // this mesh node's first entry in active_morphs
   uint active_count;
   uint material;      // into materials
+  uint light_count;   // the punctual lights that reach this draw (light_cull.hpp) …
+  uint light_list;    // … as 4-bit indices into light.punctual, the first in the low bits
 } draw;
+
+LightList draw_lights() { return LightList(draw.light_count, draw.light_list); }
 
 // The shading normal: the surface's own (unit length) bent by the material's tangent-space
 // normal map (glTF 2.0 §3.9.3: x and y scaled by normalTexture.scale) where it has one, then

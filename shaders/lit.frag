@@ -13,17 +13,16 @@ layout(location = 2) in vec3 position_world;
 
 layout(location = 0) out vec4 color;
 
+vec3 surface_n;
+
+vec3 surface_response(vec3 to_light, vec3 arriving, float visibility) {
+  return arriving * (max(dot(surface_n, to_light), 0.0) * visibility);
+}
+
 void main() {
-  const vec3 n = normalize(normal_world);
-  const float lambert = max(dot(n, -light.direction_world.xyz), 0.0);
-  const float visibility = lambert > 0.0 ? light_visibility(position_world, n) : 0.0;
-  vec3 irradiance = light.ambient.rgb + light.color.rgb * lambert * visibility;
-  for (uint i = 0; i < light.punctual_count.x; ++i) {
-    vec3 to_light;
-    const vec3 arriving = punctual_light(i, position_world, to_light);
-    const float lambert_i = max(dot(n, to_light), 0.0);
-    if (arriving == vec3(0.0) || lambert_i == 0.0) continue;
-    irradiance += arriving * lambert_i * punctual_visibility(i, position_world, n, to_light);
-  }
+  surface_n = normalize(normal_world);
+  vec3 arriving_total;
+  const vec3 irradiance = light.ambient.rgb + sum_lights(position_world, every_punctual_light(),
+                                                         caster_visibility(position_world, surface_n), arriving_total);
   color = vec4(albedo.rgb * irradiance, albedo.a);
 }

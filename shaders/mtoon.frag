@@ -9,6 +9,7 @@
 // left out. Linear colour throughout; the sRGB target encodes on write.
 
 #include "avatar_interface.glsl"
+#include "material_features.glsl"
 
 layout(constant_id = 0) const bool outline = false;
 
@@ -28,39 +29,41 @@ layout(location = 0) out vec4 color;
 
 float linearstep(float a, float b, float t) { return clamp((t - a) / max(b - a, 1e-5), 0.0, 1.0); }
 
+// The surface being shaded, for surface_response.
+vec3 surface_n, surface_shade, surface_lit;
+float surface_shift, surface_toony;
+
+// Each light through the ramp (MToon's additional lights too), its shadow scaling the ramp: in
+// the shadow the ramp goes to the shade colour (MToon's colour for where the light does not
+// reach).
+vec3 surface_response(vec3 to_light, vec3 arriving, float visibility) {
+  const float shading =
+      linearstep(-1.0 + surface_toony, 1.0 - surface_toony, dot(surface_n, to_light) + surface_shift) * visibility;
+  return mix(surface_shade, surface_lit, shading) * arriving;
+}
+
 void main() {
   const Material m = materials[draw.material];
-  const vec4 lit = m.base_color * texture(base_color_texture, slot_uv(m, SLOT_BASE_COLOR, uv0, uv1)) * vertex_color;
-  if (m.surface.z >= 0.0 && lit.a < m.surface.z) discard;  // alphaMode MASK
+  const vec4 lit = m.base_color *
+                   MATERIAL_TEXTURE(has_base_color_texture, base_color_texture, slot_uv(m, SLOT_BASE_COLOR, uv0, uv1)) *
+                   vertex_color;
+  if (alpha_masked && lit.a < m.surface.z) discard;  // alphaMode MASK
   // Double-sided materials light their back faces from the back; the outline's hull keeps the
   // surface's outward normal.
-  const vec3 n = outline ? normalize(normal_world)
-                         : shading_normal(m, normal_texture, normalize(normal_world), tangent_world,
-                                          gl_FrontFacing ? 1.0 : -1.0, uv0, uv1);
-  const vec3 to_light = -light.direction_world.xyz;
+  const float facing = gl_FrontFacing ? 1.0 : -1.0;
+  surface_n = outline || !has_normal_texture
+                  ? normalize(normal_world) * (outline ? 1.0 : facing)
+                  : shading_normal(m, normal_texture, normalize(normal_world), tangent_world, facing, uv0, uv1);
   const vec3 to_eye = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
-
-  const vec3 shade = m.shade_color.rgb * texture(shade_multiply_texture, slot_uv(m, SLOT_SHADE_MULTIPLY, uv0, uv1)).rgb;
-  // In the shadow the ramp goes to the shade colour (MToon's colour for where the light does not
-  // reach): the ramp is scaled by the light's visibility. The outline hull, outside the surface,
-  // is not looked up.
-  const float visibility = outline ? 1.0 : light_visibility(position_world, n);
-  const float shading =
-      linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light) + m.shading.x) * visibility;
-  vec3 direct = mix(shade, lit.rgb, shading) * light.color.rgb;
-  // Each punctual light through the same ramp (MToon's additional lights), its shadow (the one
-  // shadowing spot's) scaling the ramp as the directional light's does.
-  vec3 arriving_all = light.color.rgb;
-  for (uint i = 0; i < light.punctual_count.x; ++i) {
-    vec3 to_light_i;
-    const vec3 arriving = punctual_light(i, position_world, to_light_i);
-    if (arriving == vec3(0.0)) continue;  // outside its cone or range
-    const float visibility_i = outline ? 1.0 : punctual_visibility(i, position_world, n, to_light_i);
-    const float shading_i =
-        linearstep(-1.0 + m.shading.y, 1.0 - m.shading.y, dot(n, to_light_i) + m.shading.x) * visibility_i;
-    direct += mix(shade, lit.rgb, shading_i) * arriving;
-    arriving_all += arriving;
-  }
+  surface_shade = m.shade_color.rgb * MATERIAL_TEXTURE(has_shade_multiply_texture, shade_multiply_texture,
+                                                       slot_uv(m, SLOT_SHADE_MULTIPLY, uv0, uv1)).rgb;
+  surface_lit = lit.rgb;
+  surface_shift = m.shading.x;
+  surface_toony = m.shading.y;
+  // The outline hull, outside the surface, is not looked up in the shadow map.
+  const float visibility = outline ? 1.0 : caster_visibility(position_world, surface_n);
+  vec3 arriving_all;
+  const vec3 direct = sum_lights(position_world, draw_lights(), visibility, arriving_all);
   const vec3 gi = lit.rgb * light.ambient.rgb;
   const vec3 lighting = direct + gi;
 
@@ -68,9 +71,10 @@ void main() {
   if (outline) {
     rgb = m.outline.rgb * mix(vec3(1.0), lighting, m.outline.a);
   } else {
-    const float fresnel = pow(clamp(1.0 - dot(n, to_eye) + m.shading.z, 0.0, 1.0), max(m.rim.a, 1e-3));
+    const float fresnel = pow(clamp(1.0 - dot(surface_n, to_eye) + m.shading.z, 0.0, 1.0), max(m.rim.a, 1e-3));
     const vec3 rim = m.rim.rgb * fresnel * mix(vec3(1.0), arriving_all + light.ambient.rgb, m.shading.w);
-    rgb = lighting + rim + m.emissive.rgb * texture(emissive_texture, slot_uv(m, SLOT_EMISSIVE, uv0, uv1)).rgb;
+    rgb = lighting + rim + m.emissive.rgb * MATERIAL_TEXTURE(has_emissive_texture, emissive_texture,
+                                                             slot_uv(m, SLOT_EMISSIVE, uv0, uv1)).rgb;
   }
   color = vec4(rgb, m.outline_width.z > 0.5 ? lit.a : 1.0);
 }

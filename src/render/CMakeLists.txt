@@ -8,8 +8,8 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED DOC "glslang-tools: com
 
 # shaders/*.{vert,frag} → SPIR-V words in a C header each (glslangValidator --vn), included by
 # shader_code.cpp: the shaders are part of the binary and never read at run time. Shaders
-# #include avatar_interface.glsl, views.glsl and light.glsl (GL_GOOGLE_include_directive), so every shader
-# depends on them.
+# #include avatar_interface.glsl, views.glsl, light.glsl and material_features.glsl
+# (GL_GOOGLE_include_directive), so every shader depends on them.
 set(MESEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(MESEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${MESEN_SHADER_OUT})
@@ -20,7 +20,7 @@ foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag caster.frag)
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 --quiet --vn ${symbol} -o ${header} ${MESEN_SHADER_DIR}/${shader}
-    DEPENDS ${MESEN_SHADER_DIR}/${shader} ${MESEN_SHADER_DIR}/avatar_interface.glsl ${MESEN_SHADER_DIR}/views.glsl ${MESEN_SHADER_DIR}/light.glsl
+    DEPENDS ${MESEN_SHADER_DIR}/${shader} ${MESEN_SHADER_DIR}/avatar_interface.glsl ${MESEN_SHADER_DIR}/views.glsl ${MESEN_SHADER_DIR}/light.glsl ${MESEN_SHADER_DIR}/material_features.glsl
     COMMENT "glslangValidator ${shader}"
     VERBATIM)
   list(APPEND MESEN_SHADER_HEADERS ${header})
@@ -52,6 +52,8 @@ add_library(mesen_render
   shadow_map.cpp
   render_passes.cpp
   renderer.cpp
+  light_cull.cpp
+  quality.cpp
   ${MESEN_SHADER_HEADERS}
 )
 target_include_directories(mesen_render PUBLIC include PRIVATE ${MESEN_SHADER_OUT})

@@ -101,7 +101,7 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
 std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
                                              std::span<const AvatarInstance> instances,
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
-                                             WorldBounds& bounds_world) {
+                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world) {
   std::vector<glm::mat4> joints;
   std::vector<ActiveMorph> morphs;
   std::vector<GpuMaterial> materials;
@@ -120,6 +120,7 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
       nodes.add(nodes.max_m + glm::vec3(0.3f));
       bounds_world.add(nodes);
     }
+    const DrawLights avatar_lights = lights_reaching(lights, nodes);
 
     std::vector<uint32_t> skin_base(model.skins.size());
     for (size_t s = 0; s < model.skins.size(); ++s) {
@@ -134,7 +135,8 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
     for (const int n : gpu.mesh_nodes) {
       const avatar::Node& node = model.nodes[static_cast<size_t>(n)];
       uint32_t joint_base;
-      if (node.skin >= 0) {
+      const bool rigid = node.skin < 0;
+      if (!rigid) {
         joint_base = skin_base[static_cast<size_t>(node.skin)];
       } else {  // rigid: one slot, joint 0 of every vertex
         joint_base = static_cast<uint32_t>(joints.size());
@@ -159,6 +161,14 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
         d.active_base = active_base;
         d.active_count = active_count;
         d.material = material_base + prim.material;
+        d.features = gpu.material_features[prim.material];
+        if (rigid && !prim.morphed) {
+          WorldBounds prim_world;
+          prim_world.add_transformed(joints[joint_base], prim.bounds_mesh);
+          d.lights = lights_reaching(lights, prim_world);
+        } else {
+          d.lights = avatar_lights;
+        }
         d.shading = material.mtoon ? AvatarShading::mtoon : AvatarShading::pbr;
         d.double_sided = material.double_sided;
         d.masked = material.alpha_mode == avatar::AlphaMode::mask;
@@ -209,6 +219,8 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
   c.active_base = d.active_base;
   c.active_count = d.active_count;
   c.material = d.material;
+  c.light_count = d.lights.count;
+  c.light_list = d.lights.packed;
   vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
   VkBuffer buffers[GpuPrimitive::stream_count];
   for (VkBuffer& b : buffers) b = prim.buffer.get();
@@ -227,7 +239,7 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
   VkPipeline bound = VK_NULL_HANDLE;
   for (const AvatarDraw& d : draws) {
-    const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend, view_mask);
+    const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend, view_mask, d.features);
     if (p != bound) {
       vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
       bound = p;

@@ -5,6 +5,7 @@
 
 #include "avatar_pipeline.hpp"
 #include "gpu_avatar.hpp"
+#include "light_cull.hpp"
 #include "shadow_fit.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/scene.hpp"
@@ -33,6 +34,8 @@ struct AvatarDraw {
   uint32_t active_base = 0;
   uint32_t active_count = 0;
   uint32_t material = 0;  // into this frame's materials
+  uint32_t features = 0;  // the material's MaterialFeature bits
+  DrawLights lights;      // the punctual lights that reach it
   AvatarShading shading = AvatarShading::pbr;
   bool blend = false;
   bool masked = false;  // alphaMode MASK: casts through shaders/caster.frag
@@ -56,11 +59,12 @@ struct FrameBindings {
 };
 
 // bounds_world grows round every posed avatar (its nodes, padded for the flesh round them), for
-// fitting the shadow map.
+// fitting the shadow map. Each draw lists the lights that reach it (light_cull.hpp): a rigid,
+// unmorphed primitive by its own bounds, any other by its avatar's.
 std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
                                              std::span<const AvatarInstance> instances,
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
-                                             WorldBounds& bounds_world);
+                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world);
 
 // Records the draws for one pass inside its target's rendering (viewport and scissor set),
 // reading its views at views_offset (ViewSlots::write).

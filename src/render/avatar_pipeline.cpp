@@ -25,7 +25,8 @@ UniqueDescriptorSetLayout make_set_layout(VkDevice device, const std::vector<VkD
 
 }  // namespace
 
-AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
+AvatarPipeline::AvatarPipeline(Device& device, int shadow_kernel_radius)
+    : device_(device), shadow_kernel_radius_(shadow_kernel_radius) {
   const VkDevice d = device.device();
   vertex_ = make_shader_module(d, avatar_vert_spirv(), "vkCreateShaderModule (avatar.vert)");
   mtoon_ = make_shader_module(d, mtoon_frag_spirv(), "vkCreateShaderModule (mtoon.frag)");
@@ -64,25 +65,33 @@ AvatarPipeline::AvatarPipeline(Device& device) : device_(device) {
 }
 
 VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
-                                    uint32_t view_mask) {
-  const auto key = std::make_tuple(samples, shading, blend, view_mask);
+                                    uint32_t view_mask, uint32_t features) {
+  const auto key = std::make_tuple(samples, shading, blend, view_mask, features);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
-  return pipelines_.emplace(key, make(samples, shading, blend, view_mask, Pass::colour)).first->second.get();
+  return pipelines_.emplace(key, make(samples, shading, blend, view_mask, features, Pass::colour)).first->second.get();
 }
 
 VkPipeline AvatarPipeline::shadow_pipeline(bool masked) {
   UniquePipeline& p = masked ? masked_shadow_ : shadow_;
-  if (!p) p = make(VK_SAMPLE_COUNT_1_BIT, AvatarShading::pbr, false, 0, masked ? Pass::masked_shadow : Pass::shadow);
+  if (!p) p = make(VK_SAMPLE_COUNT_1_BIT, AvatarShading::pbr, false, 0, 0, masked ? Pass::masked_shadow : Pass::shadow);
   return p.get();
 }
 
 UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
-                                    uint32_t view_mask, Pass pass) {
+                                    uint32_t view_mask, uint32_t features, Pass pass) {
   const bool depth_only = pass != Pass::colour;
 
-  const VkBool32 outline = shading == AvatarShading::outline ? VK_TRUE : VK_FALSE;
-  const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
-  const VkSpecializationInfo specialization{1, &entry, sizeof outline, &outline};
+  // Constant 0: the outline pass (avatar.vert, mtoon.frag); 1: the shadow taps (light.glsl);
+  // 2: the material's features (material_features.glsl). A shader without one ignores it.
+  struct {
+    VkBool32 outline;
+    int32_t shadow_kernel_radius;
+    uint32_t features;
+  } constants{shading == AvatarShading::outline ? VK_TRUE : VK_FALSE, shadow_kernel_radius_, features};
+  const VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
+                                               {1, sizeof(VkBool32), sizeof(int32_t)},
+                                               {2, sizeof(VkBool32) + sizeof(int32_t), sizeof(uint32_t)}};
+  const VkSpecializationInfo specialization{3, entries, sizeof constants, &constants};
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -92,7 +101,7 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = pass == Pass::masked_shadow ? caster_.get() : shading == AvatarShading::pbr ? pbr_.get() : mtoon_.get();
   stages[1].pName = "main";
-  stages[1].pSpecializationInfo = shading == AvatarShading::pbr ? nullptr : &specialization;
+  stages[1].pSpecializationInfo = &specialization;
 
   // One stream per attribute (upload_avatar writes them one after another in one buffer).
   const VkVertexInputBindingDescription bindings[GpuPrimitive::stream_count] = {

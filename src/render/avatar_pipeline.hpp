@@ -1,7 +1,7 @@
 // The graphics pipelines that draw avatars (shaders/avatar.vert with mtoon.frag or pbr.frag),
 // their descriptor set layouts and the CPU mirrors of shaders/avatar_interface.glsl.
 // Variants: sample count × shading (PBR, MToon, MToon outline) × blending × view mask (mono or
-// multiview stereo); cull mode and depth
+// multiview stereo) × material features (which textures it reads, alpha mask, unlit); cull mode and depth
 // writes are dynamic state (core in Vulkan 1.3), so double-sided and z-writing transparent
 // materials need no variants of their own.
 #pragma once
@@ -26,8 +26,10 @@ struct AvatarDrawConstants {
   uint32_t active_base = 0;
   uint32_t active_count = 0;
   uint32_t material = 0;
+  uint32_t light_count = 0;  // light_cull.hpp's DrawLights
+  uint32_t light_list = 0;
 };
-static_assert(sizeof(AvatarDrawConstants) == 24, "push constants must fit the 128 bytes every device has");
+static_assert(sizeof(AvatarDrawConstants) == 32, "push constants must fit the 128 bytes every device has");
 
 // avatar_interface.glsl's Material (std430: eight vec4s).
 struct GpuMaterial {
@@ -54,6 +56,17 @@ struct ActiveMorph {
 
 enum class AvatarShading { pbr, mtoon, outline };
 
+// shaders/material_features.glsl's bits: what a material's pipeline variant reads and does.
+enum MaterialFeature : uint32_t {
+  base_color_texture = 1u << 0,
+  shade_multiply_texture = 1u << 1,
+  metallic_roughness_texture = 1u << 2,
+  emissive_texture = 1u << 3,
+  normal_texture = 1u << 4,
+  alpha_masked = 1u << 5,
+  unlit = 1u << 6,
+};
+
 // Set 0 (per frame): 0 light uniforms, 1 joint matrices, 2 active morphs, 3 materials, 4 the
 // pass's views (dynamic uniform buffer, view_slots.hpp), 5 the shadow map.
 // Set 1 (per avatar): 0 morph deltas. Set 2 (per material): 0 base colour, 1 shade multiply,
@@ -62,10 +75,12 @@ class AvatarPipeline {
  public:
   static constexpr uint32_t material_texture_count = 5;  // base, shade multiply, metallic-roughness, emissive, normal
 
-  explicit AvatarPipeline(Device& device);
+  // shadow_kernel_radius: the quality level's (quality.hpp), for every colour variant.
+  AvatarPipeline(Device& device, int shadow_kernel_radius);
 
-  // Made on first use.
-  VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask);
+  // Made on first use; `features` are the material's MaterialFeature bits.
+  VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask,
+                      uint32_t features);
   // Depth only into ShadowMap's format, skinned and morphed as the views see it, with a
   // slope-scaled bias; cull mode per draw (back faces only for one-sided materials). `masked`:
   // with shaders/caster.frag, so alphaMode MASK texels under the cutoff cast nothing.
@@ -84,12 +99,14 @@ class AvatarPipeline {
   UniqueDescriptorSetLayout avatar_set_layout_;
   UniqueDescriptorSetLayout material_set_layout_;
   UniquePipelineLayout layout_;
-  std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t>, UniquePipeline> pipelines_;
+  int shadow_kernel_radius_;
+  std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t, uint32_t>, UniquePipeline> pipelines_;
   UniqueShaderModule caster_;
   UniquePipeline shadow_, masked_shadow_;
 
   enum class Pass { colour, shadow, masked_shadow };
-  UniquePipeline make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask, Pass pass);
+  UniquePipeline make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask,
+                      uint32_t features, Pass pass);
 };
 
 }  // namespace mesen::render

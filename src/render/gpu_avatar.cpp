@@ -31,6 +31,8 @@ GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, int
   const size_t n = prim.positions_m.size();
   g.vertex_count = static_cast<uint32_t>(n);
   if (prim.mode != avatar::PrimitiveMode::triangles || n == 0) return g;  // points and lines: not drawn
+  for (const glm::vec3& p : prim.positions_m) g.bounds_mesh.add(p);
+  g.morphed = !prim.morph_targets.empty();
   std::vector<uint32_t> indices = prim.indices;
   if (indices.empty())
     for (uint32_t v = 0; v < n; ++v) indices.push_back(v);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "avatar_pipeline.hpp"
+#include "shadow_fit.hpp"
 #include "mesen/avatar/model.hpp"
 #include "mesen/render/device.hpp"
 #include "mesen/render/resources.hpp"
@@ -26,6 +27,8 @@ struct GpuPrimitive {
   uint32_t index_count = 0;  // 0: not drawn (not triangles)
   uint32_t morph_base = 0;   // first vec4 of its deltas in GpuAvatar::morph_deltas
   uint32_t material = 0;     // into the avatar's materials; materials.size() is glTF's default
+  WorldBounds bounds_mesh;   // round its bind-pose positions, in its mesh's frame
+  bool morphed = false;      // has morph targets (its bounds then move)
 };
 
 struct GpuTexture {
@@ -44,6 +47,9 @@ struct GpuAvatar {
   UniqueDescriptorPool pool;
   VkDescriptorSet avatar_set = VK_NULL_HANDLE;
   std::vector<VkDescriptorSet> material_sets;  // per material, then glTF's default material
+  // Per material, then glTF's default: its MaterialFeature bits (the textures really bound, not
+  // the white stand-in; alpha mask; unlit), which pick its pipeline variant.
+  std::vector<uint32_t> material_features;
 };
 
 // Setup: throws (VulkanError, std::invalid_argument) naming the avatar and what is wrong.

@@ -114,6 +114,18 @@ void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar
   }
   bound.back().fill({&gpu.white, default_sampler});  // glTF's default material: no textures
 
+  // The slots in MaterialFeature's order (slots_of: base, shade multiply, metallic-roughness,
+  // emissive, normal), each set where a real image is bound.
+  gpu.material_features.assign(bound.size(), 0u);
+  for (size_t m = 0; m < model.materials.size(); ++m) {
+    uint32_t& features = gpu.material_features[m];
+    for (size_t s = 0; s < AvatarPipeline::material_texture_count; ++s)
+      if (bound[m][s].image != &gpu.white) features |= 1u << s;
+    const avatar::Material& material = model.materials[m];
+    if (material.alpha_mode == avatar::AlphaMode::mask) features |= MaterialFeature::alpha_masked;
+    if (material.unlit) features |= MaterialFeature::unlit;
+  }
+
   const auto set_count = static_cast<uint32_t>(bound.size() + 1);
   const VkDescriptorPoolSize sizes[2] = {
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},

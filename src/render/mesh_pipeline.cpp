@@ -7,7 +7,8 @@
 #include "shadow_map.hpp"
 
 namespace mesen::render {
-MeshPipeline::MeshPipeline(Device& device) : device_(device) {
+MeshPipeline::MeshPipeline(Device& device, int shadow_kernel_radius)
+    : device_(device), shadow_kernel_radius_(shadow_kernel_radius) {
   const VkDevice d = device.device();
   vertex_ = make_shader_module(d, mesh_vert_spirv(), "vkCreateShaderModule (mesh.vert)");
   fragment_ = make_shader_module(d, lit_frag_spirv(), "vkCreateShaderModule (lit.frag)");
@@ -56,6 +57,11 @@ UniquePipeline MeshPipeline::make(VkSampleCountFlagBits samples, uint32_t view_m
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment_.get();
   stages[1].pName = "main";
+  // Constant 1: the quality level's shadow taps (light.glsl).
+  const int32_t kernel_radius = shadow_kernel_radius_;
+  const VkSpecializationMapEntry entry{1, 0, sizeof(int32_t)};
+  const VkSpecializationInfo specialization{1, &entry, sizeof kernel_radius, &kernel_radius};
+  stages[1].pSpecializationInfo = &specialization;
 
   const VkVertexInputBindingDescription bindings[3] = {{0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX},
                                                        {1, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX},

@@ -24,7 +24,8 @@ static_assert(sizeof(DrawConstants) == 128, "push constants must fit the 128 byt
 // Vertex streams: binding 0 positions (vec3), 1 normals (vec3), 2 colours (vec4).
 class MeshPipeline {
  public:
-  explicit MeshPipeline(Device& device);
+  // shadow_kernel_radius: the quality level's (quality.hpp).
+  MeshPipeline(Device& device, int shadow_kernel_radius);
 
   VkPipeline pipeline(VkSampleCountFlagBits samples, uint32_t view_mask);  // made on first use
   // Depth only, into ShadowMap's format, back faces only (the lit fronts are never their own
@@ -35,6 +36,7 @@ class MeshPipeline {
 
  private:
   Device& device_;
+  int shadow_kernel_radius_;
   UniqueShaderModule vertex_;
   UniqueShaderModule fragment_;
   UniqueDescriptorSetLayout set_layout_;

@@ -56,7 +56,10 @@ struct Renderer::Frame {
 };
 
 struct Renderer::Impl {
-  explicit Impl(Device& device) : pipeline(device), avatar_pipeline(device), shadow_map(device) {}
+  Impl(Device& device, const QualitySettings& quality)
+      : pipeline(device, quality.shadow_kernel_radius),
+        avatar_pipeline(device, quality.shadow_kernel_radius),
+        shadow_map(device, quality.shadow_map_px) {}
   MeshPipeline pipeline;
   AvatarPipeline avatar_pipeline;
   ShadowMap shadow_map;  // one for every frame in flight: the queue runs their passes in order
@@ -138,7 +141,8 @@ GpuMesh upload(Device& device, const Mesh& mesh, size_t index) {
 
 }  // namespace
 
-Renderer::Renderer(Device& device) : device_(device), impl_(std::make_unique<Impl>(device)) {
+Renderer::Renderer(Device& device, Quality quality)
+    : device_(device), quality_(quality), impl_(std::make_unique<Impl>(device, quality_settings(quality))) {
   const VkDevice d = device.device();
   // Per frame: the light set (light uniforms, views, shadow map) and the avatar set (them again,
   // three storage buffers).
@@ -291,7 +295,8 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     const FrameBindings bindings{&f.light, &f.views->buffer(), f.views->slot_bytes(), impl_->shadow_map.view(),
                                  impl_->shadow_map.sampler()};
     WorldBounds bounds_world;
-    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, bindings, scene.avatars, impl_->avatars, bounds_world);
+    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, bindings, scene.avatars, impl_->avatars,
+                                          scene.punctual_lights, bounds_world);
     for (const MeshInstance& instance : scene.instances)
       bounds_world.add_transformed(instance.world_from_object, scene.meshes[instance.mesh].bounds_object);
 

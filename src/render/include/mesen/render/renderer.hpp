@@ -8,6 +8,7 @@
 #include "mesen/render/deletion_queue.hpp"
 #include "mesen/render/device.hpp"
 #include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/quality.hpp"
 #include "mesen/render/scene.hpp"
 #include "mesen/render/view.hpp"
 
@@ -35,7 +36,9 @@ class Renderer {
  public:
   static constexpr uint32_t frames_in_flight = 2;
 
-  explicit Renderer(Device& device);
+  // quality: the shadow map's size and taps (quality.hpp); the targets' sample count is the
+  // caller's (quality_settings(q).samples).
+  explicit Renderer(Device& device, Quality quality = Quality::full);
   ~Renderer();  // waits for the frames still on the GPU
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -64,6 +67,7 @@ class Renderer {
   // From the next render on; stereo_mode() says what automatic chose on this device.
   void set_stereo_mode(StereoMode mode);
   StereoMode stereo_mode() const { return stereo_mode_; }
+  Quality quality() const { return quality_; }
 
  private:
   struct Frame;
@@ -74,6 +78,7 @@ class Renderer {
               std::span<const uint32_t> views_offsets, const Frame& frame);
 
   Device& device_;
+  Quality quality_;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   DeletionQueue deletion_{frames_in_flight};
