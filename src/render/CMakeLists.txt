@@ -54,6 +54,7 @@ add_library(mesen_render
   renderer.cpp
   light_cull.cpp
   quality.cpp
+  pass_timer.cpp
   ${MESEN_SHADER_HEADERS}
 )
 target_include_directories(mesen_render PUBLIC include PRIVATE ${MESEN_SHADER_OUT})

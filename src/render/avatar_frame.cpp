@@ -231,8 +231,18 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
 
 }  // namespace
 
+AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws) {
+  size_t outlines = 0;
+  while (outlines < draws.size() && !draws[outlines].blend && draws[outlines].shading != AvatarShading::outline)
+    ++outlines;
+  size_t blended = outlines;
+  while (blended < draws.size() && !draws[blended].blend) ++blended;
+  const std::span<const AvatarDraw> all(draws);
+  return {all.subspan(0, outlines), all.subspan(outlines, blended - outlines), all.subspan(blended)};
+}
+
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                         const std::vector<AvatarDraw>& draws, uint32_t views_offset, const TargetDesc& target,
+                         std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
                          uint32_t view_mask) {
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();

@@ -66,10 +66,16 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
                                              std::span<const PunctualLight> lights, WorldBounds& bounds_world);
 
-// Records the draws for one pass inside its target's rendering (viewport and scissor set),
+// prepare_avatar_frame's draws in their three phases: opaque and masked, outlines, blended.
+struct AvatarDrawPhases {
+  std::span<const AvatarDraw> opaque, outlines, blended;
+};
+AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws);
+
+// Records draws for one pass inside its target's rendering (viewport and scissor set),
 // reading its views at views_offset (ViewSlots::write).
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                         const std::vector<AvatarDraw>& draws, uint32_t views_offset, const TargetDesc& target,
+                         std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
                          uint32_t view_mask);
 // Records the shadow casters among the draws (opaque and masked surfaces, not outlines) inside
 // the shadow map's rendering, reading the light's view at views_offset.

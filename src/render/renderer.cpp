@@ -8,6 +8,7 @@
 #include "mesen/render/resources.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "mesh_pipeline.hpp"
+#include "pass_timer.hpp"
 #include "render_passes.hpp"
 #include "shadow_fit.hpp"
 #include "shadow_map.hpp"
@@ -53,6 +54,8 @@ struct Renderer::Frame {
   VkDescriptorSet light_set = VK_NULL_HANDLE;  // freed with the pool below
   AvatarFrameBuffers avatar;                    // its set too
   std::vector<AvatarDraw> avatar_draws;         // this frame's, for every view
+  std::unique_ptr<PassTimer> timer;             // with set_pass_timing(true)
+  bool timed = false;                           // this slot's last frame was marked
 };
 
 struct Renderer::Impl {
@@ -281,6 +284,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
       vk_check(vkWaitForFences(d, 1, &done, VK_TRUE, UINT64_MAX), "vkWaitForFences (frame)");
       vk_check(vkResetFences(d, 1, &done), "vkResetFences (frame)");
       f.submitted = false;
+      collect_pass_times(f);
     }
     deletion_.begin_frame(frame_slot_);
 
@@ -324,7 +328,13 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vk_check(vkBeginCommandBuffer(f.commands, &begin), "vkBeginCommandBuffer (frame)");
+    f.timed = pass_timing_;
+    if (f.timed) {
+      if (!f.timer) f.timer = std::make_unique<PassTimer>(device_);
+      f.timer->begin_frame(f.commands);
+    }
     record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f);
+    mark(f, RenderPass::shadow);
     record(f.commands, passes, views_offsets, f);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 
@@ -356,6 +366,7 @@ VkResult Renderer::finish() {
     }
     vkResetFences(device_.device(), 1, &done);
     f.submitted = false;
+    collect_pass_times(f);
   }
   deletion_.flush_all();
   return VK_SUCCESS;
@@ -414,13 +425,36 @@ void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews>
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &light_set, 1,
                             &views_offsets[p]);
     for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
-    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offsets[p], desc,
+    // Inside a multiview pass a timestamp takes one query per view (Vulkan spec,
+    // vkCmdWriteTimestamp2).
+    const uint32_t queries = view_mask == 0 ? 1u : uint32_t(__builtin_popcount(view_mask));
+    const AvatarDrawPhases phases = split_into_phases(frame.avatar_draws);
+    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
                         view_mask);
+    mark(frame, RenderPass::colour, queries);
+    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.outlines, views_offsets[p], desc,
+                        view_mask);
+    mark(frame, RenderPass::outline, queries);
+    record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.blended, views_offsets[p], desc,
+                        view_mask);
+    mark(frame, RenderPass::blend, queries);
     if (layer < 0)
       target.end_rendering(commands);
     else
       target.end_rendering_layer(commands, uint32_t(layer));
+    mark(frame, RenderPass::resolve);
   }
+}
+
+void Renderer::mark(const Frame& frame, RenderPass pass, uint32_t queries) {
+  if (frame.timed && frame.timer) frame.timer->mark(frame.commands, pass, queries);
+}
+
+void Renderer::collect_pass_times(Frame& frame) {
+  if (!frame.timed || !frame.timer) return;
+  const PassTimes times = frame.timer->read();
+  if (times.measured) pass_times_ = times;
+  frame.timed = false;
 }
 
 }  // namespace mesen::render

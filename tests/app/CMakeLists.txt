@@ -169,5 +169,9 @@ add_test(NAME cli.render_one_avatar_expressions
                  -DOUT=${OUTDIR}/render_one.png -DWIDTH=96 -DHEIGHT=64 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_png.cmake)
 set_tests_properties(cli.render_default cli.render_one_avatar_expressions PROPERTIES LABELS "cli;render")
 mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x36 --frames 2
-               MATCH "render-bench on llvmpipe.*\n64x36 +[0-9.]+ +[0-9.]+ +[0-9.]+\n")
-set_tests_properties(cli.render_bench_small PROPERTIES LABELS "cli;render")
+               MATCH "render-bench on llvmpipe.*\n64x36 +full +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*\n64x36 +fast +[0-9.]+")
+# --json: one object per case and quality, the GPU's passes timed.
+mesen_cli_test(render_bench_json OK ${MESEN} render-bench --software --size 64x36 --frames 1 --quality fast --json
+               MATCH "^\\[\n  {\"view\": \"64x36\", \"width\": 64, \"height\": 36, \"layers\": 1, \"quality\": \"fast\", \"fps\": [0-9.]+, .*\"gpu_ms\": {\"shadow\": [0-9.]+, \"colour\": [0-9.]+.*}\n\\]")
+mesen_cli_test(render_bench_bad_quality FAILS ${MESEN} render-bench --quality best MATCH "--quality 'best': expected full or fast")
+set_tests_properties(cli.render_bench_small cli.render_bench_json PROPERTIES LABELS "cli;render")

@@ -39,6 +39,8 @@ class Device {
   uint32_t queue_family() const { return queue_family_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   std::string name() const { return properties_.deviceName; }
+  // A CPU rasteriser (lavapipe): the commands' default quality is then `fast` (quality.hpp).
+  bool is_software() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
   MemoryAllocator& allocator() { return *allocator_; }
 
   // Validation warnings and errors so far, one line each ("error: VUID-…: …"); empty without

@@ -8,6 +8,7 @@
 #include "mesen/render/deletion_queue.hpp"
 #include "mesen/render/device.hpp"
 #include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/pass_times.hpp"
 #include "mesen/render/quality.hpp"
 #include "mesen/render/scene.hpp"
 #include "mesen/render/view.hpp"
@@ -68,6 +69,10 @@ class Renderer {
   void set_stereo_mode(StereoMode mode);
   StereoMode stereo_mode() const { return stereo_mode_; }
   Quality quality() const { return quality_; }
+  // Timestamp queries round each pass from the next frame on (they cost lavapipe a flush each,
+  // so they are off unless asked for); pass_times() is the last frame whose results came back.
+  void set_pass_timing(bool on) { pass_timing_ = on; }
+  const PassTimes& pass_times() const { return pass_times_; }
 
  private:
   struct Frame;
@@ -76,6 +81,8 @@ class Renderer {
   void record_mesh(VkCommandBuffer commands, const MeshInstance& instance);
   void record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
               std::span<const uint32_t> views_offsets, const Frame& frame);
+  void mark(const Frame& frame, RenderPass pass, uint32_t queries = 1);
+  void collect_pass_times(Frame& frame);
 
   Device& device_;
   Quality quality_;
@@ -85,6 +92,8 @@ class Renderer {
   uint32_t frame_slot_ = 0;
   StereoMode stereo_mode_ = StereoMode::multiview;
   std::string last_error_;
+  bool pass_timing_ = false;
+  PassTimes pass_times_;
 };
 
 }  // namespace mesen::render
