@@ -27,7 +27,12 @@ layout(location = 4) out vec2 uv1;
 layout(location = 5) out vec4 tangent_world;
 
 void main() {
-  vec3 p = position_mesh;
+  // `precise` on everything the position comes from: the depth pre-pass and the colour pass are
+  // two pipelines, and without it a compiler may fuse multiply-adds differently in each, so the
+  // colour pass's LESS_OR_EQUAL against the pre-pass's depth could fail by a rounding. (The
+  // `invariant` qualifier would say the same, but glslang puts it on gl_PerVertex's member,
+  // which Mesa warns of.)
+  precise vec3 p = position_mesh;
   vec3 n = normal_mesh;
   for (uint i = 0; i < draw.active_count; ++i) {
     const ActiveMorph m = active_morphs[draw.active_base + i];
@@ -35,11 +40,12 @@ void main() {
     p += m.weight * morph_deltas[at].xyz;
     n += m.weight * morph_deltas[at + 1].xyz;
   }
-  const mat4 world_from_mesh = weights.x * world_from_bind[draw.joint_base + joints.x] +
-                               weights.y * world_from_bind[draw.joint_base + joints.y] +
-                               weights.z * world_from_bind[draw.joint_base + joints.z] +
-                               weights.w * world_from_bind[draw.joint_base + joints.w];
-  position_world = (world_from_mesh * vec4(p, 1.0)).xyz;
+  precise const mat4 world_from_mesh = weights.x * world_from_bind[draw.joint_base + joints.x] +
+                                       weights.y * world_from_bind[draw.joint_base + joints.y] +
+                                       weights.z * world_from_bind[draw.joint_base + joints.z] +
+                                       weights.w * world_from_bind[draw.joint_base + joints.w];
+  precise const vec3 skinned_world = (world_from_mesh * vec4(p, 1.0)).xyz;
+  position_world = skinned_world;
   // The 3×3 part stands in for its inverse transpose: joints carry rotation and uniform scale.
   normal_world = normalize(mat3(world_from_mesh) * n);
   tangent_world = vec4(normalize(mat3(world_from_mesh) * tangent_mesh.xyz), tangent_mesh.w);
@@ -49,7 +55,8 @@ void main() {
 
   const Material material = materials[draw.material];
   if (outline && material.outline_width.y == 1.0) position_world += normal_world * material.outline_width.x;
-  gl_Position = views.clip_from_world[gl_ViewIndex] * vec4(position_world, 1.0);
+  precise const vec4 clip = views.clip_from_world[gl_ViewIndex] * vec4(position_world, 1.0);
+  gl_Position = clip;
   if (outline && material.outline_width.y == 2.0) {
     // Screen mode: the width is a share of the screen height, so offset in NDC (× w to undo
     // the divide), x scaled by height/width to keep the width the same in pixels both ways.

@@ -166,8 +166,11 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
           WorldBounds prim_world;
           prim_world.add_transformed(joints[joint_base], prim.bounds_mesh);
           d.lights = lights_reaching(lights, prim_world);
+          d.centre_world = 0.5f * (prim_world.min_m + prim_world.max_m);
+          d.fixed = true;
         } else {
           d.lights = avatar_lights;
+          d.centre_world = nodes.empty() ? glm::vec3(world_from_model[3]) : 0.5f * (nodes.min_m + nodes.max_m);
         }
         d.shading = material.mtoon ? AvatarShading::mtoon : AvatarShading::pbr;
         d.double_sided = material.double_sided;
@@ -231,6 +234,33 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
 
 }  // namespace
 
+void order_opaque_draws(std::span<const AvatarDraw> opaque, const glm::vec3& eye_world, OpaqueOrder& order) {
+  order.prepass.clear();
+  order.colour.clear();
+  for (uint32_t i = 0; i < opaque.size(); ++i)
+    if (!opaque[i].fixed) order.colour.push_back(i);
+  const auto moving = static_cast<std::ptrdiff_t>(order.colour.size());
+  for (uint32_t i = 0; i < opaque.size(); ++i)
+    if (opaque[i].fixed) {
+      order.colour.push_back(i);
+      if (!opaque[i].masked) order.prepass.push_back(i);
+    }
+  auto nearer = [&](uint32_t a, uint32_t b) {
+    const glm::vec3 da = opaque[a].centre_world - eye_world, db = opaque[b].centre_world - eye_world;
+    return glm::dot(da, da) < glm::dot(db, db);
+  };
+  // Stable sorts (std::sort allocates nothing; stable_sort may): draws at the same distance keep
+  // their order. Insertion sort is stable and allocation-free, and a pass has some hundreds.
+  auto sort_range = [&](std::vector<uint32_t>::iterator first, std::vector<uint32_t>::iterator last) {
+    for (auto it = first; it != last; ++it)
+      for (auto j = it; j != first && nearer(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
+  };
+  sort_range(order.colour.begin(), order.colour.begin() + moving);
+  sort_range(order.colour.begin() + moving, order.colour.end());
+  sort_range(order.prepass.begin(), order.prepass.end());
+}
+
+
 AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws) {
   size_t outlines = 0;
   while (outlines < draws.size() && !draws[outlines].blend && draws[outlines].shading != AvatarShading::outline)
@@ -243,12 +273,13 @@ AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws) {
 
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask) {
+                         uint32_t view_mask, std::span<const uint32_t> order) {
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
   VkPipeline bound = VK_NULL_HANDLE;
-  for (const AvatarDraw& d : draws) {
+  for (size_t k = 0; k < draws.size(); ++k) {
+    const AvatarDraw& d = draws[order.empty() ? k : order[k]];
     const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend, view_mask, d.features);
     if (p != bound) {
       vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
@@ -259,6 +290,21 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                                : d.double_sided                    ? VK_CULL_MODE_NONE
                                                                    : VK_CULL_MODE_BACK_BIT);
     vkCmdSetDepthWriteEnable(commands, d.depth_write ? VK_TRUE : VK_FALSE);
+    draw_primitive(commands, layout, d);
+  }
+}
+
+void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                         std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
+                         uint32_t view_mask, std::span<const uint32_t> order) {
+  if (order.empty()) return;
+  const VkPipelineLayout layout = pipeline.layout();
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.depth_pipeline(target.samples, view_mask));
+  vkCmdSetDepthWriteEnable(commands, VK_TRUE);
+  for (const uint32_t i : order) {
+    const AvatarDraw& d = draws[i];
+    vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     draw_primitive(commands, layout, d);
   }
 }

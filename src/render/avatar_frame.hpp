@@ -36,6 +36,8 @@ struct AvatarDraw {
   uint32_t material = 0;  // into this frame's materials
   uint32_t features = 0;  // the material's MaterialFeature bits
   DrawLights lights;      // the punctual lights that reach it
+  glm::vec3 centre_world{0.0f};  // of its bounds (its avatar's where it is skinned or morphed)
+  bool fixed = false;  // rigid and unmorphed: its depth can be drawn first (OpaqueOrder)
   AvatarShading shading = AvatarShading::pbr;
   bool blend = false;
   bool masked = false;  // alphaMode MASK: casts through shaders/caster.frag
@@ -72,11 +74,31 @@ struct AvatarDrawPhases {
 };
 AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws);
 
+// One pass's opaque draws in the order that shades each pixel about once: a CPU rasteriser
+// (llvmpipe) shades every fragment that passes the depth test, and the set drawn behind and
+// before the people was much of a frame's cost. First the depth of the fixed draws (the set:
+// few vertices, and big surfaces that hide each other), then the moving ones' colour (the
+// people, tested against the set's depth), then the fixed ones' colour, which only their own
+// nearest surfaces and nothing the people cover pass; each group nearest first by their bounds'
+// centres from eye_world. Indices into the opaque draws; reused from frame to frame (no
+// allocation once grown).
+struct OpaqueOrder {
+  std::vector<uint32_t> prepass;  // fixed, not alphaMode MASK (a cut-out texel must not hide)
+  std::vector<uint32_t> colour;   // every opaque draw
+};
+void order_opaque_draws(std::span<const AvatarDraw> opaque, const glm::vec3& eye_world, OpaqueOrder& order);
+
+// Records the depth pre-pass of `order`'s draws into the pass's target (depth only).
+void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                         std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
+                         uint32_t view_mask, std::span<const uint32_t> order);
+
 // Records draws for one pass inside its target's rendering (viewport and scissor set),
-// reading its views at views_offset (ViewSlots::write).
+// reading its views at views_offset (ViewSlots::write), in `order` (indices into draws; empty:
+// as they are).
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask);
+                         uint32_t view_mask, std::span<const uint32_t> order = {});
 // Records the shadow casters among the draws (opaque and masked surfaces, not outlines) inside
 // the shadow map's rendering, reading the light's view at views_offset.
 void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,

@@ -71,6 +71,13 @@ VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading
   return pipelines_.emplace(key, make(samples, shading, blend, view_mask, features, Pass::colour)).first->second.get();
 }
 
+VkPipeline AvatarPipeline::depth_pipeline(VkSampleCountFlagBits samples, uint32_t view_mask) {
+  const auto key = std::make_pair(samples, view_mask);
+  if (auto it = depth_pipelines_.find(key); it != depth_pipelines_.end()) return it->second.get();
+  return depth_pipelines_.emplace(key, make(samples, AvatarShading::pbr, false, view_mask, 0, Pass::depth_prepass))
+      .first->second.get();
+}
+
 VkPipeline AvatarPipeline::shadow_pipeline(bool masked) {
   UniquePipeline& p = masked ? masked_shadow_ : shadow_;
   if (!p) p = make(VK_SAMPLE_COUNT_1_BIT, AvatarShading::pbr, false, 0, 0, masked ? Pass::masked_shadow : Pass::shadow);
@@ -79,7 +86,10 @@ VkPipeline AvatarPipeline::shadow_pipeline(bool masked) {
 
 UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
                                     uint32_t view_mask, uint32_t features, Pass pass) {
-  const bool depth_only = pass != Pass::colour;
+  // The shadow passes draw into the shadow map alone; the depth pre-pass into a view's target,
+  // its colour attachment present (dynamic rendering's formats must match) but not written.
+  const bool depth_only = pass == Pass::shadow || pass == Pass::masked_shadow;
+  const bool prepass = pass == Pass::depth_prepass;
 
   // Constant 0: the outline pass (avatar.vert, mtoon.frag); 1: the shadow taps (light.glsl);
   // 2: the material's features (material_features.glsl). A shader without one ignores it.
@@ -143,7 +153,8 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   VkPipelineColorBlendAttachmentState blend_attachment{};
   blend_attachment.colorWriteMask =
-      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+      prepass ? 0u
+              : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   if (blend) {  // glTF alphaMode BLEND: "over", in linear colour (the sRGB attachment blends linearly)
     blend_attachment.blendEnable = VK_TRUE;
     blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
@@ -170,7 +181,7 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   rendering.depthAttachmentFormat = depth_only ? ShadowMap::format : OffscreenTarget::depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = pass == Pass::shadow ? 1 : 2;  // opaque casters: no fragment shader
+  info.stageCount = pass == Pass::shadow || prepass ? 1 : 2;  // opaque casters, depth: no fragment shader
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &input_assembly;

@@ -85,6 +85,9 @@ class AvatarPipeline {
   // slope-scaled bias; cull mode per draw (back faces only for one-sided materials). `masked`:
   // with shaders/caster.frag, so alphaMode MASK texels under the cutoff cast nothing.
   VkPipeline shadow_pipeline(bool masked = false);
+  // Depth only into a view's target (its colour untouched): the pre-pass of the fixed draws, so
+  // that what they hide of each other is never shaded. Made on first use.
+  VkPipeline depth_pipeline(VkSampleCountFlagBits samples, uint32_t view_mask);
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frame_set_layout() const { return frame_set_layout_.get(); }
   VkDescriptorSetLayout avatar_set_layout() const { return avatar_set_layout_.get(); }
@@ -101,10 +104,11 @@ class AvatarPipeline {
   UniquePipelineLayout layout_;
   int shadow_kernel_radius_;
   std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t, uint32_t>, UniquePipeline> pipelines_;
+  std::map<std::pair<VkSampleCountFlagBits, uint32_t>, UniquePipeline> depth_pipelines_;
   UniqueShaderModule caster_;
   UniquePipeline shadow_, masked_shadow_;
 
-  enum class Pass { colour, shadow, masked_shadow };
+  enum class Pass { colour, shadow, masked_shadow, depth_prepass };
   UniquePipeline make(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask,
                       uint32_t features, Pass pass);
 };

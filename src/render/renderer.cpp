@@ -70,6 +70,7 @@ struct Renderer::Impl {
   UniqueDescriptorPool descriptor_pool;
   std::array<Frame, frames_in_flight> frames;
   std::unique_ptr<GpuScene> scene;
+  OpaqueOrder draw_order;  // one pass's opaque draws (reused)
 };
 
 namespace {
@@ -429,8 +430,11 @@ void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews>
     // vkCmdWriteTimestamp2).
     const uint32_t queries = view_mask == 0 ? 1u : uint32_t(__builtin_popcount(view_mask));
     const AvatarDrawPhases phases = split_into_phases(frame.avatar_draws);
+    order_opaque_draws(phases.opaque, passes[p].views[0].world_from_view.position_m, impl_->draw_order);
+    record_avatar_depth(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
+                        view_mask, impl_->draw_order.prepass);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
-                        view_mask);
+                        view_mask, impl_->draw_order.colour);
     mark(frame, RenderPass::colour, queries);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.outlines, views_offsets[p], desc,
                         view_mask);
