@@ -167,7 +167,14 @@ add_test(NAME cli.render_one_avatar_expressions
          COMMAND ${CMAKE_COMMAND} -DMESEN=${MESEN}
                  "-DRENDER_ARGS=--software|--size|96x64|--camera|closeup-a|--avatar|${PROJECT_SOURCE_DIR}/assets/avatars/guest.vrm|--expression|aa=0.8,blink=1|--look-yaw|20|--time|1.5"
                  -DOUT=${OUTDIR}/render_one.png -DWIDTH=96 -DHEIGHT=64 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_png.cmake)
-set_tests_properties(cli.render_default cli.render_one_avatar_expressions PROPERTIES LABELS "cli;render")
+add_test(NAME cli.render_quality_full
+         COMMAND ${CMAKE_COMMAND} -DMESEN=${MESEN} "-DRENDER_ARGS=--software|--size|64x36|--quality|full"
+                 -DOUT=${OUTDIR}/render_full.png -DWIDTH=64 -DHEIGHT=36 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_png.cmake)
+set_tests_properties(cli.render_default cli.render_one_avatar_expressions cli.render_quality_full PROPERTIES LABELS "cli;render")
+# On lavapipe without --quality: fast, said in one line; with it, what was asked.
+set_tests_properties(cli.render_default PROPERTIES PASS_REGULAR_EXPRESSION "ok: .*quality fast, the default on a software device.*quality fast\\)")
+set_tests_properties(cli.render_quality_full PROPERTIES PASS_REGULAR_EXPRESSION "ok: .*quality full\\) on llvmpipe")
+mesen_cli_test(render_bad_quality FAILS ${MESEN} render --quality best --out ${OUTDIR}/x.png MATCH "--quality 'best': expected full or fast")
 mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x36 --frames 2
                MATCH "render-bench on llvmpipe.*\n64x36 +full +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*\n64x36 +fast +[0-9.]+")
 # --json: one object per case and quality, the GPU's passes timed.

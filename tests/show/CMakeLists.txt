@@ -20,3 +20,7 @@ target_link_libraries(showrender_unit_tests PRIVATE mesen_showrender mesen_speec
 # The talk show against golden images (tests/render/golden/show_*.png), label render.
 mesen_test(show_golden_tests render show_golden_test.cpp)
 target_link_libraries(show_golden_tests PRIVATE mesen_showrender mesen_render_golden)
+
+# Quality fast against full at 1280×720: PSNR ≥ 30 dB from every camera (label render).
+mesen_test(quality_psnr_tests render quality_psnr_test.cpp)
+target_link_libraries(quality_psnr_tests PRIVATE mesen_showrender)

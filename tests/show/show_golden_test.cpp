@@ -2,7 +2,8 @@
 // from each of the set's broadcast cameras (384×216, 4× MSAA), and seat a's performer's stereo
 // view of the guest (two 192×192 eyes side by side, the performer's own avatar left out as the
 // participant client will leave it out), and seat a's close-up 5 s into the bundled
-// conversation (it speaks, its head and eyes averted as a speaker's). What they show is checked by pixels in
+// conversation (it speaks, its head and eyes averted as a speaker's); the cameras at both quality
+// levels. What they show is checked by pixels in
 // show_render_test.cpp; these catch any unintended change of the picture.
 #include "golden_image.hpp"
 #include "mesen/render/device.hpp"
@@ -64,6 +65,22 @@ TEST_P(ShowCameraGolden, TheSetWithBothAvatarsMatchesItsGolden) {
   ASSERT_EQ(renderer->render({&vt, 1}), VK_SUCCESS) << renderer->last_error();
   ASSERT_EQ(renderer->finish(), VK_SUCCESS) << renderer->last_error();
   std::string name = std::string("show_") + GetParam();
+  for (char& c : name)
+    if (c == '-') c = '_';
+  EXPECT_TRUE(render::test::matches_golden(name, render::read_rgba8(*device, target)));
+}
+
+// The same at quality fast (quality.hpp: one sample, a 1024² shadow map, one shadow tap).
+TEST_P(ShowCameraGolden, TheSetWithBothAvatarsAtQualityFastMatchesItsGolden) {
+  constexpr uint32_t w = 384, h = 216;
+  const render::View view = broadcast::preset_view(broadcast::find_preset(models->cameras, GetParam()), float(w) / float(h));
+  render::Renderer fast(*device, render::Quality::fast);
+  fast.set_scene(upload_show(fast, *models, seated_poses(*models, {})));
+  const render::OffscreenTarget target(*device, {w, h, render::quality_settings(render::Quality::fast).samples});
+  const render::ViewTarget vt{view, &target};
+  ASSERT_EQ(fast.render({&vt, 1}), VK_SUCCESS) << fast.last_error();
+  ASSERT_EQ(fast.finish(), VK_SUCCESS) << fast.last_error();
+  std::string name = std::string("show_") + GetParam() + "_fast";
   for (char& c : name)
     if (c == '-') c = '_';
   EXPECT_TRUE(render::test::matches_golden(name, render::read_rgba8(*device, target)));

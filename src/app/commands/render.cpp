@@ -13,6 +13,7 @@
 #include "mesen/render/device.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/png_file.hpp"
+#include "mesen/render/quality.hpp"
 #include "mesen/render/renderer.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "showrender/render_args.hpp"
@@ -33,6 +34,7 @@ struct Args {
   std::uint64_t seed = 1;
   std::optional<float> look_yaw_deg, look_pitch_deg;
   bool software = false;
+  std::string quality;
 };
 
 void check_out(const std::string& out) {
@@ -47,6 +49,11 @@ void run(const Args& args) {
   // Every argument is checked before the GPU is touched: a typo costs no device start-up.
   check_out(args.out);
   const PictureSize size = parse_picture_size(args.size);
+  std::optional<render::Quality> asked_quality;
+  if (!args.quality.empty()) {
+    asked_quality = render::parse_quality(args.quality);
+    if (!asked_quality) throw std::runtime_error("--quality '" + args.quality + "': expected full or fast");
+  }
   PoseOptions pose_options;
   if (!args.expressions.empty()) pose_options.expressions = parse_expression_list(args.expressions);
   pose_options.look_yaw_deg = args.look_yaw_deg;
@@ -61,15 +68,21 @@ void run(const Args& args) {
   render::DeviceOptions device_options;
   if (args.software) device_options.preference = render::DevicePreference::software_only;
   render::Device device(device_options);
-  render::Renderer renderer(device);
+  const render::Quality quality = render::choose_quality(asked_quality, device.is_software());
+  if (!asked_quality && quality == render::Quality::fast)
+    fmt::print("quality fast, the default on a software device ({}); --quality full for the reference picture\n",
+               device.name());
+  render::Renderer renderer(device, quality);
   renderer.set_scene(upload_show(renderer, models, poses));
-  const render::OffscreenTarget target(device, {size.width_px, size.height_px, VK_SAMPLE_COUNT_4_BIT});
+  const render::OffscreenTarget target(device,
+                                       {size.width_px, size.height_px, render::quality_settings(quality).samples});
   const render::ViewTarget view{broadcast::preset_view(camera, float(size.width_px) / float(size.height_px)), &target};
   if (const VkResult r = renderer.render({&view, 1}); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
   if (const VkResult r = renderer.finish(); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
   render::write_png(args.out, render::read_rgba8(device, target));
-  fmt::print("wrote {} ({}x{}, camera {}, {} avatar{}) on {}\n", args.out, size.width_px, size.height_px, camera.name,
-             models.avatars.size(), models.avatars.size() == 1 ? "" : "s", device.name());
+  fmt::print("wrote {} ({}x{}, camera {}, {} avatar{}, quality {}) on {}\n", args.out, size.width_px, size.height_px,
+             camera.name, models.avatars.size(), models.avatars.size() == 1 ? "" : "s", render::quality_name(quality),
+             device.name());
 }
 
 }  // namespace
@@ -99,6 +112,9 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::Range(-90.0f, 90.0f));
   cmd->add_option("--look-pitch", args->look_pitch_deg, "eyes' pitch from the head [deg], + up")->check(CLI::Range(-90.0f, 90.0f));
   cmd->add_option("--size", args->size, "picture size WIDTHxHEIGHT [px], each side 1…8192")->capture_default_str();
+  cmd->add_option("--quality", args->quality,
+                  "full (4x MSAA, 2048² shadow map, 3x3 shadow taps) or fast (1 sample, 1024², 1 tap); default: fast on a "
+                  "software device, else full");
   cmd->add_option("--out", args->out, "the PNG to write (its folder must exist; an existing file is replaced)")->required();
   cmd->add_flag("--software", args->software, "render on the CPU (lavapipe), the device golden images are made on");
   cmd->callback([args] { run(*args); });
