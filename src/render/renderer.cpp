@@ -228,6 +228,7 @@ void Renderer::set_stereo_mode(StereoMode mode) {
 }
 
 Renderer::~Renderer() {
+  const std::lock_guard lock(device_.queue_mutex());
   vkDeviceWaitIdle(device_.device());  // nothing to do with a failure here but go on freeing
   deletion_.flush_all();
 }
@@ -344,7 +345,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &command_info;
-    vk_check(vkQueueSubmit2(device_.queue(), 1, &submit, done), "vkQueueSubmit2 (frame)");
+    vk_check(device_.submit(submit, done), "vkQueueSubmit2 (frame)");
     f.submitted = true;
     return VK_SUCCESS;
   } catch (const VulkanError& e) {
