@@ -228,8 +228,12 @@ void Renderer::set_stereo_mode(StereoMode mode) {
 }
 
 Renderer::~Renderer() {
-  const std::lock_guard lock(device_.queue_mutex());
-  vkDeviceWaitIdle(device_.device());  // nothing to do with a failure here but go on freeing
+  // Its own frames, each for at most the frame timeout: a hung GPU must not hang the exit too.
+  for (Frame& f : impl_->frames) {
+    if (!f.submitted || lost_) continue;
+    const VkFence done = f.done.get();
+    fence_wait_(device_.device(), 1, &done, VK_TRUE, frame_timeout_ns_);  // nothing to do with a failure but go on
+  }
   deletion_.flush_all();
 }
 
@@ -282,8 +286,9 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     Frame& f = impl_->frames[frame_slot_];
     const VkDevice d = device_.device();
     const VkFence done = f.done.get();
+    if (lost_) return VK_ERROR_DEVICE_LOST;  // last_error_ still says where it was lost
     if (f.submitted) {
-      vk_check(vkWaitForFences(d, 1, &done, VK_TRUE, UINT64_MAX), "vkWaitForFences (frame)");
+      if (const VkResult r = wait_for(done, "vkWaitForFences (frame)"); r != VK_SUCCESS) return r;
       vk_check(vkResetFences(d, 1, &done), "vkResetFences (frame)");
       f.submitted = false;
       collect_pass_times(f);
@@ -350,6 +355,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     return VK_SUCCESS;
   } catch (const VulkanError& e) {
     last_error_ = e.what();
+    if (e.result == VK_ERROR_DEVICE_LOST) lost_ = true;
     return e.result;
   } catch (const std::exception& e) {  // views that do not fit their targets, too many passes
     last_error_ = e.what();
@@ -357,15 +363,27 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
   }
 }
 
+VkResult Renderer::wait_for(VkFence fence, const char* call) {
+  const VkResult r = fence_wait_(device_.device(), 1, &fence, VK_TRUE, frame_timeout_ns_);
+  if (r == VK_SUCCESS) return r;
+  // Only on failure is a message built.
+  last_error_ = std::string(call) + ": " + result_name(r);
+  if (r == VK_TIMEOUT)
+    last_error_ += " (the GPU has not finished a frame in " + std::to_string(frame_timeout_ns_ / 1000000) +
+                   " ms; the frame is kept and waited for again next time)";
+  if (r == VK_ERROR_DEVICE_LOST) {
+    lost_ = true;
+    last_error_ += " (every later frame fails at once; make the device and the renderer anew)";
+  }
+  return r;
+}
+
 VkResult Renderer::finish() {
+  if (lost_) return VK_ERROR_DEVICE_LOST;
   for (Frame& f : impl_->frames) {
     if (!f.submitted) continue;
     const VkFence done = f.done.get();
-    const VkResult r = vkWaitForFences(device_.device(), 1, &done, VK_TRUE, UINT64_MAX);
-    if (r != VK_SUCCESS) {
-      last_error_ = "vkWaitForFences (finish): " + result_name(r);
-      return r;
-    }
+    if (const VkResult r = wait_for(done, "vkWaitForFences (finish)"); r != VK_SUCCESS) return r;
     vkResetFences(device_.device(), 1, &done);
     f.submitted = false;
     collect_pass_times(f);

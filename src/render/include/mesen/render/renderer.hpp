@@ -64,6 +64,16 @@ class Renderer {
   VkResult render_stereo(const View& left, const View& right, const OffscreenTarget& target);
   // Waits for every submitted frame (before reading a target back).
   VkResult finish();
+
+  // How long render() and finish() wait for a frame on the GPU before giving up with VK_TIMEOUT
+  // (last_error() says so; the frame is waited for again next time). A frame at a show's rate
+  // takes milliseconds; the default 5 s covers lavapipe's slowest.
+  void set_frame_timeout_ms(uint32_t ms) { frame_timeout_ns_ = uint64_t(ms) * 1000000u; }
+  // VK_ERROR_DEVICE_LOST from any call: every later render() and finish() returns it at once.
+  bool device_lost() const { return lost_; }
+  // What waits for a frame's fence: vkWaitForFences, or a stand-in a test makes fail.
+  using FenceWait = VkResult (*)(VkDevice, uint32_t, const VkFence*, VkBool32, uint64_t);
+  void set_fence_wait(FenceWait wait) { fence_wait_ = wait; }
   const std::string& last_error() const { return last_error_; }
   // From the next render on; stereo_mode() says what automatic chose on this device.
   void set_stereo_mode(StereoMode mode);
@@ -82,6 +92,7 @@ class Renderer {
   void record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
               std::span<const uint32_t> views_offsets, const Frame& frame);
   void mark(const Frame& frame, RenderPass pass, uint32_t queries = 1);
+  VkResult wait_for(VkFence fence, const char* call);  // a frame's fence, with the timeout
   void collect_pass_times(Frame& frame);
 
   Device& device_;
@@ -94,6 +105,9 @@ class Renderer {
   std::string last_error_;
   bool pass_timing_ = false;
   PassTimes pass_times_;
+  uint64_t frame_timeout_ns_ = 5'000'000'000u;
+  FenceWait fence_wait_ = &vkWaitForFences;
+  bool lost_ = false;
 };
 
 }  // namespace mesen::render
