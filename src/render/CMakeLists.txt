@@ -6,7 +6,7 @@ find_package(Vulkan REQUIRED)
 find_package(PNG REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED DOC "glslang-tools: compiles shaders/ to SPIR-V")
 
-# shaders/*.{vert,frag} → SPIR-V words in a C header each (glslangValidator --vn), included by
+# shaders/*.{vert,frag,comp} → SPIR-V words in a C header each (glslangValidator --vn), included by
 # shader_code.cpp: the shaders are part of the binary and never read at run time. Shaders
 # #include avatar_interface.glsl, views.glsl, light.glsl and material_features.glsl
 # (GL_GOOGLE_include_directive), so every shader depends on them.
@@ -14,7 +14,7 @@ set(MESEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(MESEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${MESEN_SHADER_OUT})
 set(MESEN_SHADER_HEADERS)
-foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag caster.frag)
+foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag caster.frag skin.comp)
   string(REPLACE "." "_" symbol ${shader})
   set(header ${MESEN_SHADER_OUT}/${shader}.h)
   add_custom_command(

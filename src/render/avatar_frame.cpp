@@ -13,12 +13,13 @@ namespace {
 
 // Grows a host-visible storage buffer to hold `bytes` (doubling, so sizes settle quickly). The
 // frame slot's previous submission has finished, so the old buffer can go at once.
-bool reserve(Device& device, Buffer& buffer, VkDeviceSize bytes, const char* what) {
+bool reserve(Device& device, Buffer& buffer, VkDeviceSize bytes, const char* what,
+             VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, bool host_visible = true) {
   bytes = std::max<VkDeviceSize>(bytes, 256);
   if (buffer.buffer && buffer.size_bytes >= bytes) return false;
   const VkDeviceSize grown = std::max(bytes, 2 * buffer.size_bytes);
   buffer = Buffer{};  // the old one goes before the new one is made
-  buffer = make_buffer(device, grown, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, what);
+  buffer = make_buffer(device, grown, usage, host_visible, what);
   return true;
 }
 
@@ -29,13 +30,15 @@ void write(Device& device, const Buffer& buffer, const std::vector<T>& values) {
 }
 
 void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const FrameBindings& bindings) {
-  const VkDescriptorBufferInfo infos[5] = {{bindings.light->get(), 0, VK_WHOLE_SIZE},
+  const VkDescriptorBufferInfo infos[7] = {{bindings.light->get(), 0, VK_WHOLE_SIZE},
                                            {frame.joints.get(), 0, VK_WHOLE_SIZE},
                                            {frame.morphs.get(), 0, VK_WHOLE_SIZE},
                                            {frame.materials.get(), 0, VK_WHOLE_SIZE},
-                                           {bindings.views->get(), 0, bindings.views_range}};
+                                           {bindings.views->get(), 0, bindings.views_range},
+                                           {},
+                                           {frame.skinned.get(), 0, VK_WHOLE_SIZE}};
   const VkDescriptorImageInfo shadow{bindings.shadow_sampler, bindings.shadow_map, ShadowMap::read_layout};
-  VkWriteDescriptorSet writes[6];
+  VkWriteDescriptorSet writes[7];
   for (uint32_t b = 0; b < 5; ++b) {
     writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[b].dstSet = frame.set;
@@ -52,7 +55,13 @@ void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const Fram
   writes[5].descriptorCount = 1;
   writes[5].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   writes[5].pImageInfo = &shadow;
-  vkUpdateDescriptorSets(device.device(), 6, writes, 0, nullptr);
+  writes[6] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  writes[6].dstSet = frame.set;
+  writes[6].dstBinding = 6;
+  writes[6].descriptorCount = 1;
+  writes[6].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  writes[6].pBufferInfo = &infos[6];
+  vkUpdateDescriptorSets(device.device(), 7, writes, 0, nullptr);
 }
 
 bool has_outline(const avatar::Material& m) {
@@ -101,7 +110,10 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
 std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
                                              std::span<const AvatarInstance> instances,
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
-                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world) {
+                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world,
+                                             std::vector<SkinJob>& jobs) {
+  jobs.clear();
+  uint32_t skinned_count = 0;
   std::vector<glm::mat4> joints;
   std::vector<ActiveMorph> morphs;
   std::vector<GpuMaterial> materials;
@@ -151,12 +163,28 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
 
       for (const GpuPrimitive& prim : gpu.meshes[static_cast<size_t>(node.mesh)]) {
         if (prim.index_count == 0) continue;
+        SkinJob job{&gpu, &prim, {}};
+        SkinJobConstants& c = job.constants;
+        c.joint_base = joint_base;
+        c.morph_base = prim.morph_base;
+        c.vertex_count = prim.vertex_count;
+        c.active_base = active_base;
+        c.active_count = active_count;
+        c.output_base = skinned_count;
+        c.positions_word = 0;
+        c.normals_word = uint32_t(prim.offsets[1] / 4);
+        c.joints_word = uint32_t(prim.offsets[4] / 4);
+        c.weights_word = uint32_t(prim.offsets[5] / 4);
+        c.tangents_word = uint32_t(prim.offsets[7] / 4);
+        jobs.push_back(job);
+        skinned_count += prim.vertex_count;
         const bool default_material = prim.material >= model.materials.size();
         const avatar::Material fallback{};
         const avatar::Material& material = default_material ? fallback : model.materials[prim.material];
         AvatarDraw d;
         d.avatar = &gpu;
         d.primitive = &prim;
+        d.skinned_base = job.constants.output_base;
         d.joint_base = joint_base;
         d.active_base = active_base;
         d.active_count = active_count;
@@ -193,6 +221,8 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
   bool grown = reserve(device, frame.joints, joints.size() * sizeof(glm::mat4), "avatar joint matrices");
   grown |= reserve(device, frame.morphs, morphs.size() * sizeof(ActiveMorph), "avatar active morphs");
   grown |= reserve(device, frame.materials, materials.size() * sizeof(GpuMaterial), "avatar materials");
+  grown |= reserve(device, frame.skinned, VkDeviceSize(skinned_count) * sizeof(SkinnedVertex), "skinned vertices",
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, false);
   write(device, frame.joints, joints);
   write(device, frame.morphs, morphs);
   write(device, frame.materials, materials);
@@ -211,7 +241,7 @@ namespace {
 
 // One primitive of one avatar: its avatar and material sets, its push constants, its vertex
 // streams (one buffer, an offset per stream) and its indices.
-void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const AvatarDraw& d) {
+void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const AvatarDraw& d, VkBuffer skinned) {
   const GpuPrimitive& prim = *d.primitive;
   const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
@@ -225,9 +255,11 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
   c.light_count = d.lights.count;
   c.light_list = d.lights.packed;
   vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof c, &c);
-  VkBuffer buffers[GpuPrimitive::stream_count];
-  for (VkBuffer& b : buffers) b = prim.buffer.get();
-  vkCmdBindVertexBuffers(commands, 0, GpuPrimitive::stream_count, buffers, prim.offsets);
+  // AvatarPipeline's bindings: the skinned vertices, then TEXCOORD_0, colours, TEXCOORD_1.
+  const VkBuffer buffers[4] = {skinned, prim.buffer.get(), prim.buffer.get(), prim.buffer.get()};
+  const VkDeviceSize offsets[4] = {VkDeviceSize(d.skinned_base) * sizeof(SkinnedVertex), prim.offsets[2],
+                                   prim.offsets[3], prim.offsets[6]};
+  vkCmdBindVertexBuffers(commands, 0, 4, buffers, offsets);
   vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
 }
@@ -290,7 +322,7 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                                : d.double_sided                    ? VK_CULL_MODE_NONE
                                                                    : VK_CULL_MODE_BACK_BIT);
     vkCmdSetDepthWriteEnable(commands, d.depth_write ? VK_TRUE : VK_FALSE);
-    draw_primitive(commands, layout, d);
+    draw_primitive(commands, layout, d, frame.skinned.get());
   }
 }
 
@@ -305,8 +337,37 @@ void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, con
   for (const uint32_t i : order) {
     const AvatarDraw& d = draws[i];
     vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-    draw_primitive(commands, layout, d);
+    draw_primitive(commands, layout, d, frame.skinned.get());
   }
+}
+
+void record_skinning(VkCommandBuffer commands, const AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                     std::span<const SkinJob> jobs) {
+  if (jobs.empty()) return;
+  const VkPipelineLayout layout = pipeline.skin_layout();
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.skin_pipeline());
+  const uint32_t no_views_offset = 0;  // set 0's views binding is dynamic; skinning reads no view
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &frame.set, 1, &no_views_offset);
+  const GpuAvatar* bound = nullptr;
+  for (const SkinJob& job : jobs) {
+    if (job.avatar != bound) {
+      vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 1, 1, &job.avatar->avatar_set, 0, nullptr);
+      bound = job.avatar;
+    }
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 2, 1, &job.primitive->streams_set, 0,
+                            nullptr);
+    vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof job.constants, &job.constants);
+    vkCmdDispatch(commands, (job.constants.vertex_count + 63) / 64, 1, 1);
+  }
+  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+  barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT;
+  barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(commands, &dependency);
 }
 
 void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
@@ -325,7 +386,7 @@ void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeli
     }
     // One-sided surfaces cast with their back faces (their lit fronts never shadow themselves).
     vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_FRONT_BIT);
-    draw_primitive(commands, layout, d);
+    draw_primitive(commands, layout, d, frame.skinned.get());
   }
 }
 

@@ -23,13 +23,23 @@ struct AvatarFrameBuffers {
   Buffer joints;     // mat4 world_from_bind per joint slot
   Buffer morphs;     // ActiveMorph per active target
   Buffer materials;  // GpuMaterial per material of every instance
+  Buffer skinned;    // SkinnedVertex per vertex of every drawn primitive, written by skin.comp
   VkDescriptorSet set = VK_NULL_HANDLE;
   bool set_written = false;
+};
+
+// One primitive of one posed avatar for skin.comp (record_skinning): once a frame, whatever
+// passes and views draw it.
+struct SkinJob {
+  const GpuAvatar* avatar = nullptr;
+  const GpuPrimitive* primitive = nullptr;
+  SkinJobConstants constants;
 };
 
 struct AvatarDraw {
   const GpuAvatar* avatar = nullptr;
   const GpuPrimitive* primitive = nullptr;
+  uint32_t skinned_base = 0;  // its first vertex in AvatarFrameBuffers::skinned
   uint32_t joint_base = 0;
   uint32_t active_base = 0;
   uint32_t active_count = 0;
@@ -63,10 +73,17 @@ struct FrameBindings {
 // bounds_world grows round every posed avatar (its nodes, padded for the flesh round them), for
 // fitting the shadow map. Each draw lists the lights that reach it (light_cull.hpp): a rigid,
 // unmorphed primitive by its own bounds, any other by its avatar's.
+// `jobs` gets the frame's skinning work, one per drawn primitive of each instance.
 std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
                                              std::span<const AvatarInstance> instances,
                                              const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
-                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world);
+                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world,
+                                             std::vector<SkinJob>& jobs);
+
+// Records the skinning of every job (compute, outside any rendering) and the barrier that makes
+// the skinned vertices visible to the vertex input of every pass after it.
+void record_skinning(VkCommandBuffer commands, const AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
+                     std::span<const SkinJob> jobs);
 
 // prepare_avatar_frame's draws in their three phases: opaque and masked, outlines, blended.
 struct AvatarDrawPhases {

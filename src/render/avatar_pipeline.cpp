@@ -8,6 +8,7 @@
 #include "shader_code.hpp"
 #include "shadow_map.hpp"
 
+#include <cstddef>
 #include <vector>
 
 namespace mesen::render {
@@ -33,19 +34,23 @@ AvatarPipeline::AvatarPipeline(Device& device, int shadow_kernel_radius)
   pbr_ = make_shader_module(d, pbr_frag_spirv(), "vkCreateShaderModule (pbr.frag)");
   caster_ = make_shader_module(d, caster_frag_spirv(), "vkCreateShaderModule (caster.frag)");
 
+  skin_ = make_shader_module(d, skin_comp_spirv(), "vkCreateShaderModule (skin.comp)");
   const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   frame_set_layout_ = make_set_layout(d,
                                       {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-                                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-                                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+                                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
+                                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
                                        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, nullptr},
                                        {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, both, nullptr},
                                        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
+                                        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+                                       {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr}},
                                       "vkCreateDescriptorSetLayout (avatar frame)");
-  avatar_set_layout_ =
-      make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
-                      "vkCreateDescriptorSetLayout (avatar morph deltas)");
+  avatar_set_layout_ = make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr}},
+                                       "vkCreateDescriptorSetLayout (avatar morph deltas)");
+  primitive_set_layout_ = make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr}},
+                                          "vkCreateDescriptorSetLayout (primitive streams)");
   std::vector<VkDescriptorSetLayoutBinding> textures;
   for (uint32_t b = 0; b < material_texture_count; ++b)
     textures.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
@@ -62,6 +67,23 @@ AvatarPipeline::AvatarPipeline(Device& device, int shadow_kernel_radius)
   VkPipelineLayout layout = VK_NULL_HANDLE;
   vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (avatars)");
   layout_ = UniquePipelineLayout(d, layout);
+
+  const VkDescriptorSetLayout skin_sets[3] = {frame_set_layout_.get(), avatar_set_layout_.get(),
+                                              primitive_set_layout_.get()};
+  const VkPushConstantRange skin_push{compute, 0, sizeof(SkinJobConstants)};
+  layout_info.pSetLayouts = skin_sets;
+  layout_info.pPushConstantRanges = &skin_push;
+  vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (skinning)");
+  skin_layout_ = UniquePipelineLayout(d, layout);
+  VkComputePipelineCreateInfo skin_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  skin_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  skin_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  skin_info.stage.module = skin_.get();
+  skin_info.stage.pName = "main";
+  skin_info.layout = skin_layout_.get();
+  VkPipeline skin = VK_NULL_HANDLE;
+  vk_check(vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &skin_info, nullptr, &skin), "vkCreateComputePipelines (skin.comp)");
+  skin_pipeline_ = UniquePipeline(d, skin);
 }
 
 VkPipeline AvatarPipeline::pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend,
@@ -113,21 +135,23 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
   stages[1].pName = "main";
   stages[1].pSpecializationInfo = &specialization;
 
-  // One stream per attribute (upload_avatar writes them one after another in one buffer).
-  const VkVertexInputBindingDescription bindings[GpuPrimitive::stream_count] = {
-      {0, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX}, {1, sizeof(float) * 3, VK_VERTEX_INPUT_RATE_VERTEX},
-      {2, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}, {3, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
-      {4, sizeof(uint16_t) * 4, VK_VERTEX_INPUT_RATE_VERTEX}, {5, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
-      {6, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}, {7, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX}};
-  const VkVertexInputAttributeDescription attributes[GpuPrimitive::stream_count] = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},    {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
-      {2, 2, VK_FORMAT_R32G32_SFLOAT, 0},       {3, 3, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-      {4, 4, VK_FORMAT_R16G16B16A16_UINT, 0},   {5, 5, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-      {6, 6, VK_FORMAT_R32G32_SFLOAT, 0},       {7, 7, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
+  // Binding 0: the frame's skinned vertices (skin.comp: position, normal, tangent in the world);
+  // 1, 2, 3: the primitive's own TEXCOORD_0, colours, TEXCOORD_1 (upload_avatar's streams).
+  const VkVertexInputBindingDescription bindings[4] = {{0, sizeof(SkinnedVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                                                       {1, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX},
+                                                       {2, sizeof(float) * 4, VK_VERTEX_INPUT_RATE_VERTEX},
+                                                       {3, sizeof(float) * 2, VK_VERTEX_INPUT_RATE_VERTEX}};
+  const VkVertexInputAttributeDescription attributes[6] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(SkinnedVertex, position_world)},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(SkinnedVertex, normal_world)},
+      {2, 1, VK_FORMAT_R32G32_SFLOAT, 0},
+      {3, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+      {4, 3, VK_FORMAT_R32G32_SFLOAT, 0},
+      {5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(SkinnedVertex, tangent_world)}};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertex_input.vertexBindingDescriptionCount = GpuPrimitive::stream_count;
+  vertex_input.vertexBindingDescriptionCount = 4;
   vertex_input.pVertexBindingDescriptions = bindings;
-  vertex_input.vertexAttributeDescriptionCount = GpuPrimitive::stream_count;
+  vertex_input.vertexAttributeDescriptionCount = 6;
   vertex_input.pVertexAttributeDescriptions = attributes;
   VkPipelineInputAssemblyStateCreateInfo input_assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   input_assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

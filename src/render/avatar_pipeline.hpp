@@ -54,6 +54,26 @@ struct ActiveMorph {
   float weight = 0.0f;
 };
 
+// shaders/skin.comp's push constants: one primitive of one posed avatar.
+struct SkinJobConstants {
+  uint32_t joint_base = 0;
+  uint32_t morph_base = 0;
+  uint32_t vertex_count = 0;
+  uint32_t active_base = 0;
+  uint32_t active_count = 0;
+  uint32_t output_base = 0;  // its first vertex in the frame's skinned-vertex buffer
+  uint32_t positions_word = 0, normals_word = 0, tangents_word = 0, joints_word = 0, weights_word = 0;
+};
+static_assert(sizeof(SkinJobConstants) == 44);
+
+// skin.comp's output, what avatar.vert reads as its binding 0 (std430).
+struct SkinnedVertex {
+  glm::vec4 position_world;
+  glm::vec4 normal_world;
+  glm::vec4 tangent_world;
+};
+static_assert(sizeof(SkinnedVertex) == 48);
+
 enum class AvatarShading { pbr, mtoon, outline };
 
 // shaders/material_features.glsl's bits: what a material's pipeline variant reads and does.
@@ -68,9 +88,11 @@ enum MaterialFeature : uint32_t {
 };
 
 // Set 0 (per frame): 0 light uniforms, 1 joint matrices, 2 active morphs, 3 materials, 4 the
-// pass's views (dynamic uniform buffer, view_slots.hpp), 5 the shadow map.
+// pass's views (dynamic uniform buffer, view_slots.hpp), 5 the shadow map, 6 the skinned
+// vertices (skin.comp writes them).
 // Set 1 (per avatar): 0 morph deltas. Set 2 (per material): 0 base colour, 1 shade multiply,
-// 2 metallic-roughness, 3 emissive textures.
+// 2 metallic-roughness, 3 emissive, 4 normal textures; for skin.comp, set 2 is instead the
+// primitive's vertex buffer (primitive_set_layout).
 class AvatarPipeline {
  public:
   static constexpr uint32_t material_texture_count = 5;  // base, shade multiply, metallic-roughness, emissive, normal
@@ -92,6 +114,10 @@ class AvatarPipeline {
   VkDescriptorSetLayout frame_set_layout() const { return frame_set_layout_.get(); }
   VkDescriptorSetLayout avatar_set_layout() const { return avatar_set_layout_.get(); }
   VkDescriptorSetLayout material_set_layout() const { return material_set_layout_.get(); }
+  VkDescriptorSetLayout primitive_set_layout() const { return primitive_set_layout_.get(); }
+  // skin.comp: sets 0 and 1 as above, set 2 the primitive's streams.
+  VkPipeline skin_pipeline() const { return skin_pipeline_.get(); }
+  VkPipelineLayout skin_layout() const { return skin_layout_.get(); }
 
  private:
   Device& device_;
@@ -101,7 +127,11 @@ class AvatarPipeline {
   UniqueDescriptorSetLayout frame_set_layout_;
   UniqueDescriptorSetLayout avatar_set_layout_;
   UniqueDescriptorSetLayout material_set_layout_;
+  UniqueDescriptorSetLayout primitive_set_layout_;
   UniquePipelineLayout layout_;
+  UniqueShaderModule skin_;
+  UniquePipelineLayout skin_layout_;
+  UniquePipeline skin_pipeline_;
   int shadow_kernel_radius_;
   std::map<std::tuple<VkSampleCountFlagBits, AvatarShading, bool, uint32_t, uint32_t>, UniquePipeline> pipelines_;
   std::map<std::pair<VkSampleCountFlagBits, uint32_t>, UniquePipeline> depth_pipelines_;

@@ -65,7 +65,9 @@ GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, int
   g.indices_offset = bytes.size();
   append(bytes, indices);
   g.index_count = static_cast<uint32_t>(indices.size());
-  g.buffer = upload_buffer(device, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, what);
+  g.buffer = upload_buffer(
+      device, bytes,
+      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, what);
   return g;
 }
 

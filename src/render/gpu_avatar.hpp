@@ -15,7 +15,9 @@
 namespace mesen::render {
 
 // One primitive's streams in one buffer: positions | normals | uv0 | colours | joints | weights
-// | indices (offsets below; positions at 0).
+// | uv1 | tangents | indices (offsets below; positions at 0). skin.comp reads the positions,
+// normals, tangents, joints and weights as a storage buffer; avatar.vert the uv sets and colours
+// as vertex streams.
 struct GpuPrimitive {
   Buffer buffer;
   // Positions, normals, TEXCOORD_0, colours, joints, weights, TEXCOORD_1, tangents:
@@ -29,6 +31,8 @@ struct GpuPrimitive {
   uint32_t material = 0;     // into the avatar's materials; materials.size() is glTF's default
   WorldBounds bounds_mesh;   // round its bind-pose positions, in its mesh's frame
   bool morphed = false;      // has morph targets (its bounds then move)
+  // Its buffer as skin.comp reads it (set 2 of the skinning layout), from the avatar's pool.
+  VkDescriptorSet streams_set = VK_NULL_HANDLE;
 };
 
 struct GpuTexture {

@@ -126,9 +126,14 @@ void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar
     if (material.unlit) features |= MaterialFeature::unlit;
   }
 
-  const auto set_count = static_cast<uint32_t>(bound.size() + 1);
+  // Sets: one per material (and the default), the avatar's, and one per drawn primitive.
+  std::vector<GpuPrimitive*> drawn;
+  for (std::vector<GpuPrimitive>& prims : gpu.meshes)
+    for (GpuPrimitive& prim : prims)
+      if (prim.index_count > 0) drawn.push_back(&prim);
+  const auto set_count = static_cast<uint32_t>(bound.size() + 1 + drawn.size());
   const VkDescriptorPoolSize sizes[2] = {
-      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, static_cast<uint32_t>(1 + drawn.size())},
       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, static_cast<uint32_t>(bound.size()) * AvatarPipeline::material_texture_count}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = set_count;
@@ -141,6 +146,7 @@ void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar
 
   std::vector<VkDescriptorSetLayout> layouts(bound.size(), pipeline.material_set_layout());
   layouts.push_back(pipeline.avatar_set_layout());
+  layouts.insert(layouts.end(), drawn.size(), pipeline.primitive_set_layout());
   std::vector<VkDescriptorSet> sets(layouts.size());
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool;
@@ -148,8 +154,9 @@ void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar
   alloc.pSetLayouts = layouts.data();
   vk_check(vkAllocateDescriptorSets(device.device(), &alloc, sets.data()),
            ("vkAllocateDescriptorSets (" + name + ")").c_str());
-  gpu.avatar_set = sets.back();
-  gpu.material_sets.assign(sets.begin(), sets.end() - 1);
+  gpu.material_sets.assign(sets.begin(), sets.begin() + std::ptrdiff_t(bound.size()));
+  gpu.avatar_set = sets[bound.size()];
+  for (size_t i = 0; i < drawn.size(); ++i) drawn[i]->streams_set = sets[bound.size() + 1 + i];
 
   std::vector<VkDescriptorImageInfo> images;
   images.reserve(bound.size() * AvatarPipeline::material_texture_count);
@@ -165,14 +172,19 @@ void bind_materials(Device& device, const AvatarPipeline& pipeline, const avatar
       w.pImageInfo = &images.back();
       writes.push_back(w);
     }
-  const VkDescriptorBufferInfo deltas{gpu.morph_deltas.get(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = gpu.avatar_set;
-  w.dstBinding = 0;
-  w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  w.pBufferInfo = &deltas;
-  writes.push_back(w);
+  std::vector<VkDescriptorBufferInfo> buffers;
+  buffers.reserve(1 + drawn.size());  // pointers into it are kept below
+  buffers.push_back({gpu.morph_deltas.get(), 0, VK_WHOLE_SIZE});
+  for (const GpuPrimitive* prim : drawn) buffers.push_back({prim->buffer.get(), 0, VK_WHOLE_SIZE});
+  for (size_t b = 0; b < buffers.size(); ++b) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = b == 0 ? gpu.avatar_set : drawn[b - 1]->streams_set;
+    w.dstBinding = 0;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    w.pBufferInfo = &buffers[b];
+    writes.push_back(w);
+  }
   vkUpdateDescriptorSets(device.device(), static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 

@@ -9,6 +9,7 @@ namespace mesen::render {
 
 const char* render_pass_name(RenderPass pass) {
   switch (pass) {
+    case RenderPass::skinning: return "skinning";
     case RenderPass::shadow: return "shadow";
     case RenderPass::colour: return "colour";
     case RenderPass::outline: return "outline";

@@ -54,6 +54,7 @@ struct Renderer::Frame {
   VkDescriptorSet light_set = VK_NULL_HANDLE;  // freed with the pool below
   AvatarFrameBuffers avatar;                    // its set too
   std::vector<AvatarDraw> avatar_draws;         // this frame's, for every view
+  std::vector<SkinJob> skin_jobs;               // this frame's, once for every pass and view
   std::unique_ptr<PassTimer> timer;             // with set_pass_timing(true)
   bool timed = false;                           // this slot's last frame was marked
 };
@@ -149,10 +150,10 @@ Renderer::Renderer(Device& device, Quality quality)
     : device_(device), quality_(quality), impl_(std::make_unique<Impl>(device, quality_settings(quality))) {
   const VkDevice d = device.device();
   // Per frame: the light set (light uniforms, views, shadow map) and the avatar set (them again,
-  // three storage buffers).
+  // four storage buffers).
   const VkDescriptorPoolSize pool_sizes[4] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * frames_in_flight},
                                               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * frames_in_flight},
-                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames_in_flight},
+                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * frames_in_flight},
                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * frames_in_flight}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 2 * frames_in_flight;
@@ -307,7 +308,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
                                  impl_->shadow_map.sampler()};
     WorldBounds bounds_world;
     f.avatar_draws = prepare_avatar_frame(device_, f.avatar, bindings, scene.avatars, impl_->avatars,
-                                          scene.punctual_lights, bounds_world);
+                                          scene.punctual_lights, bounds_world, f.skin_jobs);
     for (const MeshInstance& instance : scene.instances)
       bounds_world.add_transformed(instance.world_from_object, scene.meshes[instance.mesh].bounds_object);
 
@@ -340,6 +341,8 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
       if (!f.timer) f.timer = std::make_unique<PassTimer>(device_);
       f.timer->begin_frame(f.commands);
     }
+    record_skinning(f.commands, impl_->avatar_pipeline, f.avatar, f.skin_jobs);
+    mark(f, RenderPass::skinning);
     record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f);
     mark(f, RenderPass::shadow);
     record(f.commands, passes, views_offsets, f);

@@ -9,6 +9,7 @@
 #include "mesh.vert.h"
 #include "mtoon.frag.h"
 #include "pbr.frag.h"
+#include "skin.comp.h"
 
 namespace mesen::render {
 
@@ -18,6 +19,7 @@ std::span<const uint32_t> avatar_vert_spirv() { return avatar_vert; }
 std::span<const uint32_t> mtoon_frag_spirv() { return mtoon_frag; }
 std::span<const uint32_t> pbr_frag_spirv() { return pbr_frag; }
 std::span<const uint32_t> caster_frag_spirv() { return caster_frag; }
+std::span<const uint32_t> skin_comp_spirv() { return skin_comp; }
 
 UniqueShaderModule make_shader_module(VkDevice device, std::span<const uint32_t> spirv, const char* what) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};

@@ -179,6 +179,6 @@ mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x
                MATCH "render-bench on llvmpipe.*\n64x36 +full +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*\n64x36 +fast +[0-9.]+")
 # --json: one object per case and quality, the GPU's passes timed.
 mesen_cli_test(render_bench_json OK ${MESEN} render-bench --software --size 64x36 --frames 1 --quality fast --json
-               MATCH "^\\[\n  {\"view\": \"64x36\", \"width\": 64, \"height\": 36, \"layers\": 1, \"quality\": \"fast\", \"fps\": [0-9.]+, .*\"gpu_ms\": {\"shadow\": [0-9.]+, \"colour\": [0-9.]+.*}\n\\]")
+               MATCH "^\\[\n  {\"view\": \"64x36\", \"width\": 64, \"height\": 36, \"layers\": 1, \"quality\": \"fast\", \"fps\": [0-9.]+, .*\"gpu_ms\": {\"skinning\": [0-9.]+, \"shadow\": [0-9.]+, \"colour\": [0-9.]+.*}\n\\]")
 mesen_cli_test(render_bench_bad_quality FAILS ${MESEN} render-bench --quality best MATCH "--quality 'best': expected full or fast")
 set_tests_properties(cli.render_bench_small cli.render_bench_json PROPERTIES LABELS "cli;render")

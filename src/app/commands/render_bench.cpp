@@ -175,8 +175,11 @@ void run(const Args& args) {
       fmt::print("\nquality {}: {}x MSAA, {}² shadow map, {} shadow taps; stereo {}\n", render::quality_name(quality),
                  int(q.samples), q.shadow_map_px, q.shadow_kernel_radius ? "3x3" : "1",
                  renderer.stereo_mode() == render::StereoMode::multiview ? "by multiview" : "layer by layer");
-      fmt::print("{:<36} {:<5} {:>7} {:>9} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "view", "qual", "fps",
-                 "ms/frame", "CPU ms", "GPU ms", "shadow", "colour", "outline", "blend", "resolve");
+      std::string header = fmt::format("{:<36} {:<5} {:>7} {:>9} {:>7} {:>8}", "view", "qual", "fps", "ms/frame",
+                                       "CPU ms", "GPU ms");
+      for (size_t p = 0; p < render::render_pass_count; ++p)
+        header += fmt::format(" {:>8}", render::render_pass_name(render::RenderPass(p)));
+      fmt::print("{}\n", header);
     }
     for (const Case& c : cases) {
       results.push_back(run_case(device, renderer, models, scene.avatars, c, args.frames));
@@ -208,7 +211,8 @@ void add_render_bench_command(CLI::App& app) {
       "from the two-shot camera, at both quality levels unless --quality picks one. fps counts frames finished\n"
       "per wall-clock second with two frames in flight; CPU ms is the render thread's own CPU time a frame\n"
       "(posing, recording, submitting; waits for the GPU do not count); GPU ms per pass comes from timestamp\n"
-      "queries on a frame of its own (shadow map; then per view: opaque colour, outlines, blended, resolve).\n"
+      "queries on a frame of its own (skinning and the shadow map once; then per view: opaque colour with the\n"
+      "set's depth pre-pass, outlines, blended, resolve).\n"
       "Stereo is one two-layer target drawn by multiview, or layer by layer where the renderer's automatic mode\n"
       "says the device's multiview is not sound (lavapipe).");
   cmd->add_option("--size", args->size, "one size WIDTHxHEIGHT [px] only");

@@ -7,11 +7,12 @@
 
 namespace mesen::render {
 
-// The passes of a frame, in the order they run: the shadow map; then per view the opaque
-// surfaces (the set, the avatars), MToon's outlines, the blended surfaces, and the end of
-// rendering (MSAA resolve, layout changes, a stereo layer's copy).
-enum class RenderPass { shadow, colour, outline, blend, resolve };
-inline constexpr size_t render_pass_count = 5;
+// The passes of a frame, in the order they run: skinning (every avatar's vertices, once); the
+// shadow map; then per view the opaque surfaces (the set, the avatars, with the set's depth
+// pre-pass), MToon's outlines, the blended surfaces, and the end of rendering (MSAA resolve,
+// layout changes, a stereo layer's copy).
+enum class RenderPass { skinning, shadow, colour, outline, blend, resolve };
+inline constexpr size_t render_pass_count = 6;
 const char* render_pass_name(RenderPass pass);
 
 struct PassTimes {
