@@ -195,7 +195,8 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
           prim_world.add_transformed(joints[joint_base], prim.bounds_mesh);
           d.lights = lights_reaching(lights, prim_world);
           d.centre_world = 0.5f * (prim_world.min_m + prim_world.max_m);
-          d.fixed = true;
+          d.fixed = instance.fixed;
+          d.world_from_mesh = joints[joint_base];
         } else {
           d.lights = avatar_lights;
           d.centre_world = nodes.empty() ? glm::vec3(world_from_model[3]) : 0.5f * (nodes.min_m + nodes.max_m);
@@ -341,6 +342,28 @@ void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, con
   }
 }
 
+namespace {
+
+// FNV-1a over bytes.
+void mix_bytes(uint64_t& hash, const void* data, size_t bytes) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+}
+
+}  // namespace
+
+uint64_t static_shadow_key(const std::vector<AvatarDraw>& draws, const glm::mat4& light_clip_from_world) {
+  uint64_t hash = 14695981039346656037ull;
+  mix_bytes(hash, &light_clip_from_world, sizeof light_clip_from_world);
+  for (const AvatarDraw& d : draws) {
+    if (!d.fixed || d.blend || d.shading == AvatarShading::outline) continue;
+    const GpuPrimitive* primitive = d.primitive;
+    mix_bytes(hash, &primitive, sizeof primitive);
+    mix_bytes(hash, &d.world_from_mesh, sizeof d.world_from_mesh);
+  }
+  return hash;
+}
+
 void record_skinning(VkCommandBuffer commands, const AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                      std::span<const SkinJob> jobs) {
   if (jobs.empty()) return;
@@ -371,7 +394,7 @@ void record_skinning(VkCommandBuffer commands, const AvatarPipeline& pipeline, c
 }
 
 void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                                const std::vector<AvatarDraw>& draws, uint32_t views_offset) {
+                                const std::vector<AvatarDraw>& draws, uint32_t views_offset, Casters which) {
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
@@ -379,6 +402,7 @@ void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeli
   VkPipeline bound = VK_NULL_HANDLE;
   for (const AvatarDraw& d : draws) {
     if (d.blend || d.shading == AvatarShading::outline) continue;  // see-through, and the hull: no casters
+    if ((which == Casters::fixed && !d.fixed) || (which == Casters::moving && d.fixed)) continue;
     const VkPipeline p = pipeline.shadow_pipeline(d.masked);
     if (p != bound) {
       vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);

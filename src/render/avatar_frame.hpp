@@ -47,7 +47,10 @@ struct AvatarDraw {
   uint32_t features = 0;  // the material's MaterialFeature bits
   DrawLights lights;      // the punctual lights that reach it
   glm::vec3 centre_world{0.0f};  // of its bounds (its avatar's where it is skinned or morphed)
-  bool fixed = false;  // rigid and unmorphed: its depth can be drawn first (OpaqueOrder)
+  // Rigid and unmorphed, of a fixed instance (the set): its depth is drawn first (OpaqueOrder)
+  // and its shadow kept (the static shadow map).
+  bool fixed = false;
+  glm::mat4 world_from_mesh{1.0f};  // a rigid draw's place (the static shadow map's key)
   AvatarShading shading = AvatarShading::pbr;
   bool blend = false;
   bool masked = false;  // alphaMode MASK: casts through shaders/caster.frag
@@ -117,8 +120,14 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
                          uint32_t view_mask, std::span<const uint32_t> order = {});
 // Records the shadow casters among the draws (opaque and masked surfaces, not outlines) inside
-// the shadow map's rendering, reading the light's view at views_offset.
+// the shadow map's rendering, reading the light's view at views_offset: all of them, or only the
+// fixed ones (the static map), or only the moving ones (over the static map).
+enum class Casters { all, fixed, moving };
 void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                                const std::vector<AvatarDraw>& draws, uint32_t views_offset);
+                                const std::vector<AvatarDraw>& draws, uint32_t views_offset, Casters which);
+
+// What the static shadow map was drawn from: the fixed casters and their places, and the
+// light's projection. Equal keys, equal maps.
+uint64_t static_shadow_key(const std::vector<AvatarDraw>& draws, const glm::mat4& light_clip_from_world);
 
 }  // namespace mesen::render

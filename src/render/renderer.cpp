@@ -256,6 +256,7 @@ void Renderer::set_scene(const Scene& scene) {
   std::shared_ptr<GpuScene> old(std::move(impl_->scene));
   deletion_.defer([old]() mutable { old.reset(); });
   impl_->scene = std::move(next);
+  static_map_valid_ = false;
 }
 
 uint32_t Renderer::add_avatar(const avatar::AvatarModel& model) {
@@ -343,7 +344,8 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     }
     record_skinning(f.commands, impl_->avatar_pipeline, f.avatar, f.skin_jobs);
     mark(f, RenderPass::skinning);
-    record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f);
+    record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f,
+                  static_shadow_key(f.avatar_draws, shadow.clip_from_world));
     mark(f, RenderPass::shadow);
     record(f.commands, passes, views_offsets, f);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
@@ -395,18 +397,45 @@ VkResult Renderer::finish() {
   return VK_SUCCESS;
 }
 
-void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame) {
+void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame,
+                             uint64_t static_key) {
   // Cleared every frame even without shadows: the shaders' set binds the map in its read layout.
   const ShadowMap& map = impl_->shadow_map;
-  map.begin_rendering(commands);
-  if (draw_casters) {
-    const GpuScene& scene = *impl_->scene;
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.shadow_pipeline());
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1,
-                            &frame.light_set, 1, &views_offset);
-    for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
-    record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset);
+  if (!draw_casters) {
+    map.begin_rendering(commands);
+    map.end_rendering(commands);
+    return;
   }
+  const GpuScene& scene = *impl_->scene;
+  const VkPipelineLayout mesh_layout = impl_->pipeline.layout();
+  if (!static_shadow_cache_) {
+    map.begin_rendering(commands);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.shadow_pipeline());
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout, 0, 1, &frame.light_set, 1,
+                            &views_offset);
+    for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
+    record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
+                               Casters::all);
+    map.end_rendering(commands);
+    return;
+  }
+  // The fixed casters' map again only when it would differ from the one kept.
+  if (!static_map_valid_ || static_key != static_map_key_) {
+    map.begin_static_rendering(commands);
+    record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
+                               Casters::fixed);
+    map.end_static_rendering(commands);
+    static_map_key_ = static_key;
+    static_map_valid_ = true;
+    ++static_shadow_draws_;
+  }
+  map.begin_rendering_over_static(commands);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.shadow_pipeline());
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout, 0, 1, &frame.light_set, 1,
+                          &views_offset);
+  for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
+  record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
+                             Casters::moving);
   map.end_rendering(commands);
 }
 

@@ -20,9 +20,15 @@ void record_barrier(VkCommandBuffer commands, const VkImageMemoryBarrier2& barri
 ShadowMap::ShadowMap(Device& device, uint32_t size_px) : size_px_(size_px) {
   image_ = make_image(device,
                       {size_px, size_px, format,
-                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, VK_SAMPLE_COUNT_1_BIT,
-                       VK_IMAGE_ASPECT_DEPTH_BIT},
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                           VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                       VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT},
                       "shadow map " + std::to_string(size_px) + "²");
+  static_image_ = make_image(device,
+                             {size_px, size_px, format,
+                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT},
+                             "static shadow map " + std::to_string(size_px) + "²");
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   // Linear filtering with a compare op: each lookup is the bilinear weight of four texel tests
   // (Vulkan spec, "Depth Compare Operation"). Outside the map: the border depth 1, lit.
@@ -41,24 +47,31 @@ ShadowMap::ShadowMap(Device& device, uint32_t size_px) : size_px_(size_px) {
   sampler_ = UniqueSampler(device.device(), sampler);
 }
 
-void ShadowMap::begin_rendering(VkCommandBuffer commands) const {
-  // Last frame's contents are discarded; wait for the fragment shaders that read them.
+namespace {
+
+VkImageMemoryBarrier2 depth_barrier(VkImage image, VkImageLayout from, VkImageLayout to) {
   VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  b.dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  b.newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  b.oldLayout = from;
+  b.newLayout = to;
   b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image_.get();
+  b.image = image;
   b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  record_barrier(commands, b);
+  return b;
+}
 
+constexpr VkPipelineStageFlags2 depth_tests =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+constexpr VkAccessFlags2 depth_access =
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+
+}  // namespace
+
+void ShadowMap::begin(VkCommandBuffer commands, VkImageView view, VkAttachmentLoadOp load) const {
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = image_.view.get();
+  depth.imageView = view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.loadOp = load;
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -70,6 +83,67 @@ void ShadowMap::begin_rendering(VkCommandBuffer commands) const {
   const VkRect2D scissor{{0, 0}, {size_px_, size_px_}};
   vkCmdSetViewport(commands, 0, 1, &viewport);
   vkCmdSetScissor(commands, 0, 1, &scissor);
+}
+
+void ShadowMap::begin_rendering(VkCommandBuffer commands) const {
+  // Last frame's contents are discarded; wait for the fragment shaders that read them.
+  VkImageMemoryBarrier2 b = depth_barrier(image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  b.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  b.dstStageMask = depth_tests;
+  b.dstAccessMask = depth_access;
+  record_barrier(commands, b);
+  begin(commands, image_.view.get(), VK_ATTACHMENT_LOAD_OP_CLEAR);
+}
+
+void ShadowMap::begin_static_rendering(VkCommandBuffer commands) const {
+  // After the copies that read the last static map.
+  VkImageMemoryBarrier2 b =
+      depth_barrier(static_image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  b.dstStageMask = depth_tests;
+  b.dstAccessMask = depth_access;
+  record_barrier(commands, b);
+  begin(commands, static_image_.view.get(), VK_ATTACHMENT_LOAD_OP_CLEAR);
+}
+
+void ShadowMap::end_static_rendering(VkCommandBuffer commands) const {
+  vkCmdEndRendering(commands);
+  VkImageMemoryBarrier2 b = depth_barrier(static_image_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  b.srcStageMask = depth_tests;
+  b.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+  record_barrier(commands, b);
+}
+
+void ShadowMap::begin_rendering_over_static(VkCommandBuffer commands) const {
+  // Last frame's contents are replaced by the copy; wait for the fragment shaders that read them.
+  VkImageMemoryBarrier2 b = depth_barrier(image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  b.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  record_barrier(commands, b);
+  VkImageCopy2 region{VK_STRUCTURE_TYPE_IMAGE_COPY_2};
+  region.srcSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+  region.dstSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+  region.extent = {size_px_, size_px_, 1};
+  VkCopyImageInfo2 copy{VK_STRUCTURE_TYPE_COPY_IMAGE_INFO_2};
+  copy.srcImage = static_image_.get();
+  copy.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  copy.dstImage = image_.get();
+  copy.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  copy.regionCount = 1;
+  copy.pRegions = &region;
+  vkCmdCopyImage2(commands, &copy);
+  VkImageMemoryBarrier2 to_depth =
+      depth_barrier(image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  to_depth.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  to_depth.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  to_depth.dstStageMask = depth_tests;
+  to_depth.dstAccessMask = depth_access;
+  record_barrier(commands, to_depth);
+  begin(commands, image_.view.get(), VK_ATTACHMENT_LOAD_OP_LOAD);
 }
 
 void ShadowMap::end_rendering(VkCommandBuffer commands) const {

@@ -1,6 +1,7 @@
-// The one shadowing light's depth map: a D32 image drawn each frame from the directional light
+// The one shadowing light's depth map: a D32 image drawn each frame from the shadowing light
 // (shadow_fit.hpp) before the views, then sampled by the lit, PBR and MToon shaders through a
-// comparison sampler (each tap a bilinear 2×2 PCF; shaders/light.glsl takes 3×3 taps).
+// comparison sampler (each tap a bilinear 2×2 PCF; shaders/light.glsl takes 3×3 or one), and a
+// second one that keeps what static geometry casts.
 #pragma once
 
 #include "mesen/render/device.hpp"
@@ -30,10 +31,21 @@ class ShadowMap {
   // vkCmdEndRendering and the barrier that makes the depth visible to fragment shaders.
   void end_rendering(VkCommandBuffer commands) const;
 
+  // The static map: what the fixed casters (the set) leave, drawn only when they or the light's
+  // projection change. begin/end_static_rendering draw it (cleared, then the fixed casters);
+  // begin_rendering_over_static starts a frame's map as a copy of it instead of a clear, so the
+  // frame draws only the moving casters over it.
+  void begin_static_rendering(VkCommandBuffer commands) const;
+  void end_static_rendering(VkCommandBuffer commands) const;
+  void begin_rendering_over_static(VkCommandBuffer commands) const;
+
  private:
   uint32_t size_px_;
   Image image_;
+  Image static_image_;  // in TRANSFER_SRC_OPTIMAL between its renderings
   UniqueSampler sampler_;
+
+  void begin(VkCommandBuffer commands, VkImageView view, VkAttachmentLoadOp load) const;
 };
 
 }  // namespace mesen::render

@@ -24,3 +24,7 @@ target_link_libraries(show_golden_tests PRIVATE mesen_showrender mesen_render_go
 # Quality fast against full at 1280×720: PSNR ≥ 30 dB from every camera (label render).
 mesen_test(quality_psnr_tests render quality_psnr_test.cpp)
 target_link_libraries(quality_psnr_tests PRIVATE mesen_showrender)
+
+# The set's kept shadow map against one drawn afresh (label render).
+mesen_test(static_shadow_tests render static_shadow_test.cpp)
+target_link_libraries(static_shadow_tests PRIVATE mesen_showrender)

@@ -59,7 +59,8 @@ std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const Pos
 
 render::Scene upload_show(render::Renderer& renderer, const ShowModels& models, const std::vector<avatar::AvatarPose>& poses) {
   render::Scene scene;
-  scene.avatars.push_back({renderer.add_avatar(models.set.model), avatar::AvatarPose{}});
+  // The set never moves: the renderer keeps its shadow and draws its depth first (fixed).
+  scene.avatars.push_back({renderer.add_avatar(models.set.model), avatar::AvatarPose{}, true});
   for (size_t k = 0; k < models.avatars.size(); ++k)
     scene.avatars.push_back({renderer.add_avatar(models.avatars[k]), poses.at(k)});
   light_the_set(models.set, scene);

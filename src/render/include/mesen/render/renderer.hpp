@@ -74,6 +74,17 @@ class Renderer {
   // What waits for a frame's fence: vkWaitForFences, or a stand-in a test makes fail.
   using FenceWait = VkResult (*)(VkDevice, uint32_t, const VkFence*, VkBool32, uint64_t);
   void set_fence_wait(FenceWait wait) { fence_wait_ = wait; }
+
+  // The fixed instances' shadow (AvatarInstance::fixed: the set) kept in a map of its own and
+  // drawn again only when they, the shadowing light or the map's fit change; each frame then
+  // starts from a copy of it and draws the moving casters over it. On by default; off draws
+  // every caster every frame (the same map).
+  void set_static_shadow_cache(bool on) {
+    static_shadow_cache_ = on;
+    static_map_valid_ = false;
+  }
+  // How many times the static map has been drawn.
+  uint64_t static_shadow_draws() const { return static_shadow_draws_; }
   const std::string& last_error() const { return last_error_; }
   // From the next render on; stereo_mode() says what automatic chose on this device.
   void set_stereo_mode(StereoMode mode);
@@ -87,7 +98,8 @@ class Renderer {
  private:
   struct Frame;
   struct GpuScene;
-  void record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame);
+  void record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame,
+                     uint64_t static_key);
   void record_mesh(VkCommandBuffer commands, const MeshInstance& instance);
   void record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
               std::span<const uint32_t> views_offsets, const Frame& frame);
@@ -108,6 +120,10 @@ class Renderer {
   uint64_t frame_timeout_ns_ = 5'000'000'000u;
   FenceWait fence_wait_ = &vkWaitForFences;
   bool lost_ = false;
+  bool static_shadow_cache_ = true;
+  bool static_map_valid_ = false;
+  uint64_t static_map_key_ = 0;
+  uint64_t static_shadow_draws_ = 0;
 };
 
 }  // namespace mesen::render

@@ -37,6 +37,10 @@ struct MeshInstance {
 struct AvatarInstance {
   uint32_t avatar = 0;      // a handle from Renderer::add_avatar
   avatar::AvatarPose pose;  // pose.world_from_model places the avatar's root in the world
+  // Static geometry (the set): it does not move from frame to frame, so the renderer draws its
+  // rigid, unmorphed surfaces' depth first in every view and keeps their shadow map, drawing it
+  // again only when they, the light or the map's fit change (Renderer::set_static_shadow_cache).
+  bool fixed = false;
 };
 
 struct DirectionalLight {
