@@ -28,6 +28,7 @@ endforeach()
 
 add_library(mesen_render
   vk_check.cpp
+  barriers.cpp
   block_space.cpp
   memory.cpp
   device_choice.cpp

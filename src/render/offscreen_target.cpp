@@ -2,6 +2,8 @@
 // synchronization2 barriers, and readback (offscreen_target.hpp).
 #include "mesen/render/offscreen_target.hpp"
 
+#include "barriers.hpp"
+
 #include "mesen/render/vk_check.hpp"
 
 #include <cstring>
@@ -15,29 +17,6 @@ std::string size_text(const TargetDesc& d) {
   return std::to_string(d.width_px) + "x" + std::to_string(d.height_px) + " x" + std::to_string(d.samples) +
          (d.layers > 1 ? " (" + std::to_string(d.layers) + " layers)" : "");
 }
-
-VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                                    uint32_t first_layer, uint32_t layers) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, 1, first_layer, layers};
-  return b;
-}
-
-void record_barriers(VkCommandBuffer commands, const VkImageMemoryBarrier2* barriers, uint32_t count) {
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.imageMemoryBarrierCount = count;
-  dependency.pImageMemoryBarriers = barriers;
-  vkCmdPipelineBarrier2(commands, &dependency);
-}
-
-}  // namespace
-
-namespace {
 
 // The checks both constructors make.
 void check_desc(Device& device, const TargetDesc& desc) {
@@ -59,13 +38,13 @@ void check_desc(Device& device, const TargetDesc& desc) {
 
 }  // namespace
 
-OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_(desc), device_(&device) {
+OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc) : desc_(desc) {
   check_desc(device, desc);
   make_images(device, true);
 }
 
 OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc, const ExternalImage& output)
-    : desc_(desc), device_(&device) {
+    : desc_(desc) {
   check_desc(device, desc);
   final_layout_ = output.final_layout;
   if (output.image == VK_NULL_HANDLE) throw std::runtime_error("offscreen target " + size_text(desc) + ": the external image is null");
@@ -109,26 +88,24 @@ void OffscreenTarget::make_images(Device& device, bool own_output) {
     output_image_ = out.get();
     output_view_ = out.view.get();
   }
+  // Made up front, not on first use while a frame is recorded: a stereo target drawn layer by
+  // layer (renderer.hpp, StereoMode) draws each layer here first.
+  if (desc.layers > 1)
+    layer_scratch_ = std::make_unique<OffscreenTarget>(device, TargetDesc{desc.width_px, desc.height_px, desc.samples, 1});
 }
 
 void OffscreenTarget::begin_rendering_layer(VkCommandBuffer commands, const glm::vec4& clear_linear,
                                             uint32_t layer) const {
   (void)layer;
-  if (!layer_scratch_)
-    layer_scratch_ = std::make_unique<OffscreenTarget>(*device_, TargetDesc{desc_.width_px, desc_.height_px,
-                                                                            desc_.samples, 1});
   layer_scratch_->begin_rendering(commands, clear_linear);
 }
 
 void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t layer) const {
   layer_scratch_->end_rendering(commands);  // its output now TRANSFER_SRC, writes visible to transfers
   // The layer's earlier contents are replaced whole: wait for transfers that read it (readback).
-  VkImageMemoryBarrier2 to_dst = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, layer, 1);
-  to_dst.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  to_dst.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  to_dst.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  record_barriers(commands, &to_dst, 1);
+  record_barrier(commands, image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT},
+                                         {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, layer, 1));
   VkImageCopy region{};
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
@@ -136,13 +113,11 @@ void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t lay
   vkCmdCopyImage(commands, layer_scratch_->output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, output_image(),
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   // As end_rendering leaves a target: in its final layout, the copy visible to what reads it.
-  VkImageMemoryBarrier2 to_final = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, final_layout_, layer, 1);
-  to_final.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  to_final.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  to_final.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  to_final.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
-  record_barriers(commands, &to_final, 1);
+  record_barrier(commands, image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                         final_layout_, {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                                         {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                          VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT},
+                                         layer, 1));
 }
 
 void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4& clear_linear) const {
@@ -156,20 +131,20 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   const VkImage drawn = color_ ? color_->get() : output_image_;
   for (const VkImage image : {drawn, drawn != output_image_ ? output_image_ : VK_NULL_HANDLE}) {
     if (image == VK_NULL_HANDLE) continue;
-    VkImageMemoryBarrier2 b = image_barrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, first_layer, layer_count);
-    b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    b.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    b.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
-    barriers[count++] = b;
+    barriers[count++] = image_barrier(
+        image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT},
+        {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT},
+        first_layer, layer_count);
   }
-  VkImageMemoryBarrier2 d = image_barrier(depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, first_layer, layer_count);
-  d.srcStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  d.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  d.dstStageMask = d.srcStageMask;
-  d.dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  barriers[count++] = d;
+  const VkPipelineStageFlags2 depth_tests =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  barriers[count++] = image_barrier(
+      depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+      {depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+      {depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+      first_layer, layer_count);
   record_barriers(commands, barriers, count);
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -206,18 +181,41 @@ void OffscreenTarget::end_rendering(VkCommandBuffer commands) const {
   const uint32_t layer_count = desc_.layers;
   vkCmdEndRendering(commands);
   // Resolves count as colour attachment writes in the colour output stage (spec 8.8).
-  VkImageMemoryBarrier2 b = image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, final_layout_, first_layer, layer_count);
-  b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  b.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  if (final_layout_ == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) {
-    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-  } else {  // handed on (an XR compositor): visible to anything after this submission
-    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-  }
-  record_barriers(commands, &b, 1);
+  // Handed on (an XR compositor): visible to anything after this submission.
+  const Access after = final_layout_ == VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL
+                           ? Access{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}
+                           : Access{VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                    VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+  record_barrier(commands, image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, final_layout_,
+                                         {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                                         after, first_layer, layer_count));
+}
+
+void record_output_copy(VkCommandBuffer commands, const OffscreenTarget& target, uint32_t layer, VkBuffer buffer,
+                        VkDeviceSize offset) {
+  const TargetDesc& desc = target.desc();
+  const VkImageLayout final_layout = target.final_layout();
+  // An external image rests in its own layout: into TRANSFER_SRC for the copy and back.
+  const bool moves = final_layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  if (moves)
+    record_barrier(commands, image_barrier(target.output_image(), VK_IMAGE_ASPECT_COLOR_BIT, final_layout,
+                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                           {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT},
+                                           {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}, layer, 1));
+  VkBufferImageCopy region{};
+  region.bufferOffset = offset;
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
+  region.imageExtent = {desc.width_px, desc.height_px, 1};
+  vkCmdCopyImageToBuffer(commands, target.output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+  if (moves)
+    record_barrier(commands, image_barrier(target.output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, final_layout,
+                                           {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE},
+                                           {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT}, layer, 1));
+  record_memory_barrier(commands, {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                        {VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
 }
 
 RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32_t layer) {
@@ -227,39 +225,7 @@ RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32
                             std::to_string(desc.layers));
   const VkDeviceSize bytes = VkDeviceSize(desc.width_px) * desc.height_px * 4;
   Buffer staging = make_buffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "readback buffer");
-  const VkImageLayout final_layout = target.final_layout();
-  device.submit_and_wait([&](VkCommandBuffer commands) {
-    // An external image rests in its own layout: into TRANSFER_SRC for the copy and back.
-    VkImageMemoryBarrier2 to_src = image_barrier(target.output_image(), VK_IMAGE_ASPECT_COLOR_BIT, final_layout,
-                                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layer, 1);
-    to_src.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    to_src.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
-    to_src.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    to_src.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    if (final_layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) record_barriers(commands, &to_src, 1);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
-    region.imageExtent = {desc.width_px, desc.height_px, 1};
-    vkCmdCopyImageToBuffer(commands, target.output_image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1,
-                           &region);
-    if (final_layout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL) {
-      VkImageMemoryBarrier2 back = image_barrier(target.output_image(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, final_layout, layer, 1);
-      back.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-      back.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-      back.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
-      record_barriers(commands, &back, 1);
-    }
-    VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    to_host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.memoryBarrierCount = 1;
-    dependency.pMemoryBarriers = &to_host;
-    vkCmdPipelineBarrier2(commands, &dependency);
-  });
+  device.submit_and_wait([&](VkCommandBuffer commands) { record_output_copy(commands, target, layer, staging.get(), 0); });
   invalidate_for_host_reads(device, staging);
   RgbaImage image;
   image.width_px = desc.width_px;

@@ -1,21 +1,12 @@
 // Shadow map image, comparison sampler and its rendering barriers (shadow_map.hpp).
 #include "shadow_map.hpp"
 
+#include "barriers.hpp"
 #include "mesen/render/vk_check.hpp"
 
 #include <string>
 
 namespace mesen::render {
-namespace {
-
-void record_barrier(VkCommandBuffer commands, const VkImageMemoryBarrier2& barrier) {
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.imageMemoryBarrierCount = 1;
-  dependency.pImageMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(commands, &dependency);
-}
-
-}  // namespace
 
 ShadowMap::ShadowMap(Device& device, uint32_t size_px) : size_px_(size_px) {
   image_ = make_image(device,
@@ -50,14 +41,7 @@ ShadowMap::ShadowMap(Device& device, uint32_t size_px) : size_px_(size_px) {
 namespace {
 
 VkImageMemoryBarrier2 depth_barrier(VkImage image, VkImageLayout from, VkImageLayout to) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  return b;
+  return image_barrier(image, VK_IMAGE_ASPECT_DEPTH_BIT, from, to, {}, {});
 }
 
 constexpr VkPipelineStageFlags2 depth_tests =
@@ -148,18 +132,9 @@ void ShadowMap::begin_rendering_over_static(VkCommandBuffer commands) const {
 
 void ShadowMap::end_rendering(VkCommandBuffer commands) const {
   vkCmdEndRendering(commands);
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  b.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-  b.oldLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  b.newLayout = read_layout;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image_.get();
-  b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  record_barrier(commands, b);
+  record_barrier(commands, image_barrier(image_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                         read_layout, {depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+                                         {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT}));
 }
 
 }  // namespace mesen::render

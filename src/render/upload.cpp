@@ -1,6 +1,8 @@
 // Staged and in-place uploads (upload.hpp).
 #include "upload.hpp"
 
+#include "barriers.hpp"
+
 #include "mip_chain.hpp"
 
 #include <algorithm>
@@ -23,19 +25,13 @@ Buffer upload_buffer(Device& device, std::span<const std::byte> bytes, VkBufferU
   device.submit_and_wait([&](VkCommandBuffer commands) {
     const VkBufferCopy region{0, 0, size};
     vkCmdCopyBuffer(commands, staging.get(), buffer.get(), 1, &region);
-    // Later submissions read it as vertices, indices and storage: a barrier here covers them
-    // (submission order carries it, spec 7.4 "Execution and Memory Dependencies").
-    VkMemoryBarrier2 to_readers{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    to_readers.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_readers.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_readers.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
-                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    to_readers.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
-                               VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT;
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.memoryBarrierCount = 1;
-    dependency.pMemoryBarriers = &to_readers;
-    vkCmdPipelineBarrier2(commands, &dependency);
+    // Later submissions read it as vertices, indices and storage (skin.comp too): a barrier here
+    // covers them (submission order carries it, spec 7.4 "Execution and Memory Dependencies").
+    record_memory_barrier(commands, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                          {VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
+                               VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT});
   });
   return buffer;
 }
@@ -68,33 +64,16 @@ Image upload_rgba8_image(Device& device, uint32_t width_px, uint32_t height_px, 
     std::memcpy(out + regions[l].bufferOffset, below[l - 1].rgba.data(), below[l - 1].rgba.size());
   flush_host_writes(device, staging);
   device.submit_and_wait([&](VkCommandBuffer commands) {
-    VkImageMemoryBarrier2 to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    to_dst.srcStageMask = VK_PIPELINE_STAGE_2_NONE;
-    to_dst.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_dst.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_dst.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    to_dst.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_dst.image = image.get();
-    to_dst.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.imageMemoryBarrierCount = 1;
-    dependency.pImageMemoryBarriers = &to_dst;
-    vkCmdPipelineBarrier2(commands, &dependency);
-
+    record_barrier(commands, image_barrier(image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, {VK_PIPELINE_STAGE_2_NONE},
+                                           {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, 0, 1, levels));
     vkCmdCopyBufferToImage(commands, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            static_cast<uint32_t>(regions.size()), regions.data());
-
-    VkImageMemoryBarrier2 to_read = to_dst;
-    to_read.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_read.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_read.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-    to_read.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-    to_read.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    to_read.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    dependency.pImageMemoryBarriers = &to_read;
-    vkCmdPipelineBarrier2(commands, &dependency);
+    record_barrier(commands, image_barrier(image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                           {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                                           {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                                           0, 1, levels));
   });
   return image;
 }

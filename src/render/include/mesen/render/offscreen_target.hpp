@@ -67,8 +67,8 @@ class OffscreenTarget {
   void end_rendering(VkCommandBuffer commands) const;
   // The same for one layer of a stereo target on its own (viewMask 0), for drivers whose
   // multiview is not to be trusted (renderer.hpp, StereoMode): drawn into a one-layer scratch
-  // target (made on first use) and copied into the layer, because lavapipe also resolves MSAA
-  // into layer 0 whatever layer the resolve view names.
+  // target (made with the stereo target) and copied into the layer, because lavapipe also
+  // resolves MSAA into layer 0 whatever layer the resolve view names.
   void begin_rendering_layer(VkCommandBuffer commands, const glm::vec4& clear_linear, uint32_t layer) const;
   void end_rendering_layer(VkCommandBuffer commands, uint32_t layer) const;
 
@@ -84,8 +84,7 @@ class OffscreenTarget {
   VkImage output_image_ = VK_NULL_HANDLE;
   VkImageView output_view_ = VK_NULL_HANDLE;
   VkImageLayout final_layout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  Device* device_ = nullptr;
-  mutable std::unique_ptr<OffscreenTarget> layer_scratch_;  // one layer, for begin_rendering_layer
+  std::unique_ptr<OffscreenTarget> layer_scratch_;  // one layer, for begin_rendering_layer (stereo only)
 };
 
 // Copies the output to the host (after the frames that drew it have finished), from and back to
@@ -94,5 +93,10 @@ class OffscreenTarget {
 RgbaImage read_rgba8(Device& device, const OffscreenTarget& target);
 // One layer of the output (throws std::out_of_range past the last).
 RgbaImage read_rgba8_layer(Device& device, const OffscreenTarget& target, uint32_t layer);
+// Records the copy of one layer of the output into `buffer` at `offset` (tightly packed RGBA8)
+// and makes it visible to the host once the submission has finished; the output is left in its
+// final layout. What read_rgba8_layer and FrameReadback record.
+void record_output_copy(VkCommandBuffer commands, const OffscreenTarget& target, uint32_t layer, VkBuffer buffer,
+                        VkDeviceSize offset);
 
 }  // namespace mesen::render
