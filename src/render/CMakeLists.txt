@@ -56,6 +56,7 @@ add_library(mesen_render
   light_cull.cpp
   quality.cpp
   pass_timer.cpp
+  frame_readback.cpp
   ${MESEN_SHADER_HEADERS}
 )
 target_include_directories(mesen_render PUBLIC include PRIVATE ${MESEN_SHADER_OUT})

@@ -17,6 +17,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <optional>
@@ -56,6 +57,7 @@ struct Renderer::Frame {
   std::vector<AvatarDraw> avatar_draws;         // this frame's, for every view
   std::vector<SkinJob> skin_jobs;               // this frame's, once for every pass and view
   std::unique_ptr<PassTimer> timer;             // with set_pass_timing(true)
+  uint64_t number = 0;                          // of the frame last submitted here
   bool timed = false;                           // this slot's last frame was marked
 };
 
@@ -280,7 +282,25 @@ VkResult Renderer::render_stereo(const View& left, const View& right, const Offs
   return render(eyes);
 }
 
-VkResult Renderer::render(std::span<const ViewTarget> views) {
+uint64_t Renderer::completed_frame() {
+  for (const Frame& f : impl_->frames)
+    if (f.submitted && f.number > frames_completed_ && vkGetFenceStatus(device_.device(), f.done.get()) == VK_SUCCESS)
+      frames_completed_ = f.number;
+  return frames_completed_;
+}
+
+VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameReadback* const> readbacks) {
+  const uint64_t number = frames_submitted_ + 1;
+  // Any failure before the submission frees the readback slots this frame took.
+  struct CancelReadbacks {
+    std::span<FrameReadback* const> readbacks;
+    uint64_t number;
+    bool submitted = false;
+    ~CancelReadbacks() {
+      if (!submitted)
+        for (FrameReadback* r : readbacks) r->cancel(number);
+    }
+  } cancel{readbacks, number};
   try {
     std::vector<RenderPassViews> passes = group_into_passes(views);
     if (stereo_mode_ == StereoMode::layer_by_layer) passes = split_into_layers(passes);
@@ -293,6 +313,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
       if (const VkResult r = wait_for(done, "vkWaitForFences (frame)"); r != VK_SUCCESS) return r;
       vk_check(vkResetFences(d, 1, &done), "vkResetFences (frame)");
       f.submitted = false;
+      frames_completed_ = std::max(frames_completed_, f.number);
       collect_pass_times(f);
     }
     deletion_.begin_frame(frame_slot_);
@@ -348,6 +369,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
                   static_shadow_key(f.avatar_draws, shadow.clip_from_world));
     mark(f, RenderPass::shadow);
     record(f.commands, passes, views_offsets, f);
+    for (FrameReadback* readback : readbacks) readback->record(f.commands, number);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 
     VkCommandBufferSubmitInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -357,6 +379,9 @@ VkResult Renderer::render(std::span<const ViewTarget> views) {
     submit.pCommandBufferInfos = &command_info;
     vk_check(device_.submit(submit, done), "vkQueueSubmit2 (frame)");
     f.submitted = true;
+    f.number = number;
+    frames_submitted_ = number;
+    cancel.submitted = true;
     return VK_SUCCESS;
   } catch (const VulkanError& e) {
     last_error_ = e.what();
@@ -391,6 +416,7 @@ VkResult Renderer::finish() {
     if (const VkResult r = wait_for(done, "vkWaitForFences (finish)"); r != VK_SUCCESS) return r;
     vkResetFences(device_.device(), 1, &done);
     f.submitted = false;
+    frames_completed_ = std::max(frames_completed_, f.number);
     collect_pass_times(f);
   }
   deletion_.flush_all();

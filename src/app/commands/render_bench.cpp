@@ -12,6 +12,7 @@
 
 #include "commands/commands.hpp"
 #include "mesen/render/device.hpp"
+#include "mesen/render/frame_readback.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/quality.hpp"
 #include "mesen/render/renderer.hpp"
@@ -41,6 +42,7 @@ struct CaseView {
 struct Case {
   std::string name;
   std::vector<CaseView> views;
+  bool read_back_program = false;  // the first view's frames to the host, as the recorder takes them
 };
 
 struct Result {
@@ -64,7 +66,7 @@ void check(render::Renderer& renderer, VkResult r) {
 // The show's case: the program, both eyes of one performer and four operator previews drawn
 // from one prepared world each frame.
 Case show_case() {
-  Case c{"show: 1280x720 + stereo + 4x320x180", {{{1280, 720}, 1}, {{1512, 1680}, 2}}};
+  Case c{"show: 1280x720 + stereo + 4x320x180", {{{1280, 720}, 1}, {{1512, 1680}, 2}}, true};
   for (int k = 0; k < 4; ++k) c.views.push_back({{320, 180}, 1});
   return c;
 }
@@ -87,19 +89,36 @@ Result run_case(render::Device& device, render::Renderer& renderer, const ShowMo
       views.push_back({view, targets.back().get()});
     }
   }
+  // The program read back through a ring, as the recorder will: taken when finished, never waited for.
+  std::optional<render::FrameReadback> ring;
+  if (c.read_back_program) ring.emplace(device, *targets.front());
+  std::vector<render::FrameReadback*> readbacks;
+  if (ring) readbacks.push_back(&*ring);
+  auto take_finished = [&] {
+    if (!ring) return;
+    while (ring->take(renderer.completed_frame())) {
+
+      ring->release();
+    }
+  };
   renderer.set_pass_timing(false);
-  for (int k = 0; k < 3; ++k) check(renderer, renderer.render(views));  // warm-up: pipelines, caches
+  for (int k = 0; k < 3; ++k) check(renderer, renderer.render(views, readbacks));  // warm-up: pipelines, caches
   check(renderer, renderer.finish());
+  take_finished();
   double cpu_s = 0.0;
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < frames; ++k) {
     const double cpu_before_s = thread_cpu_s();
     // A live show poses every avatar every frame: hand the poses over again each time.
     if (!renderer.set_avatars(avatars)) throw std::runtime_error(renderer.last_error());
-    check(renderer, renderer.render(views));
+    check(renderer, renderer.render(views, readbacks));
+    take_finished();
     cpu_s += thread_cpu_s() - cpu_before_s;
   }
   check(renderer, renderer.finish());
+  take_finished();
+  if (ring && ring->dropped() > 0)
+    fmt::print(stderr, "render-bench: {} of the program's frames dropped by the readback ring\n", ring->dropped());
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The passes' times from frames of their own: a timestamp costs lavapipe a flush, which the
   // frame rate above should not pay.
@@ -207,7 +226,8 @@ void add_render_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render-bench", "Frames per second drawing the set with two avatars");
   cmd->footer(
       "Without --size, --stereo or --show: 1280x720, 1920x1080, stereo 2x1512x1680 (the Vive's per-eye size) and\n"
-      "the show (a 1280x720 program, a stereo pair and four 320x180 previews drawn from one prepared world), all\n"
+      "the show (a 1280x720 program read back to the host as a recorder would, a stereo pair and four 320x180\n"
+      "previews, drawn from one prepared world), all\n"
       "from the two-shot camera, at both quality levels unless --quality picks one. fps counts frames finished\n"
       "per wall-clock second with two frames in flight; CPU ms is the render thread's own CPU time a frame\n"
       "(posing, recording, submitting; waits for the GPU do not count); GPU ms per pass comes from timestamp\n"

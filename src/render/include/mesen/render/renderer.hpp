@@ -7,6 +7,7 @@
 
 #include "mesen/render/deletion_queue.hpp"
 #include "mesen/render/device.hpp"
+#include "mesen/render/frame_readback.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/pass_times.hpp"
 #include "mesen/render/quality.hpp"
@@ -59,7 +60,14 @@ class Renderer {
   // call's result with last_error() saying which call.
   // A stereo target needs exactly one view per layer; views that break that fail the frame
   // (VK_ERROR_UNKNOWN, last_error() naming the view) before anything is recorded.
-  VkResult render(std::span<const ViewTarget> views);
+  // `readbacks`: targets of this frame whose pictures go to the host (the recorder), each copied
+  // into a free slot of its ring after the frame's passes, or dropped and counted when it has
+  // none; FrameReadback::take hands them over once completed_frame() says the frame is done.
+  VkResult render(std::span<const ViewTarget> views, std::span<FrameReadback* const> readbacks = {});
+  // The number of the last frame submitted (the first is 1), and of the last known finished on
+  // the GPU: asks the frames' fences without waiting.
+  uint64_t submitted_frame() const { return frames_submitted_; }
+  uint64_t completed_frame();
   // One frame of one stereo target (two layers): left into layer 0, right into layer 1.
   VkResult render_stereo(const View& left, const View& right, const OffscreenTarget& target);
   // Waits for every submitted frame (before reading a target back).
@@ -124,6 +132,8 @@ class Renderer {
   bool static_map_valid_ = false;
   uint64_t static_map_key_ = 0;
   uint64_t static_shadow_draws_ = 0;
+  uint64_t frames_submitted_ = 0;
+  uint64_t frames_completed_ = 0;
 };
 
 }  // namespace mesen::render
