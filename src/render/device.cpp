@@ -73,6 +73,8 @@ InstanceRecipe::InstanceRecipe(const DeviceOptions& options)
     extension_names_.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
   for (const std::string& e : extension_names_) extensions_.push_back(e.c_str());
+  app_.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
+  info_.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
   app_.pApplicationName = app_name_.c_str();
   app_.pEngineName = "mesen";
   app_.apiVersion = VK_API_VERSION_1_3;
@@ -86,6 +88,10 @@ InstanceRecipe::InstanceRecipe(const DeviceOptions& options)
 DeviceRecipe::DeviceRecipe(uint32_t queue_family, const std::vector<std::string>& extensions)
     : extension_names_(extensions) {
   for (const std::string& e : extension_names_) extensions_.push_back(e.c_str());
+  queue_.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
+  features11_.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES;
+  features13_.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
+  info_.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
   queue_.queueFamilyIndex = queue_family;
   queue_.queueCount = 1;
   queue_.pQueuePriorities = &priority_;

@@ -96,10 +96,7 @@ Result run_case(render::Device& device, render::Renderer& renderer, const ShowMo
   if (ring) readbacks.push_back(&*ring);
   auto take_finished = [&] {
     if (!ring) return;
-    while (ring->take(renderer.completed_frame())) {
-
-      ring->release();
-    }
+    while (ring->take(renderer.completed_frame())) ring->release();
   };
   renderer.set_pass_timing(false);
   for (int k = 0; k < 3; ++k) check(renderer, renderer.render(views, readbacks));  // warm-up: pipelines, caches

@@ -52,8 +52,8 @@ class InstanceRecipe {
   std::string app_name_;
   std::vector<std::string> extension_names_;
   std::vector<const char*> layers_, extensions_;
-  VkApplicationInfo app_{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-  VkInstanceCreateInfo info_{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  VkApplicationInfo app_{};  // sType set by the constructor
+  VkInstanceCreateInfo info_{};  // sType set by the constructor
 };
 
 // The VkDeviceCreateInfo the renderer needs on one queue of queue_family: dynamicRendering,
@@ -70,10 +70,10 @@ class DeviceRecipe {
   float priority_ = 1.0f;
   std::vector<std::string> extension_names_;
   std::vector<const char*> extensions_;
-  VkDeviceQueueCreateInfo queue_{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  VkPhysicalDeviceVulkan11Features features11_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
-  VkPhysicalDeviceVulkan13Features features13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkDeviceCreateInfo info_{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  VkDeviceQueueCreateInfo queue_{};  // sType set by the constructor
+  VkPhysicalDeviceVulkan11Features features11_{};  // sType set by the constructor
+  VkPhysicalDeviceVulkan13Features features13_{};  // sType set by the constructor
+  VkDeviceCreateInfo info_{};  // sType set by the constructor
 };
 
 // The first queue family with graphics, or -1.
