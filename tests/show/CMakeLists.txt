@@ -28,3 +28,7 @@ target_link_libraries(quality_psnr_tests PRIVATE mesen_showrender)
 # The set's kept shadow map against one drawn afresh (label render).
 mesen_test(static_shadow_tests render static_shadow_test.cpp)
 target_link_libraries(static_shadow_tests PRIVATE mesen_showrender)
+
+# One prepared world drawn from three cameras against three frames of one (label render).
+mesen_test(many_views_tests render many_views_test.cpp)
+target_link_libraries(many_views_tests PRIVATE mesen_showrender)
