@@ -108,17 +108,25 @@ GpuMaterial gpu_material(const avatar::Material& m, const avatar::MaterialColors
   return g;
 }
 
-std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
-                                             std::span<const AvatarInstance> instances,
-                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
-                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world,
-                                             std::vector<SkinJob>& jobs) {
+void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
+                          std::span<const AvatarInstance> instances,
+                          const std::vector<std::unique_ptr<GpuAvatar>>& avatars, std::span<const PunctualLight> lights,
+                          WorldBounds& bounds_world, std::vector<AvatarDraw>& draws, std::vector<SkinJob>& jobs) {
   jobs.clear();
   uint32_t skinned_count = 0;
-  std::vector<glm::mat4> joints;
-  std::vector<ActiveMorph> morphs;
-  std::vector<GpuMaterial> materials;
-  std::vector<AvatarDraw> opaque, outlines, blended;
+  // The slot's own vectors, cleared: their capacity stays, so a frame like the last allocates
+  // nothing here.
+  AvatarFrameBuffers::Scratch& scratch = frame.scratch;
+  std::vector<glm::mat4>& joints = scratch.joints;
+  std::vector<ActiveMorph>& morphs = scratch.morphs;
+  std::vector<GpuMaterial>& materials = scratch.materials;
+  std::vector<AvatarDraw>& opaque = scratch.opaque;
+  std::vector<AvatarDraw>& outlines = scratch.outlines;
+  std::vector<AvatarDraw>& blended = scratch.blended;
+  for (auto* v : {&opaque, &outlines, &blended}) v->clear();
+  joints.clear();
+  morphs.clear();
+  materials.clear();
   for (const AvatarInstance& instance : instances) {
     const GpuAvatar& gpu = *avatars[instance.avatar];
     const avatar::AvatarModel& model = gpu.model;
@@ -135,7 +143,8 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
     }
     const DrawLights avatar_lights = lights_reaching(lights, nodes);
 
-    std::vector<uint32_t> skin_base(model.skins.size());
+    std::vector<uint32_t>& skin_base = scratch.skin_base;
+    skin_base.assign(model.skins.size(), 0u);
     for (size_t s = 0; s < model.skins.size(); ++s) {
       skin_base[s] = static_cast<uint32_t>(joints.size());
       for (const glm::mat4& model_from_bind : pose.model_from_bind[s]) joints.push_back(world_from_model * model_from_bind);
@@ -234,9 +243,9 @@ std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers&
   }
   // Blended surfaces last, over everything opaque (glTF 2.0 §3.9.5); among themselves in
   // instance and primitive order (no depth sort yet).
-  opaque.insert(opaque.end(), outlines.begin(), outlines.end());
-  opaque.insert(opaque.end(), blended.begin(), blended.end());
-  return opaque;
+  draws.assign(opaque.begin(), opaque.end());
+  draws.insert(draws.end(), outlines.begin(), outlines.end());
+  draws.insert(draws.end(), blended.begin(), blended.end());
 }
 
 namespace {

@@ -17,16 +17,6 @@
 
 namespace mesen::render {
 
-// One frame slot's avatar data: host-visible storage buffers that grow when a frame needs more,
-// and the set 0 that binds them with the frame's light uniforms.
-struct AvatarFrameBuffers {
-  Buffer joints;     // mat4 world_from_bind per joint slot
-  Buffer morphs;     // ActiveMorph per active target
-  Buffer materials;  // GpuMaterial per material of every instance
-  Buffer skinned;    // SkinnedVertex per vertex of every drawn primitive, written by skin.comp
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  bool set_written = false;
-};
 
 // One primitive of one posed avatar for skin.comp (record_skinning): once a frame, whatever
 // passes and views draw it.
@@ -58,6 +48,25 @@ struct AvatarDraw {
   bool depth_write = true;
 };
 
+// One frame slot's avatar data: host-visible storage buffers that grow when a frame needs more,
+// and the set 0 that binds them with the frame's light uniforms.
+struct AvatarFrameBuffers {
+  Buffer joints;     // mat4 world_from_bind per joint slot
+  Buffer morphs;     // ActiveMorph per active target
+  Buffer materials;  // GpuMaterial per material of every instance
+  Buffer skinned;    // SkinnedVertex per vertex of every drawn primitive, written by skin.comp
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  bool set_written = false;
+  // What prepare_avatar_frame builds each frame, kept so that it allocates only when it grows.
+  struct Scratch {
+    std::vector<glm::mat4> joints;
+    std::vector<ActiveMorph> morphs;
+    std::vector<GpuMaterial> materials;
+    std::vector<AvatarDraw> opaque, outlines, blended;
+    std::vector<uint32_t> skin_base;
+  } scratch;
+};
+
 // The GpuMaterial of a material with the pose's colours (expressions' material colour binds).
 GpuMaterial gpu_material(const avatar::Material& material, const avatar::MaterialColors& colors);
 
@@ -76,12 +85,12 @@ struct FrameBindings {
 // bounds_world grows round every posed avatar (its nodes, padded for the flesh round them), for
 // fitting the shadow map. Each draw lists the lights that reach it (light_cull.hpp): a rigid,
 // unmorphed primitive by its own bounds, any other by its avatar's.
-// `jobs` gets the frame's skinning work, one per drawn primitive of each instance.
-std::vector<AvatarDraw> prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
-                                             std::span<const AvatarInstance> instances,
-                                             const std::vector<std::unique_ptr<GpuAvatar>>& avatars,
-                                             std::span<const PunctualLight> lights, WorldBounds& bounds_world,
-                                             std::vector<SkinJob>& jobs);
+// `draws` gets the frame's draws in recording order, `jobs` its skinning work, one per drawn
+// primitive of each instance (both replaced; their capacity reused).
+void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const FrameBindings& bindings,
+                          std::span<const AvatarInstance> instances,
+                          const std::vector<std::unique_ptr<GpuAvatar>>& avatars, std::span<const PunctualLight> lights,
+                          WorldBounds& bounds_world, std::vector<AvatarDraw>& draws, std::vector<SkinJob>& jobs);
 
 // Records the skinning of every job (compute, outside any rendering) and the barrier that makes
 // the skinned vertices visible to the vertex input of every pass after it.

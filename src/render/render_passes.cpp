@@ -6,52 +6,42 @@
 
 namespace mesen::render {
 
-std::vector<RenderPassViews> group_into_passes(std::span<const ViewTarget> views) {
-  std::vector<RenderPassViews> passes;
-  std::vector<uint32_t> filled;  // per pass: a bit per layer given a view
+void group_into_passes(std::span<const ViewTarget> views, bool layer_by_layer, std::vector<RenderPassViews>& passes) {
+  passes.clear();
   for (size_t i = 0; i < views.size(); ++i) {
     const ViewTarget& vt = views[i];
-    const std::string name = "Renderer::render: view " + std::to_string(i);
-    if (vt.target == nullptr) throw std::invalid_argument(name + " has no target");
+    // Built only for an error: a frame builds no strings.
+    auto name = [i] { return "Renderer::render: view " + std::to_string(i); };
+    if (vt.target == nullptr) throw std::invalid_argument(name() + " has no target");
     const uint32_t layers = vt.target->desc().layers;
     if (layers == 1) {
-      passes.push_back({vt.target, {vt.view, View{}}, 1});
-      filled.push_back(1);
+      passes.push_back({vt.target, {vt.view, View{}}, 1, -1, 1});
       continue;
     }
     const uint32_t layer = vt.view.target_layer;
     if (layer >= layers)
-      throw std::invalid_argument(name + " names layer " + std::to_string(layer) + " of a target with " +
+      throw std::invalid_argument(name() + " names layer " + std::to_string(layer) + " of a target with " +
                                   std::to_string(layers));
     size_t p = 0;
     while (p < passes.size() && passes[p].target != vt.target) ++p;
-    if (p == passes.size()) {
-      passes.push_back({vt.target, {}, layers});
-      filled.push_back(0);
-    }
-    if (filled[p] & (1u << layer))
-      throw std::invalid_argument(name + " names layer " + std::to_string(layer) + ", which another view has");
+    if (p == passes.size()) passes.push_back({vt.target, {}, layers, -1, 0});
+    if (passes[p].filled & (1u << layer))
+      throw std::invalid_argument(name() + " names layer " + std::to_string(layer) + ", which another view has");
     passes[p].views[layer] = vt.view;
-    filled[p] |= 1u << layer;
+    passes[p].filled |= 1u << layer;
   }
-  for (size_t p = 0; p < passes.size(); ++p)
-    if (filled[p] != (1u << passes[p].view_count) - 1u)
+  for (const RenderPassViews& pass : passes)
+    if (pass.filled != (1u << pass.view_count) - 1u)
       throw std::invalid_argument("Renderer::render: a stereo target has a view for layer " +
-                                  std::string(filled[p] & 1u ? "0" : "1") + " only; it needs one for each");
-  return passes;
-}
-
-std::vector<RenderPassViews> split_into_layers(std::span<const RenderPassViews> passes) {
-  std::vector<RenderPassViews> split;
-  for (const RenderPassViews& p : passes) {
-    if (p.view_count == 1) {
-      split.push_back(p);
-      continue;
-    }
-    for (uint32_t layer = 0; layer < p.view_count; ++layer)
-      split.push_back({p.target, {p.views[layer], View{}}, 1, int(layer)});
+                                  std::string(pass.filled & 1u ? "0" : "1") + " only; it needs one for each");
+  if (!layer_by_layer) return;
+  // Each stereo pass becomes one pass per layer, in place (from the back, so indices hold).
+  for (size_t p = passes.size(); p-- > 0;) {
+    if (passes[p].view_count == 1) continue;
+    const RenderPassViews stereo = passes[p];
+    passes[p] = {stereo.target, {stereo.views[0], View{}}, 1, 0, 1};
+    passes.insert(passes.begin() + std::ptrdiff_t(p) + 1, {stereo.target, {stereo.views[1], View{}}, 1, 1, 1});
   }
-  return split;
 }
 
 }  // namespace mesen::render

@@ -74,6 +74,8 @@ struct Renderer::Impl {
   std::array<Frame, frames_in_flight> frames;
   std::unique_ptr<GpuScene> scene;
   OpaqueOrder draw_order;  // one pass's opaque draws (reused)
+  std::vector<RenderPassViews> passes;   // this frame's (reused)
+  std::vector<uint32_t> views_offsets;   // per pass (reused)
 };
 
 namespace {
@@ -302,8 +304,8 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
     }
   } cancel{readbacks, number};
   try {
-    std::vector<RenderPassViews> passes = group_into_passes(views);
-    if (stereo_mode_ == StereoMode::layer_by_layer) passes = split_into_layers(passes);
+    std::vector<RenderPassViews>& passes = impl_->passes;
+    group_into_passes(views, stereo_mode_ == StereoMode::layer_by_layer, passes);
     frame_slot_ = (frame_slot_ + 1) % frames_in_flight;
     Frame& f = impl_->frames[frame_slot_];
     const VkDevice d = device_.device();
@@ -319,7 +321,8 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
     deletion_.begin_frame(frame_slot_);
 
     const GpuScene& scene = *impl_->scene;
-    std::vector<uint32_t> views_offsets;
+    std::vector<uint32_t>& views_offsets = impl_->views_offsets;
+    views_offsets.clear();
     for (size_t p = 0; p < passes.size(); ++p) {
       const TargetDesc& desc = passes[p].target->desc();
       views_offsets.push_back(f.views->write(static_cast<uint32_t>(p),
@@ -329,8 +332,8 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
     const FrameBindings bindings{&f.light, &f.views->buffer(), f.views->slot_bytes(), impl_->shadow_map.view(),
                                  impl_->shadow_map.sampler()};
     WorldBounds bounds_world;
-    f.avatar_draws = prepare_avatar_frame(device_, f.avatar, bindings, scene.avatars, impl_->avatars,
-                                          scene.punctual_lights, bounds_world, f.skin_jobs);
+    prepare_avatar_frame(device_, f.avatar, bindings, scene.avatars, impl_->avatars, scene.punctual_lights,
+                         bounds_world, f.avatar_draws, f.skin_jobs);
     for (const MeshInstance& instance : scene.instances)
       bounds_world.add_transformed(instance.world_from_object, scene.meshes[instance.mesh].bounds_object);
 
@@ -432,36 +435,28 @@ void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32
     map.end_rendering(commands);
     return;
   }
-  const GpuScene& scene = *impl_->scene;
-  const VkPipelineLayout mesh_layout = impl_->pipeline.layout();
-  if (!static_shadow_cache_) {
+  Casters which = Casters::all;
+  if (static_shadow_cache_) {
+    // The fixed casters' map again only when it would differ from the one kept.
+    if (!static_map_valid_ || static_key != static_map_key_) {
+      map.begin_static_rendering(commands);
+      record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
+                                 Casters::fixed);
+      map.end_static_rendering(commands);
+      static_map_key_ = static_key;
+      static_map_valid_ = true;
+      ++static_shadow_draws_;
+    }
+    map.begin_rendering_over_static(commands);
+    which = Casters::moving;
+  } else {
     map.begin_rendering(commands);
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.shadow_pipeline());
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout, 0, 1, &frame.light_set, 1,
-                            &views_offset);
-    for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
-    record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
-                               Casters::all);
-    map.end_rendering(commands);
-    return;
   }
-  // The fixed casters' map again only when it would differ from the one kept.
-  if (!static_map_valid_ || static_key != static_map_key_) {
-    map.begin_static_rendering(commands);
-    record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
-                               Casters::fixed);
-    map.end_static_rendering(commands);
-    static_map_key_ = static_key;
-    static_map_valid_ = true;
-    ++static_shadow_draws_;
-  }
-  map.begin_rendering_over_static(commands);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.shadow_pipeline());
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh_layout, 0, 1, &frame.light_set, 1,
-                          &views_offset);
-  for (const MeshInstance& instance : scene.instances) record_mesh(commands, instance);
-  record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
-                             Casters::moving);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &frame.light_set,
+                          1, &views_offset);
+  for (const MeshInstance& instance : impl_->scene->instances) record_mesh(commands, instance);
+  record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset, which);
   map.end_rendering(commands);
 }
 

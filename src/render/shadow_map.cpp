@@ -40,14 +40,18 @@ ShadowMap::ShadowMap(Device& device, uint32_t size_px) : size_px_(size_px) {
 
 namespace {
 
-VkImageMemoryBarrier2 depth_barrier(VkImage image, VkImageLayout from, VkImageLayout to) {
-  return image_barrier(image, VK_IMAGE_ASPECT_DEPTH_BIT, from, to, {}, {});
-}
-
 constexpr VkPipelineStageFlags2 depth_tests =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-constexpr VkAccessFlags2 depth_access =
-    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+constexpr Access depth_attachment{depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+constexpr Access depth_written{depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+constexpr Access copy_read{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+constexpr Access copy_written{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+constexpr Access sampled{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+
+void move(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to, Access before, Access after) {
+  record_barrier(commands, image_barrier(image, VK_IMAGE_ASPECT_DEPTH_BIT, from, to, before, after));
+}
 
 }  // namespace
 
@@ -71,43 +75,28 @@ void ShadowMap::begin(VkCommandBuffer commands, VkImageView view, VkAttachmentLo
 
 void ShadowMap::begin_rendering(VkCommandBuffer commands) const {
   // Last frame's contents are discarded; wait for the fragment shaders that read them.
-  VkImageMemoryBarrier2 b = depth_barrier(image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  b.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  b.dstStageMask = depth_tests;
-  b.dstAccessMask = depth_access;
-  record_barrier(commands, b);
+  move(commands, image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+       {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT}, depth_attachment);
   begin(commands, image_.view.get(), VK_ATTACHMENT_LOAD_OP_CLEAR);
 }
 
 void ShadowMap::begin_static_rendering(VkCommandBuffer commands) const {
   // After the copies that read the last static map.
-  VkImageMemoryBarrier2 b =
-      depth_barrier(static_image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  b.dstStageMask = depth_tests;
-  b.dstAccessMask = depth_access;
-  record_barrier(commands, b);
+  move(commands, static_image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+       {VK_PIPELINE_STAGE_2_COPY_BIT}, depth_attachment);
   begin(commands, static_image_.view.get(), VK_ATTACHMENT_LOAD_OP_CLEAR);
 }
 
 void ShadowMap::end_static_rendering(VkCommandBuffer commands) const {
   vkCmdEndRendering(commands);
-  VkImageMemoryBarrier2 b = depth_barrier(static_image_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-  b.srcStageMask = depth_tests;
-  b.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-  record_barrier(commands, b);
+  move(commands, static_image_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+       depth_written, copy_read);
 }
 
 void ShadowMap::begin_rendering_over_static(VkCommandBuffer commands) const {
   // Last frame's contents are replaced by the copy; wait for the fragment shaders that read them.
-  VkImageMemoryBarrier2 b = depth_barrier(image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-  b.srcStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  record_barrier(commands, b);
+  move(commands, image_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+       {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT}, copy_written);
   VkImageCopy2 region{VK_STRUCTURE_TYPE_IMAGE_COPY_2};
   region.srcSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
   region.dstSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
@@ -120,21 +109,14 @@ void ShadowMap::begin_rendering_over_static(VkCommandBuffer commands) const {
   copy.regionCount = 1;
   copy.pRegions = &region;
   vkCmdCopyImage2(commands, &copy);
-  VkImageMemoryBarrier2 to_depth =
-      depth_barrier(image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  to_depth.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  to_depth.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  to_depth.dstStageMask = depth_tests;
-  to_depth.dstAccessMask = depth_access;
-  record_barrier(commands, to_depth);
+  move(commands, image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+       copy_written, depth_attachment);
   begin(commands, image_.view.get(), VK_ATTACHMENT_LOAD_OP_LOAD);
 }
 
 void ShadowMap::end_rendering(VkCommandBuffer commands) const {
   vkCmdEndRendering(commands);
-  record_barrier(commands, image_barrier(image_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                         read_layout, {depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
-                                         {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT}));
+  move(commands, image_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, read_layout, depth_written, sampled);
 }
 
 }  // namespace mesen::render

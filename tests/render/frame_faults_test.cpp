@@ -45,8 +45,10 @@ TEST_F(FrameFaults, AFrameThatTimesOutIsReportedAndWaitedForAgain) {
       << renderer->last_error();
   EXPECT_FALSE(renderer->device_lost());
   EXPECT_EQ(renderer->finish(), VK_TIMEOUT);
-  // The GPU catches up: the same frames are waited for and the renderer goes on.
+  // The GPU catches up: the same frames are waited for and the renderer goes on (with time to
+  // spare for a loaded machine: only the stand-in timed out above).
   renderer->set_fence_wait(&vkWaitForFences);
+  renderer->set_frame_timeout_ms(60000);
   EXPECT_EQ(renderer->render({&view, 1}), VK_SUCCESS) << renderer->last_error();
   EXPECT_EQ(renderer->finish(), VK_SUCCESS) << renderer->last_error();
   const RgbaImage image = read_rgba8(*device, target);
