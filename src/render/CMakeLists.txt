@@ -29,6 +29,7 @@ endforeach()
 add_library(mesen_render
   vk_check.cpp
   barriers.cpp
+  graphics_pipeline.cpp
   block_space.cpp
   memory.cpp
   device_choice.cpp

@@ -2,6 +2,7 @@
 #include "avatar_pipeline.hpp"
 
 #include "gpu_avatar.hpp"
+#include "graphics_pipeline.hpp"
 
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
@@ -148,78 +149,21 @@ UniquePipeline AvatarPipeline::make(VkSampleCountFlagBits samples, AvatarShading
       {3, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
       {4, 3, VK_FORMAT_R32G32_SFLOAT, 0},
       {5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(SkinnedVertex, tangent_world)}};
-  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertex_input.vertexBindingDescriptionCount = 4;
-  vertex_input.pVertexBindingDescriptions = bindings;
-  vertex_input.vertexAttributeDescriptionCount = 6;
-  vertex_input.pVertexAttributeDescriptions = attributes;
-  VkPipelineInputAssemblyStateCreateInfo input_assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  input_assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_BACK_BIT;  // dynamic: set per draw
-  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;  // as mesh_pipeline.cpp: clip_from_view flips y
-  raster.lineWidth = 1.0f;
-  if (depth_only) {  // shadow_pipeline(), as MeshPipeline's
-    raster.depthBiasEnable = VK_TRUE;
-    raster.depthBiasConstantFactor = 1.0f;
-    raster.depthBiasSlopeFactor = 1.5f;
-  }
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = samples;
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;  // dynamic: set per draw
-  // LESS_OR_EQUAL: an outline hull coinciding with its surface at silhouettes stays behind it.
-  depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-  VkPipelineColorBlendAttachmentState blend_attachment{};
-  blend_attachment.colorWriteMask =
-      prepass ? 0u
-              : VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  if (blend) {  // glTF alphaMode BLEND: "over", in linear colour (the sRGB attachment blends linearly)
-    blend_attachment.blendEnable = VK_TRUE;
-    blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blend_attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend_attachment.colorBlendOp = VK_BLEND_OP_ADD;
-    blend_attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
-  VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend_state.attachmentCount = depth_only ? 0 : 1;
-  blend_state.pAttachments = &blend_attachment;
-  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                           VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 4;
-  dynamic.pDynamicStates = dynamic_states;
-
-  const VkFormat color_format = OffscreenTarget::color_format;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.viewMask = view_mask;  // must equal the pass's (OffscreenTarget::view_mask)
-  rendering.colorAttachmentCount = depth_only ? 0 : 1;
-  rendering.pColorAttachmentFormats = &color_format;
-  rendering.depthAttachmentFormat = depth_only ? ShadowMap::format : OffscreenTarget::depth_format;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = pass == Pass::shadow || prepass ? 1 : 2;  // opaque casters, depth: no fragment shader
-  info.pStages = stages;
-  info.pVertexInputState = &vertex_input;
-  info.pInputAssemblyState = &input_assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend_state;
-  info.pDynamicState = &dynamic;
-  info.layout = layout_.get();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  vk_check(vkCreateGraphicsPipelines(device_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-           "vkCreateGraphicsPipelines (avatars)");
-  return UniquePipeline(device_.device(), pipeline);
+  GraphicsPipelineDesc desc;
+  desc.stages = {stages, pass == Pass::shadow || prepass ? 1u : 2u};  // opaque casters, depth: no fragment shader
+  desc.bindings = bindings;
+  desc.attributes = attributes;
+  desc.layout = layout_.get();
+  desc.samples = samples;
+  desc.view_mask = view_mask;
+  desc.shadow_map = depth_only;
+  desc.colour_writes = !prepass;
+  desc.blend = blend;
+  // LESS_OR_EQUAL: an outline hull coinciding with its surface at silhouettes stays behind it,
+  // and the set's colour passes where its depth pre-pass left the same depth.
+  desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  desc.dynamic_cull_and_depth_write = true;
+  return make_graphics_pipeline(device_.device(), desc, "avatars");
 }
 
 }  // namespace mesen::render

@@ -1,6 +1,8 @@
 // Pipeline state for lit meshes (mesh_pipeline.hpp).
 #include "mesh_pipeline.hpp"
 
+#include "graphics_pipeline.hpp"
+
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "shader_code.hpp"
@@ -69,69 +71,16 @@ UniquePipeline MeshPipeline::make(VkSampleCountFlagBits samples, uint32_t view_m
   const VkVertexInputAttributeDescription attributes[3] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                                            {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                                            {2, 2, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
-  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertex_input.vertexBindingDescriptionCount = 3;
-  vertex_input.pVertexBindingDescriptions = bindings;
-  vertex_input.vertexAttributeDescriptionCount = 3;
-  vertex_input.pVertexAttributeDescriptions = attributes;
-  VkPipelineInputAssemblyStateCreateInfo input_assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  input_assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_BACK_BIT;
-  // glTF's counter-clockwise front faces stay counter-clockwise in Vulkan's y-down framebuffer
-  // because clip_from_view flips y (spec 28.7.1: the winding is taken in framebuffer coordinates).
-  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  raster.lineWidth = 1.0f;
-  if (depth_only) {  // shadow_pipeline(): see mesh_pipeline.hpp
-    raster.cullMode = VK_CULL_MODE_FRONT_BIT;
-    raster.depthBiasEnable = VK_TRUE;
-    raster.depthBiasConstantFactor = 1.0f;
-    raster.depthBiasSlopeFactor = 1.5f;
-  }
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = samples;
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
-  VkPipelineColorBlendAttachmentState blend_attachment{};
-  blend_attachment.colorWriteMask =
-      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = depth_only ? 0 : 1;
-  blend.pAttachments = &blend_attachment;
-  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 2;
-  dynamic.pDynamicStates = dynamic_states;
-
-  const VkFormat color_format = OffscreenTarget::color_format;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.viewMask = view_mask;  // must equal the pass's (OffscreenTarget::view_mask)
-  rendering.colorAttachmentCount = depth_only ? 0 : 1;
-  rendering.pColorAttachmentFormats = &color_format;
-  rendering.depthAttachmentFormat = depth_only ? ShadowMap::format : OffscreenTarget::depth_format;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = depth_only ? 1 : 2;  // depth only: no fragment shader
-  info.pStages = stages;
-  info.pVertexInputState = &vertex_input;
-  info.pInputAssemblyState = &input_assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.pDynamicState = &dynamic;
-  info.layout = layout_.get();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  vk_check(vkCreateGraphicsPipelines(device_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-           "vkCreateGraphicsPipelines (meshes)");
-  return UniquePipeline(device_.device(), pipeline);
+  GraphicsPipelineDesc desc;
+  desc.stages = {stages, depth_only ? 1u : 2u};  // depth only: no fragment shader
+  desc.bindings = bindings;
+  desc.attributes = attributes;
+  desc.layout = layout_.get();
+  desc.samples = samples;
+  desc.view_mask = view_mask;
+  desc.shadow_map = depth_only;
+  desc.cull = depth_only ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;  // shadow_pipeline(): see mesh_pipeline.hpp
+  return make_graphics_pipeline(device_.device(), desc, "lit meshes");
 }
 
 }  // namespace mesen::render
