@@ -29,6 +29,7 @@ endforeach()
 add_library(mesen_render
   vk_check.cpp
   barriers.cpp
+  descriptor_writes.cpp
   graphics_pipeline.cpp
   block_space.cpp
   memory.cpp

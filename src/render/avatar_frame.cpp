@@ -3,6 +3,7 @@
 
 #include "mesen/render/vk_check.hpp"
 #include "barriers.hpp"
+#include "descriptor_writes.hpp"
 #include "shadow_map.hpp"
 
 #include <algorithm>
@@ -31,38 +32,14 @@ void write(Device& device, const Buffer& buffer, const std::vector<T>& values) {
 }
 
 void write_frame_set(Device& device, const AvatarFrameBuffers& frame, const FrameBindings& bindings) {
-  const VkDescriptorBufferInfo infos[7] = {{bindings.light->get(), 0, VK_WHOLE_SIZE},
-                                           {frame.joints.get(), 0, VK_WHOLE_SIZE},
-                                           {frame.morphs.get(), 0, VK_WHOLE_SIZE},
-                                           {frame.materials.get(), 0, VK_WHOLE_SIZE},
-                                           {bindings.views->get(), 0, bindings.views_range},
-                                           {},
-                                           {frame.skinned.get(), 0, VK_WHOLE_SIZE}};
-  const VkDescriptorImageInfo shadow{bindings.shadow_sampler, bindings.shadow_map, ShadowMap::read_layout};
-  VkWriteDescriptorSet writes[7];
-  for (uint32_t b = 0; b < 5; ++b) {
-    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[b].dstSet = frame.set;
-    writes[b].dstBinding = b;
-    writes[b].descriptorCount = 1;
-    writes[b].descriptorType = b == 0   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                               : b == 4 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC
-                                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[b].pBufferInfo = &infos[b];
-  }
-  writes[5] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  writes[5].dstSet = frame.set;
-  writes[5].dstBinding = 5;
-  writes[5].descriptorCount = 1;
-  writes[5].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  writes[5].pImageInfo = &shadow;
-  writes[6] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  writes[6].dstSet = frame.set;
-  writes[6].dstBinding = 6;
-  writes[6].descriptorCount = 1;
-  writes[6].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  writes[6].pBufferInfo = &infos[6];
-  vkUpdateDescriptorSets(device.device(), 7, writes, 0, nullptr);
+  constexpr VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  write_descriptors(device.device(), frame.set,
+                    {buffer_write(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindings.light->get()),
+                     buffer_write(1, storage, frame.joints.get()), buffer_write(2, storage, frame.morphs.get()),
+                     buffer_write(3, storage, frame.materials.get()),
+                     buffer_write(4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, bindings.views->get(), bindings.views_range),
+                     image_write(5, bindings.shadow_sampler, bindings.shadow_map, ShadowMap::read_layout),
+                     buffer_write(6, storage, frame.skinned.get())});
 }
 
 bool has_outline(const avatar::Material& m) {

@@ -3,6 +3,7 @@
 
 #include "avatar_frame.hpp"
 #include "avatar_pipeline.hpp"
+#include "descriptor_writes.hpp"
 #include "gpu_avatar.hpp"
 #include "light_uniforms.hpp"
 #include "mesen/render/resources.hpp"
@@ -193,26 +194,11 @@ Renderer::Renderer(Device& device, Quality quality)
     set_alloc.descriptorSetCount = 1;
     set_alloc.pSetLayouts = &set_layout;
     vk_check(vkAllocateDescriptorSets(d, &set_alloc, &f.light_set), "vkAllocateDescriptorSets (light)");
-    const VkDescriptorBufferInfo buffer_infos[2] = {{f.light.get(), 0, sizeof(LightUniforms)},
-                                                    {f.views->buffer().get(), 0, f.views->slot_bytes()}};
-    const VkDescriptorImageInfo shadow_info{impl_->shadow_map.sampler(), impl_->shadow_map.view(),
-                                            ShadowMap::read_layout};
-    VkWriteDescriptorSet writes[3];
-    for (uint32_t b = 0; b < 2; ++b) {
-      writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      writes[b].dstSet = f.light_set;
-      writes[b].dstBinding = b;
-      writes[b].descriptorCount = 1;
-      writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-      writes[b].pBufferInfo = &buffer_infos[b];
-    }
-    writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[2].dstSet = f.light_set;
-    writes[2].dstBinding = 2;
-    writes[2].descriptorCount = 1;
-    writes[2].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[2].pImageInfo = &shadow_info;
-    vkUpdateDescriptorSets(d, 3, writes, 0, nullptr);
+    write_descriptors(d, f.light_set,
+                      {buffer_write(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, f.light.get(), sizeof(LightUniforms)),
+                       buffer_write(1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, f.views->buffer().get(),
+                                    f.views->slot_bytes()),
+                       image_write(2, impl_->shadow_map.sampler(), impl_->shadow_map.view(), ShadowMap::read_layout)});
 
     const VkDescriptorSetLayout avatar_layout = impl_->avatar_pipeline.frame_set_layout();
     set_alloc.pSetLayouts = &avatar_layout;
