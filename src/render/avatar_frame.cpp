@@ -182,11 +182,13 @@ void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Frame
           prim_world.add_transformed(joints[joint_base], prim.bounds_mesh);
           d.lights = lights_reaching(lights, prim_world);
           d.centre_world = 0.5f * (prim_world.min_m + prim_world.max_m);
+          d.bounds_world = prim_world;
           d.fixed = instance.fixed;
           d.world_from_mesh = joints[joint_base];
         } else {
           d.lights = avatar_lights;
           d.centre_world = nodes.empty() ? glm::vec3(world_from_model[3]) : 0.5f * (nodes.min_m + nodes.max_m);
+          d.bounds_world = nodes;
         }
         d.shading = material.mtoon ? AvatarShading::mtoon : AvatarShading::pbr;
         d.double_sided = material.double_sided;
@@ -254,17 +256,40 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
 
 }  // namespace
 
-void order_opaque_draws(std::span<const AvatarDraw> opaque, const glm::vec3& eye_world, OpaqueOrder& order) {
-  order.prepass.clear();
-  order.colour.clear();
+bool in_view(const WorldBounds& bounds_world, std::span<const glm::mat4> clip_from_world) {
+  if (bounds_world.empty()) return true;
+  for (const glm::mat4& clip : clip_from_world) {
+    // Per plane (x ≥ −w, x ≤ w, y ≥ −w, y ≤ w, z ≥ 0, z ≤ w): a corner on its inner side.
+    uint32_t inside_some = 0;
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner{(c & 1) ? bounds_world.max_m.x : bounds_world.min_m.x,
+                             (c & 2) ? bounds_world.max_m.y : bounds_world.min_m.y,
+                             (c & 4) ? bounds_world.max_m.z : bounds_world.min_m.z};
+      const glm::vec4 h = clip * glm::vec4(corner, 1.0f);
+      inside_some |= (h.x >= -h.w ? 1u : 0u) | (h.x <= h.w ? 2u : 0u) | (h.y >= -h.w ? 4u : 0u) |
+                     (h.y <= h.w ? 8u : 0u) | (h.z >= 0.0f ? 16u : 0u) | (h.z <= h.w ? 32u : 0u);
+    }
+    if (inside_some == 63u) return true;  // no plane has every corner outside it
+  }
+  return false;
+}
+
+void order_draws(const AvatarDrawPhases& phases, const glm::vec3& eye_world,
+                 std::span<const glm::mat4> clip_from_world, DrawOrder& order) {
+  const std::span<const AvatarDraw> opaque = phases.opaque;
+  for (auto* list : {&order.prepass, &order.colour, &order.outlines, &order.blended}) list->clear();
   for (uint32_t i = 0; i < opaque.size(); ++i)
-    if (!opaque[i].fixed) order.colour.push_back(i);
+    if (!opaque[i].fixed && in_view(opaque[i].bounds_world, clip_from_world)) order.colour.push_back(i);
   const auto moving = static_cast<std::ptrdiff_t>(order.colour.size());
   for (uint32_t i = 0; i < opaque.size(); ++i)
-    if (opaque[i].fixed) {
+    if (opaque[i].fixed && in_view(opaque[i].bounds_world, clip_from_world)) {
       order.colour.push_back(i);
       if (!opaque[i].masked) order.prepass.push_back(i);
     }
+  for (uint32_t i = 0; i < phases.outlines.size(); ++i)
+    if (in_view(phases.outlines[i].bounds_world, clip_from_world)) order.outlines.push_back(i);
+  for (uint32_t i = 0; i < phases.blended.size(); ++i)
+    if (in_view(phases.blended[i].bounds_world, clip_from_world)) order.blended.push_back(i);
   auto nearer = [&](uint32_t a, uint32_t b) {
     const glm::vec3 da = opaque[a].centre_world - eye_world, db = opaque[b].centre_world - eye_world;
     return glm::dot(da, da) < glm::dot(db, db);
@@ -294,12 +319,12 @@ AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws) {
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
                          uint32_t view_mask, std::span<const uint32_t> order) {
-  if (draws.empty()) return;
+  if (order.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
   VkPipeline bound = VK_NULL_HANDLE;
-  for (size_t k = 0; k < draws.size(); ++k) {
-    const AvatarDraw& d = draws[order.empty() ? k : order[k]];
+  for (const uint32_t i : order) {
+    const AvatarDraw& d = draws[i];
     const VkPipeline p = pipeline.pipeline(target.samples, d.shading, d.blend, view_mask, d.features);
     if (p != bound) {
       vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, p);

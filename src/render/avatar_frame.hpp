@@ -37,7 +37,8 @@ struct AvatarDraw {
   uint32_t features = 0;  // the material's MaterialFeature bits
   DrawLights lights;      // the punctual lights that reach it
   glm::vec3 centre_world{0.0f};  // of its bounds (its avatar's where it is skinned or morphed)
-  // Rigid and unmorphed, of a fixed instance (the set): its depth is drawn first (OpaqueOrder)
+  WorldBounds bounds_world;      // those bounds (empty: unknown, never culled)
+  // Rigid and unmorphed, of a fixed instance (the set): its depth is drawn first (DrawOrder)
   // and its shadow kept (the static shadow map).
   bool fixed = false;
   glm::mat4 world_from_mesh{1.0f};  // a rigid draw's place (the static shadow map's key)
@@ -111,11 +112,22 @@ AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws);
 // nearest surfaces and nothing the people cover pass; each group nearest first by their bounds'
 // centres from eye_world. Indices into the opaque draws; reused from frame to frame (no
 // allocation once grown).
-struct OpaqueOrder {
-  std::vector<uint32_t> prepass;  // fixed, not alphaMode MASK (a cut-out texel must not hide)
-  std::vector<uint32_t> colour;   // every opaque draw
+//
+// Draws whose bounds lie wholly outside every view of the pass (clip_from_world, one per view)
+// are left out: they would give no fragment, and their vertices cost a CPU rasteriser as much
+// as any other's. The outlines and blended draws get the same test (outlines, in their order).
+struct DrawOrder {
+  std::vector<uint32_t> prepass;   // fixed, not alphaMode MASK (a cut-out texel must not hide)
+  std::vector<uint32_t> colour;    // every opaque draw in view
+  std::vector<uint32_t> outlines;  // into the phases' outlines
+  std::vector<uint32_t> blended;   // into the phases' blended
 };
-void order_opaque_draws(std::span<const AvatarDraw> opaque, const glm::vec3& eye_world, OpaqueOrder& order);
+struct AvatarDrawPhases;
+void order_draws(const AvatarDrawPhases& phases, const glm::vec3& eye_world,
+                 std::span<const glm::mat4> clip_from_world, DrawOrder& order);
+
+// False only where the box is wholly outside one of the clip volume's planes in every view.
+bool in_view(const WorldBounds& bounds_world, std::span<const glm::mat4> clip_from_world);
 
 // Records the depth pre-pass of `order`'s draws into the pass's target (depth only).
 void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
@@ -123,11 +135,11 @@ void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                          uint32_t view_mask, std::span<const uint32_t> order);
 
 // Records draws for one pass inside its target's rendering (viewport and scissor set),
-// reading its views at views_offset (ViewSlots::write), in `order` (indices into draws; empty:
-// as they are).
+// reading its views at views_offset (ViewSlots::write): those `order` names (indices into
+// draws), in that order.
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask, std::span<const uint32_t> order = {});
+                         uint32_t view_mask, std::span<const uint32_t> order);
 // Records the shadow casters among the draws (opaque and masked surfaces, not outlines) inside
 // the shadow map's rendering, reading the light's view at views_offset: all of them, or only the
 // fixed ones (the static map), or only the moving ones (over the static map).

@@ -74,7 +74,7 @@ struct Renderer::Impl {
   UniqueDescriptorPool descriptor_pool;
   std::array<Frame, frames_in_flight> frames;
   std::unique_ptr<GpuScene> scene;
-  OpaqueOrder draw_order;  // one pass's opaque draws (reused)
+  DrawOrder draw_order;  // one pass's draws in view, in order (reused)
   std::vector<RenderPassViews> passes;   // this frame's (reused)
   std::vector<uint32_t> views_offsets;   // per pass (reused)
 };
@@ -488,17 +488,24 @@ void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews>
     // vkCmdWriteTimestamp2).
     const uint32_t queries = view_mask == 0 ? 1u : uint32_t(__builtin_popcount(view_mask));
     const AvatarDrawPhases phases = split_into_phases(frame.avatar_draws);
-    order_opaque_draws(phases.opaque, passes[p].views[0].world_from_view.position_m, impl_->draw_order);
+    std::array<glm::mat4, 2> clip_from_world;
+    for (uint32_t v = 0; v < passes[p].view_count; ++v) {
+      const View& view = passes[p].views[v];
+      clip_from_world[v] = clip_from_view(view.fov, view.near_m, view.far_m) * view_from_world(view.world_from_view);
+    }
+    DrawOrder& order = impl_->draw_order;
+    order_draws(phases, passes[p].views[0].world_from_view.position_m, {clip_from_world.data(), passes[p].view_count},
+                order);
     record_avatar_depth(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
-                        view_mask, impl_->draw_order.prepass);
+                        view_mask, order.prepass);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
-                        view_mask, impl_->draw_order.colour);
+                        view_mask, order.colour);
     mark(frame, RenderPass::colour, queries);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.outlines, views_offsets[p], desc,
-                        view_mask);
+                        view_mask, order.outlines);
     mark(frame, RenderPass::outline, queries);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.blended, views_offsets[p], desc,
-                        view_mask);
+                        view_mask, order.blended);
     mark(frame, RenderPass::blend, queries);
     if (layer < 0)
       target.end_rendering(commands);

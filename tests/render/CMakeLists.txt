@@ -14,6 +14,7 @@ mesen_test(render_unit_tests unit
   light_uniforms_test.cpp
   mip_chain_test.cpp
   light_cull_test.cpp
+  view_culling_test.cpp
 )
 target_link_libraries(render_unit_tests PRIVATE mesen_render)
 # shadow_fit.hpp is the library's own (not public): the test reaches into src/render for it.
