@@ -1,6 +1,7 @@
-// What avatar.vert, mtoon.frag and pbr.frag share: the per-frame set (light, joint matrices,
-// active morph targets, materials, the pass's views, the shadow map), the avatar's morph deltas and the per-draw
-// push constants. The including shader enables GL_EXT_multiview (views.glsl).
+// What avatar.vert, mtoon.frag, pbr.frag and caster.frag share: the per-frame set (light,
+// materials, the pass's views, the shadow map) and the per-draw push constants; the frame's joint
+// matrices, active morphs and skinned vertices are skin.comp's (the vertex shader reads the
+// skinned vertices as vertex streams). The including shader enables GL_EXT_multiview (views.glsl).
 // Mirrored on the CPU by src/render/avatar_pipeline.hpp (std430 / std140 layouts).
 
 #define VIEWS_BINDING 4
@@ -8,17 +9,6 @@
 
 #define SHADOW_BINDING 5
 #include "light.glsl"
-
-// world_from_bind per joint of every skin of every avatar this frame (the avatar's root
-// transform folded in on the CPU); a rigid mesh node takes one slot with world_from_node.
-layout(std430, set = 0, binding = 1) readonly buffer Joints { mat4 world_from_bind[]; };
-
-// The morph targets with non-zero weight, per mesh node: only these cost anything.
-struct ActiveMorph {
-  uint target;
-  float weight;
-};
-layout(std430, set = 0, binding = 2) readonly buffer Morphs { ActiveMorph active_morphs[]; };
 
 struct Material {
   vec4 base_color;     // linear RGBA (after expressions' colour binds)
@@ -49,15 +39,7 @@ vec2 slot_uv(Material m, int slot, vec2 uv0, vec2 uv1) {
 }
 layout(std430, set = 0, binding = 3) readonly buffer Materials { Material materials[]; };
 
-// Per primitive, per target, per vertex: position delta then normal delta (w unused).
-layout(std430, set = 1, binding = 0) readonly buffer Deltas { vec4 morph_deltas[]; };
-
 layout(push_constant) uniform Draw {
-  uint joint_base;    // this draw's first joint slot in world_from_bind
-  uint morph_base;    // this primitive's first vec4 in morph_deltas
-  uint vertex_count;  // this primitive's vertices (the stride between targets)
-  uint active_base;   // this mesh node's first entry in active_morphs
-  uint active_count;
   uint material;      // into materials
   uint light_count;   // the punctual lights that reach this draw (light_cull.hpp) …
   uint light_list;    // … as 4-bit indices into light.punctual, the first in the low bits

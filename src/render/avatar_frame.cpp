@@ -172,9 +172,6 @@ void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Frame
         d.avatar = &gpu;
         d.primitive = &prim;
         d.skinned_base = job.constants.output_base;
-        d.joint_base = joint_base;
-        d.active_base = active_base;
-        d.active_count = active_count;
         d.material = material_base + prim.material;
         d.features = gpu.material_features[prim.material];
         if (rigid && !prim.morphed) {
@@ -236,11 +233,6 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
   const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
   AvatarDrawConstants c{};
-  c.joint_base = d.joint_base;
-  c.morph_base = prim.morph_base;
-  c.vertex_count = prim.vertex_count;
-  c.active_base = d.active_base;
-  c.active_count = d.active_count;
   c.material = d.material;
   c.light_count = d.lights.count;
   c.light_list = d.lights.packed;

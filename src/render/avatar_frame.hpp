@@ -30,9 +30,6 @@ struct AvatarDraw {
   const GpuAvatar* avatar = nullptr;
   const GpuPrimitive* primitive = nullptr;
   uint32_t skinned_base = 0;  // its first vertex in AvatarFrameBuffers::skinned
-  uint32_t joint_base = 0;
-  uint32_t active_base = 0;
-  uint32_t active_count = 0;
   uint32_t material = 0;  // into this frame's materials
   uint32_t features = 0;  // the material's MaterialFeature bits
   DrawLights lights;      // the punctual lights that reach it

@@ -20,16 +20,11 @@ namespace mesen::render {
 
 // avatar_interface.glsl's push constants.
 struct AvatarDrawConstants {
-  uint32_t joint_base = 0;
-  uint32_t morph_base = 0;
-  uint32_t vertex_count = 0;
-  uint32_t active_base = 0;
-  uint32_t active_count = 0;
   uint32_t material = 0;
   uint32_t light_count = 0;  // light_cull.hpp's DrawLights
   uint32_t light_list = 0;
 };
-static_assert(sizeof(AvatarDrawConstants) == 32, "push constants must fit the 128 bytes every device has");
+static_assert(sizeof(AvatarDrawConstants) == 12, "push constants must fit the 128 bytes every device has");
 
 // avatar_interface.glsl's Material (std430: eight vec4s).
 struct GpuMaterial {
@@ -103,7 +98,7 @@ class AvatarPipeline {
   // Made on first use; `features` are the material's MaterialFeature bits.
   VkPipeline pipeline(VkSampleCountFlagBits samples, AvatarShading shading, bool blend, uint32_t view_mask,
                       uint32_t features);
-  // Depth only into ShadowMap's format, skinned and morphed as the views see it, with a
+  // Depth only into ShadowMap's format, from the frame's skinned vertices as the views, with a
   // slope-scaled bias; cull mode per draw (back faces only for one-sided materials). `masked`:
   // with shaders/caster.frag, so alphaMode MASK texels under the cutoff cast nothing.
   VkPipeline shadow_pipeline(bool masked = false);

@@ -73,6 +73,8 @@ void run(const Args& args) {
     fmt::print("quality fast, the default on a software device ({}); --quality full for the reference picture\n",
                device.name());
   render::Renderer renderer(device, quality);
+  // One still picture, up to 8192² at full on a CPU rasteriser: minutes, not a hang.
+  renderer.set_frame_timeout_ms(10 * 60 * 1000);
   renderer.set_scene(upload_show(renderer, models, poses));
   const render::OffscreenTarget target(device,
                                        {size.width_px, size.height_px, render::quality_settings(quality).samples});

@@ -75,7 +75,9 @@ class Renderer {
 
   // How long render() and finish() wait for a frame on the GPU before giving up with VK_TIMEOUT
   // (last_error() says so; the frame is waited for again next time). A frame at a show's rate
-  // takes milliseconds; the default 5 s covers lavapipe's slowest.
+  // takes milliseconds, and a live loop sets a timeout of its own; the default 60 s covers
+  // lavapipe's slowest pictures (a Vive-sized stereo pair at full takes about 2 s on 2 idle
+  // cores, several on a loaded machine) and a still picture asks for more.
   void set_frame_timeout_ms(uint32_t ms) { frame_timeout_ns_ = uint64_t(ms) * 1000000u; }
   // VK_ERROR_DEVICE_LOST from any call: every later render() and finish() returns it at once.
   bool device_lost() const { return lost_; }
@@ -125,7 +127,7 @@ class Renderer {
   std::string last_error_;
   bool pass_timing_ = false;
   PassTimes pass_times_;
-  uint64_t frame_timeout_ns_ = 5'000'000'000u;
+  uint64_t frame_timeout_ns_ = 60'000'000'000u;
   FenceWait fence_wait_ = &vkWaitForFences;
   bool lost_ = false;
   bool static_shadow_cache_ = true;
