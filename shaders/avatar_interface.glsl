@@ -48,11 +48,11 @@ layout(push_constant) uniform Draw {
 LightList draw_lights() { return LightList(draw.light_count, draw.light_list); }
 
 // The shading normal: the surface's own (unit length) bent by the material's tangent-space
-// normal map (glTF 2.0 §3.9.3: x and y scaled by normalTexture.scale) where it has one, then
+// normal map (glTF 2.0 §3.9.3: x and y scaled by normalTexture.scale; called only by the pipeline
+// variants that have one, material_features.glsl), then
 // times facing (−1 on a back face: the whole tangent frame turns with it, as Khronos' sample
 // viewer does). tangent_world: xyz the tangent, w the handedness.
 vec3 shading_normal(Material m, sampler2D normal_texture, vec3 n, vec4 tangent_world, float facing, vec2 uv0, vec2 uv1) {
-  if (m.normal_map.y < 0.5) return n * facing;
   const vec3 t = normalize(tangent_world.xyz - n * dot(n, tangent_world.xyz));
   const vec3 b = cross(n, t) * tangent_world.w;
   vec3 ts = texture(normal_texture, slot_uv(m, SLOT_NORMAL, uv0, uv1)).xyz * 2.0 - 1.0;

@@ -246,7 +246,7 @@ void Renderer::set_scene(const Scene& scene) {
   std::shared_ptr<GpuScene> old(std::move(impl_->scene));
   deletion_.defer([old]() mutable { old.reset(); });
   impl_->scene = std::move(next);
-  static_map_valid_ = false;
+  static_map_key_.reset();
 }
 
 uint32_t Renderer::add_avatar(const avatar::AvatarModel& model) {
@@ -424,13 +424,12 @@ void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32
   Casters which = Casters::all;
   if (static_shadow_cache_) {
     // The fixed casters' map again only when it would differ from the one kept.
-    if (!static_map_valid_ || static_key != static_map_key_) {
+    if (static_map_key_ != static_key) {
       map.begin_static_rendering(commands);
       record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
                                  Casters::fixed);
       map.end_static_rendering(commands);
       static_map_key_ = static_key;
-      static_map_valid_ = true;
       ++static_shadow_draws_;
     }
     map.begin_rendering_over_static(commands);

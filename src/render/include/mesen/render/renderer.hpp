@@ -15,6 +15,7 @@
 #include "mesen/render/view.hpp"
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -91,7 +92,7 @@ class Renderer {
   // every caster every frame (the same map).
   void set_static_shadow_cache(bool on) {
     static_shadow_cache_ = on;
-    static_map_valid_ = false;
+    static_map_key_.reset();
   }
   // How many times the static map has been drawn.
   uint64_t static_shadow_draws() const { return static_shadow_draws_; }
@@ -131,8 +132,7 @@ class Renderer {
   FenceWait fence_wait_ = &vkWaitForFences;
   bool lost_ = false;
   bool static_shadow_cache_ = true;
-  bool static_map_valid_ = false;
-  uint64_t static_map_key_ = 0;
+  std::optional<uint64_t> static_map_key_;  // what the kept map was drawn from; none: not drawn
   uint64_t static_shadow_draws_ = 0;
   uint64_t frames_submitted_ = 0;
   uint64_t frames_completed_ = 0;
