@@ -11,7 +11,9 @@ namespace mesen::simxr {
 namespace {
 
 // A name fits its array with its NUL, and is one well-formed path element (spec §11.2:
-// lowercase letters, digits, '-', '_', '.'; not only dots).
+// lowercase letters, digits, '-', '_', '.'; not only dots). An empty name is NAME_INVALID; one
+// that is not a well-formed path element is PATH_FORMAT_INVALID (xrCreateActionSet's and
+// xrCreateAction's result codes, as the conformance suite checks them).
 XrResult check_name(const char* name, size_t capacity) {
   const size_t n = strnlen(name, capacity);
   if (n == capacity) return XR_ERROR_VALIDATION_FAILURE;
@@ -20,10 +22,10 @@ XrResult check_name(const char* name, size_t capacity) {
   for (size_t i = 0; i < n; ++i) {
     const char c = name[i];
     if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.'))
-      return XR_ERROR_NAME_INVALID;
+      return XR_ERROR_PATH_FORMAT_INVALID;
     only_dots = only_dots && c == '.';
   }
-  return only_dots ? XR_ERROR_NAME_INVALID : XR_SUCCESS;
+  return only_dots ? XR_ERROR_PATH_FORMAT_INVALID : XR_SUCCESS;
 }
 
 XrResult check_localized_name(const char* name, size_t capacity) {

@@ -52,7 +52,7 @@ XrResult check_quad(const XrSession_T& session, const XrCompositionLayerQuad& la
 XrResult check_layers(const XrSession_T& session, const XrFrameEndInfo& info) {
   for (uint32_t i = 0; i < info.layerCount; ++i) {
     const XrCompositionLayerBaseHeader* layer = info.layers[i];
-    if (layer == nullptr) return XR_ERROR_VALIDATION_FAILURE;
+    if (layer == nullptr) return XR_ERROR_LAYER_INVALID;  // xrEndFrame's code for a null entry
     if ((layer->layerFlags & ~known_layer_flags) != 0) return XR_ERROR_VALIDATION_FAILURE;
     XrResult r = XR_ERROR_LAYER_INVALID;  // a layer type of an extension this runtime lacks
     if (layer->type == XR_TYPE_COMPOSITION_LAYER_PROJECTION)

@@ -30,10 +30,6 @@ bool is_supported_extension(std::string_view name) {
                      [&](const XrExtensionProperties& e) { return name == e.extensionName; });
 }
 
-bool is_known_form_factor(XrFormFactor f) {
-  return f == XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY || f == XR_FORM_FACTOR_HANDHELD_DISPLAY;
-}
-
 bool is_known_view_configuration(XrViewConfigurationType t) {
   return t == XR_VIEW_CONFIGURATION_TYPE_PRIMARY_MONO || t == XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO ||
          t == XR_VIEW_CONFIGURATION_TYPE_PRIMARY_QUAD_VARJO ||
@@ -78,7 +74,8 @@ XrResult create_instance(const XrInstanceCreateInfo* info, XrInstance* instance)
   const XrVersion requested = info->applicationInfo.apiVersion;
   if (XR_VERSION_MAJOR(requested) != 1 || XR_VERSION_MINOR(requested) != 0) return XR_ERROR_API_VERSION_UNSUPPORTED;
   if (info->applicationInfo.applicationName[0] == '\0') return XR_ERROR_NAME_INVALID;
-  if (info->enabledApiLayerCount > 0) return XR_ERROR_API_LAYER_NOT_PRESENT;  // the loader strips layers
+  // enabledApiLayerNames is the loader's business: it has already inserted the layers and passes
+  // the create info on unchanged, so a runtime ignores the list (spec §2.7, loader design).
   auto created = std::make_unique<XrInstance_T>();
   std::string scenario_error;
   auto scenario = Scenario::from_environment(scenario_error);
@@ -126,7 +123,8 @@ XrResult get_system(XrInstance instance, const XrSystemGetInfo* info, XrSystemId
   std::lock_guard lock(registry().mutex);
   if (!valid(instance)) return XR_ERROR_HANDLE_INVALID;
   if (info == nullptr || system == nullptr || info->type != XR_TYPE_SYSTEM_GET_INFO) return XR_ERROR_VALIDATION_FAILURE;
-  if (!is_known_form_factor(info->formFactor)) return XR_ERROR_VALIDATION_FAILURE;
+  // Any form factor but the HMD, known or not, is one this runtime does not offer (as the
+  // conformance suite expects of out-of-range values too).
   if (info->formFactor != XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY) return XR_ERROR_FORM_FACTOR_UNSUPPORTED;
   instance->system_fetched = true;
   *system = hmd_system_id;

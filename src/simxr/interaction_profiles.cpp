@@ -1,5 +1,5 @@
-// The interaction profile tables of spec §6.4 "Interaction Profile Paths" (and the two
-// extensions' profiles), and the resolution of a suggested binding to a component.
+// The interaction profile tables of spec §6.4 "Interaction Profile Paths", all nine of the 1.0
+// core (and the two extensions' profiles), and the resolution of a suggested binding to a component.
 #include "interaction_profiles.hpp"
 
 #include <algorithm>
@@ -10,6 +10,8 @@ namespace {
 using Components = std::vector<ProfileComponent>;
 
 const std::vector<std::string> both_hands{left_hand_path, right_hand_path};
+const std::vector<std::string> head{"/user/head"};
+const std::vector<std::string> gamepad{"/user/gamepad"};
 
 std::vector<std::string> tracker_role_paths() {
   std::vector<std::string> paths;
@@ -27,6 +29,30 @@ std::vector<InteractionProfile> make_profiles() {
                           {"input/trigger/click"}, {"input/trigger/value"}, {"input/trackpad/x"},
                           {"input/trackpad/y"}, {"input/trackpad/click"}, {"input/trackpad/touch"},
                           {"input/grip/pose"}, {"input/aim/pose"}, {"output/haptic"}}});
+  p.push_back({"/interaction_profiles/google/daydream_controller", "Daydream Controller", nullptr, both_hands,
+               Components{{"input/select/click"}, {"input/trackpad/x"}, {"input/trackpad/y"},
+                          {"input/trackpad/click"}, {"input/trackpad/touch"}, {"input/grip/pose"},
+                          {"input/aim/pose"}}});
+  p.push_back({"/interaction_profiles/htc/vive_pro", "Vive Pro", nullptr, head,
+               Components{{"input/system/click"}, {"input/volume_up/click"}, {"input/volume_down/click"},
+                          {"input/mute_mic/click"}}});
+  p.push_back({"/interaction_profiles/microsoft/xbox_controller", "Xbox Controller", nullptr, gamepad,
+               Components{{"input/menu/click"},           {"input/view/click"},
+                          {"input/a/click"},              {"input/b/click"},
+                          {"input/x/click"},              {"input/y/click"},
+                          {"input/dpad_down/click"},      {"input/dpad_right/click"},
+                          {"input/dpad_up/click"},        {"input/dpad_left/click"},
+                          {"input/shoulder_left/click"},  {"input/shoulder_right/click"},
+                          {"input/thumbstick_left/click"}, {"input/thumbstick_right/click"},
+                          {"input/trigger_left/value"},   {"input/trigger_right/value"},
+                          {"input/thumbstick_left/x"},    {"input/thumbstick_left/y"},
+                          {"input/thumbstick_right/x"},   {"input/thumbstick_right/y"},
+                          {"output/haptic_left"},         {"output/haptic_right"},
+                          {"output/haptic_left_trigger"}, {"output/haptic_right_trigger"}}});
+  p.push_back({"/interaction_profiles/oculus/go_controller", "Oculus Go Controller", nullptr, both_hands,
+               Components{{"input/system/click"}, {"input/trigger/click"}, {"input/back/click"},
+                          {"input/trackpad/x"}, {"input/trackpad/y"}, {"input/trackpad/click"},
+                          {"input/trackpad/touch"}, {"input/grip/pose"}, {"input/aim/pose"}}});
   p.push_back({"/interaction_profiles/oculus/touch_controller", "Oculus Touch Controller", nullptr, both_hands,
                Components{{"input/x/click", OnlyOn::left},     {"input/x/touch", OnlyOn::left},
                           {"input/y/click", OnlyOn::left},     {"input/y/touch", OnlyOn::left},
@@ -153,8 +179,8 @@ std::optional<ResolvedBinding> resolve_binding(const InteractionProfile& profile
         return std::nullopt;
       case XR_ACTION_TYPE_POSE_INPUT:
         return component(subpath + "/pose", Conversion::direct);
-      case XR_ACTION_TYPE_VIBRATION_OUTPUT:
-        return subpath == "output/haptic" ? component(subpath, Conversion::direct) : std::nullopt;
+      case XR_ACTION_TYPE_VIBRATION_OUTPUT:  // "output/haptic", the gamepad's "output/haptic_left", …
+        return subpath.starts_with("output/") ? component(subpath, Conversion::direct) : std::nullopt;
       default:
         return std::nullopt;
     }

@@ -222,10 +222,11 @@ XrResult wait_swapchain_image(XrSwapchain swapchain, const XrSwapchainImageWaitI
   std::lock_guard lock(registry().mutex);
   if (!valid(swapchain)) return XR_ERROR_HANDLE_INVALID;
   if (info == nullptr || info->type != XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO) return XR_ERROR_VALIDATION_FAILURE;
-  // The oldest acquired image not yet waited on; the compositor never holds an image (copies are
-  // synchronous), so it is ready at once.
-  if (swapchain->waited >= swapchain->acquired.size()) return XR_ERROR_CALL_ORDER_INVALID;
-  swapchain->waited += 1;
+  // Only the oldest acquired image, and only once before its release (spec §10.1: "the
+  // runtime must return XR_ERROR_CALL_ORDER_INVALID" when no image is acquired-and-unwaited in
+  // order). The compositor never holds an image (copies are synchronous), so it is ready at once.
+  if (swapchain->acquired.empty() || swapchain->oldest_waited) return XR_ERROR_CALL_ORDER_INVALID;
+  swapchain->oldest_waited = true;
   return XR_SUCCESS;
 }
 
@@ -234,10 +235,10 @@ XrResult release_swapchain_image(XrSwapchain swapchain, const XrSwapchainImageRe
   if (!valid(swapchain)) return XR_ERROR_HANDLE_INVALID;
   if (info != nullptr && info->type != XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO) return XR_ERROR_VALIDATION_FAILURE;
   // Releases the oldest acquired image, which must have been waited on.
-  if (swapchain->acquired.empty() || swapchain->waited == 0) return XR_ERROR_CALL_ORDER_INVALID;
+  if (swapchain->acquired.empty() || !swapchain->oldest_waited) return XR_ERROR_CALL_ORDER_INVALID;
   swapchain->last_released = swapchain->acquired.front();
   swapchain->acquired.pop_front();
-  swapchain->waited -= 1;
+  swapchain->oldest_waited = false;
   return XR_SUCCESS;
 }
 

@@ -20,7 +20,7 @@ struct XrSwapchain_T {
   std::vector<Image> images;
   uint32_t next_image = 0;        // the index xrAcquireSwapchainImage hands out next
   std::deque<uint32_t> acquired;  // acquired and not yet released, oldest first
-  size_t waited = 0;              // how many of the oldest acquired have been waited on
+  bool oldest_waited = false;     // the oldest acquired has been waited on (and not yet released)
   int64_t last_released = -1;     // the image the compositor would show; -1 before the first release
   bool static_acquired = false;   // a STATIC_IMAGE swapchain is acquired once, ever
 };

@@ -9,6 +9,7 @@ mesen_test(simxr_unit_tests unit
   negotiation_test.cpp
   scenario_runtime_test.cpp
   actions_test.cpp
+  core_profiles_test.cpp
   input_state_test.cpp
   input_scenario_test.cpp
   conformance_automation_test.cpp

@@ -20,8 +20,11 @@ TEST(SimxrActions, NamesArePathElementsUniquePerInstance) {
     std::strcpy(info.localizedActionSetName, localized);
     return xrCreateActionSet(client.instance, &info, &set);
   };
-  EXPECT_EQ(create("Gameplay", "Gameplay"), XR_ERROR_NAME_INVALID);  // upper case
-  EXPECT_EQ(create("game play", "Gameplay"), XR_ERROR_NAME_INVALID);
+  // Not a well-formed path element: PATH_FORMAT_INVALID; empty: NAME_INVALID.
+  EXPECT_EQ(create("Gameplay", "Gameplay"), XR_ERROR_PATH_FORMAT_INVALID);  // upper case
+  EXPECT_EQ(create("game play", "Gameplay"), XR_ERROR_PATH_FORMAT_INVALID);
+  EXPECT_EQ(create("game/play", "Gameplay"), XR_ERROR_PATH_FORMAT_INVALID);
+  EXPECT_EQ(create("...", "Gameplay"), XR_ERROR_PATH_FORMAT_INVALID);
   EXPECT_EQ(create("", "Gameplay"), XR_ERROR_NAME_INVALID);
   EXPECT_EQ(create("gameplay", ""), XR_ERROR_LOCALIZED_NAME_INVALID);
   ASSERT_EQ(create("game-play_1.0", "Gameplay"), XR_SUCCESS);
@@ -53,7 +56,11 @@ TEST(SimxrActions, ActionsNeedTopLevelSubactionPathsAndUniqueNames) {
             XR_ERROR_PATH_UNSUPPORTED);
   EXPECT_EQ(try_action(set, "grab", "Grab", static_cast<XrActionType>(7), {left}, &action),
             XR_ERROR_VALIDATION_FAILURE);
-  EXPECT_EQ(try_action(set, "Grab", "Grab", XR_ACTION_TYPE_BOOLEAN_INPUT, {left}, &action), XR_ERROR_NAME_INVALID);
+  EXPECT_EQ(try_action(set, "Grab", "Grab", XR_ACTION_TYPE_BOOLEAN_INPUT, {left}, &action),
+            XR_ERROR_PATH_FORMAT_INVALID);
+  EXPECT_EQ(try_action(set, "", "Grab", XR_ACTION_TYPE_BOOLEAN_INPUT, {left}, &action), XR_ERROR_NAME_INVALID);
+  EXPECT_EQ(try_action(set, "grab", "", XR_ACTION_TYPE_BOOLEAN_INPUT, {left}, &action),
+            XR_ERROR_LOCALIZED_NAME_INVALID);
   const std::vector<XrPath> every_top_level{left,
                                             path(client.instance, "/user/hand/right"),
                                             path(client.instance, "/user/head"),

@@ -44,6 +44,28 @@ TEST(SimxrInstance, CreatesWithHeadlessAndNamesItself) {
   EXPECT_EQ(std::string(props.runtimeName).rfind("mesen simxr", 0), 0u) << props.runtimeName;
 }
 
+// The loader inserts the layers an app names and passes the create info on unchanged; the runtime
+// ignores the list (a runtime that refused it would refuse every app that turns on a layer).
+TEST(SimxrInstance, CreatesWithAnApiLayerEnabledByName) {
+  use_sim_runtime();
+  const char* layer_names[] = {"XR_APILAYER_LUNARG_core_validation"};
+  const char* extensions[] = {XR_MND_HEADLESS_EXTENSION_NAME};
+  XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
+  std::strcpy(info.applicationInfo.applicationName, "simxr_unit_tests");
+  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
+  info.enabledApiLayerCount = 1;
+  info.enabledApiLayerNames = layer_names;
+  info.enabledExtensionCount = 1;
+  info.enabledExtensionNames = extensions;
+  XrInstance instance = XR_NULL_HANDLE;
+  ASSERT_EQ(xrCreateInstance(&info, &instance), XR_SUCCESS);
+  XrSystemGetInfo get{XR_TYPE_SYSTEM_GET_INFO};
+  get.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
+  XrSystemId system = XR_NULL_SYSTEM_ID;
+  EXPECT_EQ(xrGetSystem(instance, &get, &system), XR_SUCCESS);
+  EXPECT_EQ(xrDestroyInstance(instance), XR_SUCCESS);
+}
+
 TEST(SimxrInstance, UnadvertisedExtensionIsNotPresent) {
   Client client({"XR_KHR_opengl_enable"});
   EXPECT_EQ(client.create_result, XR_ERROR_EXTENSION_NOT_PRESENT);
@@ -93,6 +115,11 @@ TEST(SimxrSystem, IsAStereoHeadMountedDisplay) {
   handheld.formFactor = XR_FORM_FACTOR_HANDHELD_DISPLAY;
   XrSystemId other = XR_NULL_SYSTEM_ID;
   EXPECT_EQ(xrGetSystem(client.instance, &handheld, &other), XR_ERROR_FORM_FACTOR_UNSUPPORTED);
+  // Values outside the enum are form factors it does not offer either.
+  for (const int bad : {0, 3, 0x7fffffff}) {
+    handheld.formFactor = static_cast<XrFormFactor>(bad);
+    EXPECT_EQ(xrGetSystem(client.instance, &handheld, &other), XR_ERROR_FORM_FACTOR_UNSUPPORTED) << bad;
+  }
 }
 
 TEST(SimxrSystem, ViewConfigurationIsPrimaryStereo1512x1680Opaque) {

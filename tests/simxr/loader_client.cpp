@@ -10,7 +10,10 @@
 // loader itself). LeakSanitizer reads this hook in the debug preset. It also hides leaks whose
 // stacks pass through the loader, which every runtime call's stack does: the runtime's own
 // objects are not leak-checked here (its registry owns them; xrDestroyInstance frees the rest).
-extern "C" const char* __lsan_default_suppressions() { return "leak:libopenxr_loader.so\n"; }
+// The core validation layer (a test enables it by name) is the loader's too, and not ours to check.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libopenxr_loader.so\nleak:libXrApiLayer_core_validation.so\n";
+}
 
 namespace mesen::simxr::test {
 

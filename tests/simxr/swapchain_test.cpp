@@ -29,7 +29,9 @@ struct VulkanFixture : ::testing::Test {
   XrResult create(const XrSwapchainCreateInfo& info) {
     XrSwapchain swapchain = XR_NULL_HANDLE;
     const XrResult r = xrCreateSwapchain(session.session, &info, &swapchain);
-    if (XR_SUCCEEDED(r)) EXPECT_EQ(xrDestroySwapchain(swapchain), XR_SUCCESS);
+    if (XR_SUCCEEDED(r)) {
+      EXPECT_EQ(xrDestroySwapchain(swapchain), XR_SUCCESS);
+    }
     return r;
   }
 };
@@ -107,7 +109,10 @@ TEST_F(SimxrSwapchain, ImagesAreAcquiredInTurnWaitedAndReleasedInOrder) {
   EXPECT_EQ(xrReleaseSwapchainImage(swapchain.swapchain, nullptr), XR_ERROR_CALL_ORDER_INVALID);  // not waited
   for (int i = 0; i < 3; ++i) {
     ASSERT_EQ(xrWaitSwapchainImage(swapchain.swapchain, &wait), XR_SUCCESS);
+    // One waited image at a time: the next acquired one may be waited on only after this release.
+    EXPECT_EQ(xrWaitSwapchainImage(swapchain.swapchain, &wait), XR_ERROR_CALL_ORDER_INVALID);
     ASSERT_EQ(xrReleaseSwapchainImage(swapchain.swapchain, nullptr), XR_SUCCESS);
+    EXPECT_EQ(xrReleaseSwapchainImage(swapchain.swapchain, nullptr), XR_ERROR_CALL_ORDER_INVALID) << "not waited";
   }
   ASSERT_EQ(xrAcquireSwapchainImage(swapchain.swapchain, nullptr, &index), XR_SUCCESS);
   EXPECT_EQ(index, 0u);  // round again
@@ -230,6 +235,9 @@ TEST_F(SimxrLayers, EachBadFieldGetsItsCode) {
   EXPECT_EQ(end_frame(), XR_ERROR_HANDLE_INVALID);
   close_frame();
   views[0].subImage.swapchain = eyes[0]->swapchain;
+  layers[0] = nullptr;  // a null entry in layers
+  EXPECT_EQ(end_frame(), XR_ERROR_LAYER_INVALID);
+  close_frame();
   XrCompositionLayerCubeKHR cube{XR_TYPE_COMPOSITION_LAYER_CUBE_KHR};  // extension not offered
   layers[0] = reinterpret_cast<XrCompositionLayerBaseHeader*>(&cube);
   EXPECT_EQ(end_frame(), XR_ERROR_LAYER_INVALID);
