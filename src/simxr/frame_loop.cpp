@@ -1,8 +1,11 @@
 // The frame loop (spec §10.4 "Frame Synchronization", §10.5 "Frame Submission"): xrWaitFrame
 // on the scenario's clock (virtual: no sleeping, display times one period apart; real: the next
-// CLOCK_MONOTONIC period boundary), xrBeginFrame/xrEndFrame order checks, and the frame-driven
+// CLOCK_MONOTONIC period boundary), a second xrWaitFrame blocked until the first one's frame is
+// begun (so an app may wait on one thread and begin and end on another), xrBeginFrame/xrEndFrame
+// order checks, and the frame-driven
 // state changes (SYNCHRONIZED → VISIBLE → FOCUSED, STOPPING after the scenario's
 // stop_after_frames or MESEN_SIMXR_EXIT_AFTER_FRAMES, LOSS_PENDING at its lose_at_s).
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -36,6 +39,32 @@ bool is_known_blend_mode(XrEnvironmentBlendMode m) {
 
 bool visible(XrSessionState s) { return s == XR_SESSION_STATE_VISIBLE || s == XR_SESSION_STATE_FOCUSED; }
 
+// How long a second xrWaitFrame waits for the first one's xrBeginFrame. A real runtime would block
+// for ever; a test runtime that hung would hide the bug it should show (an app that waits twice on
+// one thread), so after this it says so and fails.
+constexpr std::chrono::seconds wait_frame_block_limit{10};
+
+// Spec §10.4: "A subsequent xrWaitFrame call must block until the previous frame has been begun
+// with xrBeginFrame", and until any other thread's xrWaitFrame has returned. The lock is given up
+// while blocked; the session is looked up again after every wake-up (it may be gone).
+XrResult wait_for_previous_frame_begun(std::unique_lock<std::mutex>& lock, XrSession_T* session) {
+  const auto deadline = std::chrono::steady_clock::now() + wait_frame_block_limit;
+  bool timed_out = false;
+  for (;;) {
+    if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
+    if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    if (!session->wait_pending && !session->wait_in_progress) return XR_SUCCESS;
+    if (timed_out) {
+      std::fprintf(stderr,
+                   "mesen simxr: xrWaitFrame blocked %lld s for the previous frame's xrBeginFrame, which never "
+                   "came (waiting twice on one thread without xrBeginFrame between deadlocks on any runtime)\n",
+                   static_cast<long long>(wait_frame_block_limit.count()));
+      return XR_ERROR_RUNTIME_FAILURE;
+    }
+    timed_out = registry().frame_changed.wait_until(lock, deadline) == std::cv_status::timeout;
+  }
+}
+
 }  // namespace
 
 XrResult wait_frame(XrSession session, const XrFrameWaitInfo* info, XrFrameState* state) {
@@ -44,6 +73,7 @@ XrResult wait_frame(XrSession session, const XrFrameWaitInfo* info, XrFrameState
   if (info != nullptr && info->type != XR_TYPE_FRAME_WAIT_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (state == nullptr || state->type != XR_TYPE_FRAME_STATE) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
+  if (const XrResult r = wait_for_previous_frame_begun(lock, session); r != XR_SUCCESS) return r;
   const Scenario& scenario = session->instance->scenario;
   const XrDuration period = scenario.display_period_ns();
   const bool real = scenario.clock == Clock::real_time;
@@ -60,14 +90,17 @@ XrResult wait_frame(XrSession session, const XrFrameWaitInfo* info, XrFrameState
   session->display_index = index;
   if (real) {
     // Until the period boundary the frame starts at, without the lock: other threads go on
-    // (locating spaces, syncing actions). The session may be gone when it is taken again.
+    // (locating spaces, syncing actions, ending the previous frame). The session may be gone, or
+    // ended, when the lock is taken again.
+    session->wait_in_progress = true;
     lock.unlock();
     sleep_until_monotonic(predicted - period);
     lock.lock();
     if (const XrResult r = check_session(session); r != XR_SUCCESS) return r;
+    session->wait_in_progress = false;
+    registry().frame_changed.notify_all();
+    if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   }
-  // A real runtime would block a second xrWaitFrame until the first frame is begun; here the
-  // next one simply predicts the next display time.
   session->frames_waited += 1;
   session->wait_pending = true;
   if (session->state == XR_SESSION_STATE_READY)
@@ -85,6 +118,8 @@ XrResult begin_frame(XrSession session, const XrFrameBeginInfo* info) {
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (!session->wait_pending) return XR_ERROR_CALL_ORDER_INVALID;
   session->wait_pending = false;
+  session->frames_begun += 1;
+  registry().frame_changed.notify_all();  // the next xrWaitFrame may return now
   // A frame begun but never ended is discarded by the next xrBeginFrame (spec: XR_FRAME_DISCARDED).
   const bool discarded = session->frame_in_progress;
   session->frame_in_progress = true;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -63,8 +64,12 @@ struct XrSession_T {
   // seconds since clock_origin.
   XrTime clock_origin = 0;
   int64_t display_index = 0;
+  // Frames in flight (spec §10.4): at most one waited and not yet begun, and one begun and not
+  // yet ended; a second xrWaitFrame blocks (on Registry::frame_changed) until the first is begun.
   int64_t frames_waited = 0;
+  int64_t frames_begun = 0;
   int64_t frames_ended = 0;
+  bool wait_in_progress = false;   // an xrWaitFrame is between its checks and its return
   bool wait_pending = false;       // xrWaitFrame returned, xrBeginFrame not yet called
   bool frame_in_progress = false;  // between xrBeginFrame and xrEndFrame
   int64_t exit_after_frames = -1;  // the scenario's stop_after_frames (or MESEN_SIMXR_EXIT_AFTER_FRAMES), or -1
@@ -94,6 +99,9 @@ namespace mesen::simxr {
 // All live objects, so that a stale or made-up handle is XR_ERROR_HANDLE_INVALID, never a crash.
 struct Registry {
   std::mutex mutex;
+  // Notified whenever a blocked xrWaitFrame may go on: a frame begun, a wait returned, a session
+  // ended, lost or destroyed.
+  std::condition_variable frame_changed;
   std::unordered_set<XrInstance_T*> instances;
   std::unordered_set<XrSession_T*> sessions;
   std::unordered_set<XrSpace_T*> spaces;

@@ -32,6 +32,7 @@ void lose_session(XrSession_T& session) {
   session.lost = true;
   session.instance->session_lost = true;
   push_session_state(session, XR_SESSION_STATE_LOSS_PENDING, virtual_now(session));
+  registry().frame_changed.notify_all();  // a blocked xrWaitFrame returns SESSION_LOST
 }
 
 void request_stop(XrSession_T& session) {
@@ -85,6 +86,7 @@ void destroy_session_locked(XrSession_T* session) {
   session->instance->session = nullptr;
   registry().sessions.erase(session);
   delete session;  // owned by the registry since xrCreateSession
+  registry().frame_changed.notify_all();  // a blocked xrWaitFrame returns HANDLE_INVALID
 }
 
 XrResult destroy_session(XrSession session) {
@@ -105,6 +107,7 @@ XrResult begin_session(XrSession session, const XrSessionBeginInfo* info) {
                ? XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED
                : XR_ERROR_VALIDATION_FAILURE;
   session->running = true;
+  session->wait_in_progress = false;
   session->wait_pending = false;
   session->frame_in_progress = false;
   return XR_SUCCESS;
@@ -118,6 +121,7 @@ XrResult end_session(XrSession session) {
   session->running = false;
   session->wait_pending = false;
   session->frame_in_progress = false;
+  registry().frame_changed.notify_all();  // a blocked xrWaitFrame returns SESSION_NOT_RUNNING
   const XrTime now = virtual_now(*session);
   push_session_state(*session, XR_SESSION_STATE_IDLE, now);
   if (session->exit_requested) push_session_state(*session, XR_SESSION_STATE_EXITING, now);

@@ -5,6 +5,7 @@ mesen_test(simxr_unit_tests unit
   instance_test.cpp
   session_test.cpp
   frame_loop_test.cpp
+  pipelined_frames_test.cpp
   spaces_test.cpp
   negotiation_test.cpp
   scenario_runtime_test.cpp

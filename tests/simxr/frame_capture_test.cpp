@@ -132,11 +132,11 @@ void capture_both_eyes(int64_t format) {
   const Png png = read_png(frame);
   ASSERT_EQ(png.width, 80u);  // two 40 px eyes side by side
   ASSERT_EQ(png.height, 24u);
-  for (const auto [x, y] : {std::pair{0u, 0u}, {39u, 23u}, {20u, 12u}}) {
+  for (const auto& [x, y] : {std::pair{0u, 0u}, {39u, 23u}, {20u, 12u}}) {
     const uint8_t* p = png.at(x, y);
     EXPECT_EQ((std::vector<int>{p[0], p[1], p[2], p[3]}), (std::vector<int>{255, 0, 0, 255})) << x << "," << y;
   }
-  for (const auto [x, y] : {std::pair{40u, 0u}, {79u, 23u}, {60u, 12u}}) {
+  for (const auto& [x, y] : {std::pair{40u, 0u}, {79u, 23u}, {60u, 12u}}) {
     const uint8_t* p = png.at(x, y);
     EXPECT_EQ((std::vector<int>{p[0], p[1], p[2], p[3]}), (std::vector<int>{0, 0, 255, 255})) << x << "," << y;
   }

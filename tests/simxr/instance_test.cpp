@@ -45,25 +45,31 @@ TEST(SimxrInstance, CreatesWithHeadlessAndNamesItself) {
 }
 
 // The loader inserts the layers an app names and passes the create info on unchanged; the runtime
-// ignores the list (a runtime that refused it would refuse every app that turns on a layer).
-TEST(SimxrInstance, CreatesWithAnApiLayerEnabledByName) {
-  use_sim_runtime();
-  const char* layer_names[] = {"XR_APILAYER_LUNARG_core_validation"};
-  const char* extensions[] = {XR_MND_HEADLESS_EXTENSION_NAME};
-  XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
-  std::strcpy(info.applicationInfo.applicationName, "simxr_unit_tests");
-  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-  info.enabledApiLayerCount = 1;
-  info.enabledApiLayerNames = layer_names;
-  info.enabledExtensionCount = 1;
-  info.enabledExtensionNames = extensions;
-  XrInstance instance = XR_NULL_HANDLE;
-  ASSERT_EQ(xrCreateInstance(&info, &instance), XR_SUCCESS);
-  XrSystemGetInfo get{XR_TYPE_SYSTEM_GET_INFO};
-  get.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
-  XrSystemId system = XR_NULL_SYSTEM_ID;
-  EXPECT_EQ(xrGetSystem(instance, &get, &system), XR_SUCCESS);
-  EXPECT_EQ(xrDestroyInstance(instance), XR_SUCCESS);
+// ignores the list (a runtime that refused it would refuse every app that turns on a layer). With
+// the core validation layer named, a session runs frames and the layer finds nothing wrong.
+TEST(SimxrInstance, RunsWithTheCoreValidationLayerEnabledByName) {
+  ::testing::internal::CaptureStdout();  // where the layer writes what it finds
+  {
+    const BegunSession begun({XR_MND_HEADLESS_EXTENSION_NAME}, {"XR_APILAYER_LUNARG_core_validation"});
+    ASSERT_TRUE(begun.ok());
+    for (int i = 0; i < 10; ++i) ASSERT_EQ(run_frame(begun.handle()), XR_SUCCESS) << "frame " << i;
+    ASSERT_EQ(xrRequestExitSession(begun.handle()), XR_SUCCESS);
+    ASSERT_EQ(xrEndSession(begun.handle()), XR_SUCCESS);
+  }
+  const std::string layer_output = ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(layer_output.find("VUID-"), std::string::npos) << layer_output;
+  EXPECT_EQ(layer_output.find("Error"), std::string::npos) << layer_output;
+
+  // The control: the layer is there, and its findings reach this test's capture.
+  ::testing::internal::CaptureStdout();
+  {
+    const Client client({XR_MND_HEADLESS_EXTENSION_NAME}, {"XR_APILAYER_LUNARG_core_validation"});
+    ASSERT_EQ(client.create_result, XR_SUCCESS);
+    XrSystemProperties wrong_type{XR_TYPE_INSTANCE_PROPERTIES};
+    EXPECT_EQ(xrGetSystemProperties(client.instance, client.system, &wrong_type), XR_ERROR_VALIDATION_FAILURE);
+  }
+  const std::string control_output = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(control_output.find("VUID-"), std::string::npos) << control_output;
 }
 
 TEST(SimxrInstance, UnadvertisedExtensionIsNotPresent) {

@@ -21,13 +21,15 @@ void use_sim_runtime() {
   if (setenv("XR_RUNTIME_JSON", MESEN_SIMXR_MANIFEST, 1) != 0) throw std::runtime_error("setenv XR_RUNTIME_JSON failed");
 }
 
-Client::Client(const std::vector<const char*>& extensions) {
+Client::Client(const std::vector<const char*>& extensions, const std::vector<const char*>& api_layers) {
   use_sim_runtime();
   XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
   std::strcpy(info.applicationInfo.applicationName, "simxr_unit_tests");
   info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
   info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
   info.enabledExtensionNames = extensions.data();
+  info.enabledApiLayerCount = static_cast<uint32_t>(api_layers.size());
+  info.enabledApiLayerNames = api_layers.data();
   create_result = xrCreateInstance(&info, &instance);
   if (XR_FAILED(create_result)) return;
   XrSystemGetInfo get{XR_TYPE_SYSTEM_GET_INFO};
@@ -49,7 +51,8 @@ Session::~Session() {
   if (session != XR_NULL_HANDLE) (void)xrDestroySession(session);  // nothing to do if it fails
 }
 
-BegunSession::BegunSession(const std::vector<const char*>& extensions) : client(extensions), session(client) {
+BegunSession::BegunSession(const std::vector<const char*>& extensions, const std::vector<const char*>& api_layers)
+    : client(extensions, api_layers), session(client) {
   if (session.create_result == XR_SUCCESS) begin_result = begin_stereo(session.session);
 }
 

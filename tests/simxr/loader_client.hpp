@@ -17,9 +17,11 @@ namespace mesen::simxr::test {
 // Sets XR_RUNTIME_JSON to the generated manifest; call before the first loader call.
 void use_sim_runtime();
 
-// An instance with the given extensions and the HMD system; destroys the instance when done.
+// An instance with the given extensions (and API layers, enabled by name) and the HMD system;
+// destroys the instance when done.
 struct Client {
-  explicit Client(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME});
+  explicit Client(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME},
+                  const std::vector<const char*>& api_layers = {});
   ~Client();
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
@@ -43,7 +45,8 @@ struct Session {
 // A client's headless session begun on the stereo view configuration: READY, no frame yet. What
 // most session tests start from.
 struct BegunSession {
-  explicit BegunSession(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME});
+  explicit BegunSession(const std::vector<const char*>& extensions = {XR_MND_HEADLESS_EXTENSION_NAME},
+                        const std::vector<const char*>& api_layers = {});
 
   // Which of xrCreateInstance, xrCreateSession and xrBeginSession failed, and with what, if one did.
   ::testing::AssertionResult ok() const;
