@@ -1,5 +1,8 @@
 #include "frame_layers.hpp"
 
+#include <cmath>
+
+#include "input.hpp"
 #include "pose_math.hpp"
 #include "swapchain.hpp"
 
@@ -28,6 +31,21 @@ XrResult check_sub_image(const XrSession_T& session, const XrSwapchainSubImage& 
   return XR_SUCCESS;
 }
 
+// XR_KHR_composition_layer_depth: a sub-image of a depth swapchain of this session, of one face;
+// "minDepth must be less than maxDepth", both in [0, 1]; "nearZ and farZ must not be equal",
+// both in (0, +infinity] (farZ < nearZ is reversed depth).
+XrResult check_depth_info(const XrSession_T& session, const XrCompositionLayerDepthInfoKHR& depth) {
+  if (const XrResult r = check_sub_image(session, depth.subImage); r != XR_SUCCESS) return r;
+  if (!depth.subImage.swapchain->depth || depth.subImage.swapchain->info.faceCount != 1)
+    return XR_ERROR_VALIDATION_FAILURE;
+  const auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };  // false for NaN
+  if (!unit(depth.minDepth) || !unit(depth.maxDepth) || !(depth.minDepth < depth.maxDepth))
+    return XR_ERROR_VALIDATION_FAILURE;
+  const auto distance = [](float v) { return v > 0.0f; };  // +infinity allowed, NaN not
+  if (!distance(depth.nearZ) || !distance(depth.farZ) || depth.nearZ == depth.farZ) return XR_ERROR_VALIDATION_FAILURE;
+  return XR_SUCCESS;
+}
+
 XrResult check_projection(const XrSession_T& session, const XrCompositionLayerProjection& layer) {
   if (const XrResult r = check_space(session, layer.space); r != XR_SUCCESS) return r;
   if (layer.viewCount != stereo_view_count || layer.views == nullptr) return XR_ERROR_VALIDATION_FAILURE;
@@ -36,6 +54,9 @@ XrResult check_projection(const XrSession_T& session, const XrCompositionLayerPr
     if (view.type != XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW) return XR_ERROR_VALIDATION_FAILURE;
     if (!is_unit(view.pose.orientation)) return XR_ERROR_POSE_INVALID;
     if (const XrResult r = check_sub_image(session, view.subImage); r != XR_SUCCESS) return r;
+    if (view.subImage.swapchain->depth) return XR_ERROR_VALIDATION_FAILURE;  // colour goes in a colour swapchain
+    if (const XrCompositionLayerDepthInfoKHR* depth = depth_info_of(*session.instance, view))
+      if (const XrResult r = check_depth_info(session, *depth); r != XR_SUCCESS) return r;
   }
   return XR_SUCCESS;
 }
@@ -62,6 +83,15 @@ XrResult check_layers(const XrSession_T& session, const XrFrameEndInfo& info) {
     if (r != XR_SUCCESS) return r;
   }
   return XR_SUCCESS;
+}
+
+const XrCompositionLayerDepthInfoKHR* depth_info_of(const XrInstance_T& instance,
+                                                    const XrCompositionLayerProjectionView& view) {
+  if (!extension_on(instance, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME)) return nullptr;
+  for (auto* s = static_cast<const XrBaseInStructure*>(view.next); s != nullptr; s = s->next)
+    if (s->type == XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR)
+      return reinterpret_cast<const XrCompositionLayerDepthInfoKHR*>(s);
+  return nullptr;
 }
 
 const XrCompositionLayerProjection* first_projection_layer(const XrFrameEndInfo& info) {

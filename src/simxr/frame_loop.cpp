@@ -25,7 +25,7 @@ void capture_if_due(XrSession_T& session, const XrFrameEndInfo& info) {
   const XrCompositionLayerProjection* layer = first_projection_layer(info);
   if (layer == nullptr) return;
   std::string error;
-  if (capture_projection(session, *layer, session.frames_ended, settings.dir, error))
+  if (capture_projection(session, *layer, session.frames_ended, settings, error))
     session.frames_captured += 1;
   else
     std::fprintf(stderr, "mesen simxr: frame capture %lld: %s\n", static_cast<long long>(session.frames_ended),

@@ -21,7 +21,7 @@ constexpr XrSwapchainUsageFlags known_usage_bits =
     XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT | XR_SWAPCHAIN_USAGE_MUTABLE_FORMAT_BIT |
     XR_SWAPCHAIN_USAGE_INPUT_ATTACHMENT_BIT_MND;
 
-VkImageUsageFlags vulkan_usage(XrSwapchainUsageFlags usage, bool depth) {
+VkImageUsageFlags vulkan_usage(XrSwapchainUsageFlags usage) {
   VkImageUsageFlags flags = 0;
   if (usage & XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT) flags |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   if (usage & XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT) flags |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
@@ -30,15 +30,9 @@ VkImageUsageFlags vulkan_usage(XrSwapchainUsageFlags usage, bool depth) {
   if (usage & XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT) flags |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   if (usage & XR_SWAPCHAIN_USAGE_SAMPLED_BIT) flags |= VK_IMAGE_USAGE_SAMPLED_BIT;
   if (usage & XR_SWAPCHAIN_USAGE_INPUT_ATTACHMENT_BIT_MND) flags |= VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
-  // The runtime reads colour images back for frame capture.
-  if (!depth) flags |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  // The runtime reads images back for frame capture (depth too: MESEN_SIMXR_CAPTURE_DEPTH).
+  flags |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   return flags;
-}
-
-VkImageAspectFlags aspect_of(VkFormat format) {
-  if (format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D32_SFLOAT_S8_UINT)
-    return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
-  return is_depth_format(format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
 }
 
 XrResult check_create_info(const XrSwapchainCreateInfo& info, const VulkanDevice& device) {
@@ -78,7 +72,7 @@ VkResult transition_to_attachment(VulkanDevice& device, const XrSwapchain_T& swa
       b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
       b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
       b.image = image.image;
-      b.subresourceRange = {aspect_of(swapchain.format), 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
+      b.subresourceRange = {image_aspects(swapchain.format), 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
       barriers.push_back(b);
     }
     const VkPipelineStageFlags dst_stage = swapchain.depth ? VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
@@ -103,7 +97,7 @@ XrResult make_images(VulkanDevice& device, XrSwapchain_T& swapchain) {
     image_info.arrayLayers = info.arraySize * info.faceCount;
     image_info.samples = VK_SAMPLE_COUNT_1_BIT;
     image_info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    image_info.usage = vulkan_usage(info.usageFlags, swapchain.depth);
+    image_info.usage = vulkan_usage(info.usageFlags);
     image_info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     image_info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     XrSwapchain_T::Image image;

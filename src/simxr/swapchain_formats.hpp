@@ -13,6 +13,8 @@
 namespace mesen::simxr {
 
 bool is_depth_format(VkFormat format);
+// Every aspect of a format (depth and stencil for the combined ones), as barriers name them.
+VkImageAspectFlags image_aspects(VkFormat format);
 // Colour formats whose bytes are R, G, B, A in memory (else B, G, R, A).
 bool is_rgba_order(VkFormat format);
 std::vector<int64_t> supported_swapchain_formats(const VulkanDevice& device);

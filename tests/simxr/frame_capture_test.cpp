@@ -39,20 +39,6 @@ Png read_png(const fs::path& path) {
   return png;
 }
 
-// A fresh capture directory named in MESEN_SIMXR_CAPTURE_DIR while the test runs.
-struct CaptureDir {
-  fs::path path;
-  CaptureDir() {
-    std::string pattern = (fs::temp_directory_path() / "simxr_capture_XXXXXX").string();
-    path = mkdtemp(pattern.data());
-    setenv("MESEN_SIMXR_CAPTURE_DIR", path.c_str(), 1);
-  }
-  ~CaptureDir() {
-    unsetenv("MESEN_SIMXR_CAPTURE_DIR");
-    fs::remove_all(path);
-  }
-};
-
 // Draws both eyes (left one colour, right another) and submits them, frames times.
 void run_frames(XrSession session, VulkanApp& app, XrSpace space, ColourSwapchain* eyes[2], int frames,
                 VkClearColorValue left, VkClearColorValue right) {

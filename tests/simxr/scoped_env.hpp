@@ -39,4 +39,20 @@ struct ScopedScenario {
   ScopedEnv env;
 };
 
+// A fresh capture directory named in MESEN_SIMXR_CAPTURE_DIR while the test runs.
+struct CaptureDir {
+  std::filesystem::path path;
+  CaptureDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "simxr_capture_XXXXXX").string();
+    path = mkdtemp(pattern.data());
+    EXPECT_EQ(setenv("MESEN_SIMXR_CAPTURE_DIR", path.c_str(), 1), 0);
+  }
+  ~CaptureDir() {
+    EXPECT_EQ(unsetenv("MESEN_SIMXR_CAPTURE_DIR"), 0);
+    std::filesystem::remove_all(path);
+  }
+  CaptureDir(const CaptureDir&) = delete;
+  CaptureDir& operator=(const CaptureDir&) = delete;
+};
+
 }  // namespace mesen::simxr::test

@@ -24,7 +24,7 @@ struct VulkanFixture : ::testing::Test {
     EXPECT_TRUE(app.validation_messages.empty()) << app.validation_messages.front();
   }
   XrSwapchainCreateInfo colour_info(uint32_t width = 32, uint32_t height = 16) const {
-    return colour_swapchain_info(width, height, VK_FORMAT_R8G8B8A8_SRGB, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT);
+    return plain_swapchain_info(width, height, VK_FORMAT_R8G8B8A8_SRGB, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT);
   }
   XrResult create(const XrSwapchainCreateInfo& info) {
     XrSwapchain swapchain = XR_NULL_HANDLE;

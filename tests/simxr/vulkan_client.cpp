@@ -161,7 +161,9 @@ XrGraphicsBindingVulkanKHR VulkanApp::binding() const {
   return b;
 }
 
-void VulkanApp::clear(VkImage image, uint32_t layer, VkClearColorValue colour) {
+void VulkanApp::clear_in_transfer_layout(VkImage image, const VkImageSubresourceRange& range,
+                                         VkImageLayout attachment, VkPipelineStageFlags stage, VkAccessFlags access,
+                                         const std::function<void(VkCommandBuffer)>& record) {
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = pool_;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -172,26 +174,23 @@ void VulkanApp::clear(VkImage image, uint32_t layer, VkClearColorValue colour) {
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   vkBeginCommandBuffer(commands, &begin);
-  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, layer, 1};
   VkImageMemoryBarrier to_dst{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  to_dst.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  to_dst.srcAccessMask = access;
   to_dst.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  to_dst.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  to_dst.oldLayout = attachment;
   to_dst.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   to_dst.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   to_dst.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   to_dst.image = image;
   to_dst.subresourceRange = range;
-  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
-                       nullptr, 0, nullptr, 1, &to_dst);
-  vkCmdClearColorImage(commands, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &range);
+  vkCmdPipelineBarrier(commands, stage, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &to_dst);
+  record(commands);
   VkImageMemoryBarrier back = to_dst;
   back.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  back.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  back.dstAccessMask = access;
   back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  back.newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0, 0,
-                       nullptr, 0, nullptr, 1, &back);
+  back.newLayout = attachment;
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, stage, 0, 0, nullptr, 0, nullptr, 1, &back);
   vkEndCommandBuffer(commands);
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
@@ -199,6 +198,30 @@ void VulkanApp::clear(VkImage image, uint32_t layer, VkClearColorValue colour) {
   vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE);
   vkQueueWaitIdle(queue);
   vkFreeCommandBuffers(device, pool_, 1, &commands);
+}
+
+void VulkanApp::clear(VkImage image, uint32_t layer, VkClearColorValue colour) {
+  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, layer, 1};
+  clear_in_transfer_layout(image, range, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                           [&](VkCommandBuffer commands) {
+                             vkCmdClearColorImage(commands, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1,
+                                                  &range);
+                           });
+}
+
+void VulkanApp::clear_depth(VkImage image, uint32_t layer, VkFormat format, float depth) {
+  const bool stencil = format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D32_SFLOAT_S8_UINT;
+  const VkImageAspectFlags aspects =
+      stencil ? VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT : VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT};
+  const VkImageSubresourceRange range{aspects, 0, 1, layer, 1};
+  const VkClearDepthStencilValue value{depth, 0};
+  clear_in_transfer_layout(image, range, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                           VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+                           VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, [&](VkCommandBuffer commands) {
+                             vkCmdClearDepthStencilImage(commands, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &value,
+                                                         1, &range);
+                           });
 }
 
 VulkanSession::VulkanSession(const Client& client, const VulkanApp& app) {
@@ -213,7 +236,7 @@ VulkanSession::~VulkanSession() {
   if (session != XR_NULL_HANDLE) (void)xrDestroySession(session);  // nothing to do if it fails
 }
 
-XrSwapchainCreateInfo colour_swapchain_info(uint32_t width, uint32_t height, int64_t format,
+XrSwapchainCreateInfo plain_swapchain_info(uint32_t width, uint32_t height, int64_t format,
                                             XrSwapchainUsageFlags usage) {
   XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
   info.usageFlags = usage;
@@ -227,11 +250,8 @@ XrSwapchainCreateInfo colour_swapchain_info(uint32_t width, uint32_t height, int
   return info;
 }
 
-ColourSwapchain::ColourSwapchain(XrSession session, uint32_t width_px, uint32_t height_px, int64_t format)
-    : width(width_px), height(height_px) {
-  // TRANSFER_DST: VulkanApp::clear fills the images with vkCmdClearColorImage, a transfer.
-  const XrSwapchainCreateInfo info = colour_swapchain_info(
-      width, height, format, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT);
+ClientSwapchain::ClientSwapchain(XrSession session, const XrSwapchainCreateInfo& info)
+    : width(info.width), height(info.height) {
   create_result = xrCreateSwapchain(session, &info, &swapchain);
   if (XR_FAILED(create_result)) return;
   uint32_t count = 0;
@@ -243,18 +263,38 @@ ColourSwapchain::ColourSwapchain(XrSession session, uint32_t width_px, uint32_t 
   for (const auto& image : xr_images) images.push_back(image.image);
 }
 
-ColourSwapchain::~ColourSwapchain() {
+ClientSwapchain::~ClientSwapchain() {
   if (swapchain != XR_NULL_HANDLE) (void)xrDestroySwapchain(swapchain);  // nothing to do if it fails
 }
 
-XrResult ColourSwapchain::draw(VulkanApp& app, VkClearColorValue colour) {
+XrResult ClientSwapchain::draw(const std::function<void(VkImage)>& fill) {
   uint32_t index = 0;
   if (const XrResult r = xrAcquireSwapchainImage(swapchain, nullptr, &index); XR_FAILED(r)) return r;
   XrSwapchainImageWaitInfo wait{XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO};
   wait.timeout = XR_INFINITE_DURATION;
   if (const XrResult r = xrWaitSwapchainImage(swapchain, &wait); XR_FAILED(r)) return r;
-  app.clear(images.at(index), 0, colour);
+  fill(images.at(index));
   return xrReleaseSwapchainImage(swapchain, nullptr);
+}
+
+// TRANSFER_DST: VulkanApp::clear and clear_depth fill the images by clearing, a transfer.
+ColourSwapchain::ColourSwapchain(XrSession session, uint32_t width_px, uint32_t height_px, int64_t format)
+    : ClientSwapchain(session, plain_swapchain_info(width_px, height_px, format,
+                                                     XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT |
+                                                         XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT)) {}
+
+XrResult ColourSwapchain::draw(VulkanApp& app, VkClearColorValue colour) {
+  return ClientSwapchain::draw([&](VkImage image) { app.clear(image, 0, colour); });
+}
+
+DepthSwapchain::DepthSwapchain(XrSession session, uint32_t width_px, uint32_t height_px, int64_t depth_format)
+    : ClientSwapchain(session, plain_swapchain_info(width_px, height_px, depth_format,
+                                                     XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                                         XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT)),
+      format(static_cast<VkFormat>(depth_format)) {}
+
+XrResult DepthSwapchain::draw(VulkanApp& app, float depth) {
+  return ClientSwapchain::draw([&](VkImage image) { app.clear_depth(image, 0, format, depth); });
 }
 
 }  // namespace mesen::simxr::test

@@ -8,6 +8,7 @@
 
 #include "loader_client.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct VulkanApp {
   XrGraphicsBindingVulkanKHR binding() const;
   // Clears one layer of a swapchain image (in COLOR_ATTACHMENT_OPTIMAL, as acquired) and waits.
   void clear(VkImage image, uint32_t layer, VkClearColorValue colour);
+  // Clears the depth of one layer of a depth swapchain image (in DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+  // as acquired; of format's aspects) and waits.
+  void clear_depth(VkImage image, uint32_t layer, VkFormat format, float depth);
 
   std::string error;  // empty when the instance, device and queue were made
   std::vector<std::string> validation_messages;  // warnings and errors from the validation layer
@@ -35,6 +39,11 @@ struct VulkanApp {
   VkQueue queue = VK_NULL_HANDLE;
 
  private:
+  // Moves one layer of image from attachment to TRANSFER_DST, runs the clear, moves it back, waits.
+  void clear_in_transfer_layout(VkImage image, const VkImageSubresourceRange& range, VkImageLayout attachment,
+                                VkPipelineStageFlags stage, VkAccessFlags access,
+                                const std::function<void(VkCommandBuffer)>& record);
+
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkCommandPool pool_ = VK_NULL_HANDLE;
 };
@@ -50,25 +59,38 @@ struct VulkanSession {
   XrSession session = XR_NULL_HANDLE;
 };
 
-// What a colour swapchain of one sample, face, layer and mip level is made with.
-XrSwapchainCreateInfo colour_swapchain_info(uint32_t width, uint32_t height, int64_t format,
+// What a swapchain (colour or depth) of one sample, face, layer and mip level is made with.
+XrSwapchainCreateInfo plain_swapchain_info(uint32_t width, uint32_t height, int64_t format,
                                             XrSwapchainUsageFlags usage);
 
-// A colour swapchain and its images; destroyed when done.
-struct ColourSwapchain {
-  ColourSwapchain(XrSession session, uint32_t width, uint32_t height, int64_t format = VK_FORMAT_R8G8B8A8_SRGB);
-  ~ColourSwapchain();
-  ColourSwapchain(const ColourSwapchain&) = delete;
-  ColourSwapchain& operator=(const ColourSwapchain&) = delete;
+// A swapchain and its images; destroyed when done.
+struct ClientSwapchain {
+  ClientSwapchain(XrSession session, const XrSwapchainCreateInfo& info);
+  ~ClientSwapchain();
+  ClientSwapchain(const ClientSwapchain&) = delete;
+  ClientSwapchain& operator=(const ClientSwapchain&) = delete;
 
-  // Acquire, wait, clear, release: one rendered image.
-  XrResult draw(VulkanApp& app, VkClearColorValue colour);
+  // Acquire, wait, fill (the acquired image), release: one rendered image.
+  XrResult draw(const std::function<void(VkImage)>& fill);
 
   XrResult create_result = XR_ERROR_RUNTIME_FAILURE;
   XrSwapchain swapchain = XR_NULL_HANDLE;
   std::vector<VkImage> images;
   uint32_t width = 0;
   uint32_t height = 0;
+};
+
+// A colour swapchain of one sample, face, layer and mip level, drawn by clearing it.
+struct ColourSwapchain : ClientSwapchain {
+  ColourSwapchain(XrSession session, uint32_t width, uint32_t height, int64_t format = VK_FORMAT_R8G8B8A8_SRGB);
+  XrResult draw(VulkanApp& app, VkClearColorValue colour);
+};
+
+// A depth swapchain of the same shape, drawn by clearing its depth.
+struct DepthSwapchain : ClientSwapchain {
+  DepthSwapchain(XrSession session, uint32_t width, uint32_t height, int64_t format = VK_FORMAT_D32_SFLOAT);
+  XrResult draw(VulkanApp& app, float depth);
+  VkFormat format;
 };
 
 // The extensions a Vulkan client enables.
