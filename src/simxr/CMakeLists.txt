@@ -47,6 +47,7 @@ add_library(mesen_simxr SHARED
   swapchain.cpp
   frame_layers.cpp
   frame_capture.cpp
+  visibility_mask.cpp
   png_file.cpp
 )
 # Headers only: the runtime must not link the loader it is loaded by.

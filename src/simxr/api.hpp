@@ -150,6 +150,12 @@ void locate_relative(const DevicePose& stage_from_space, const DevicePose& stage
 // vive_trackers.cpp (XR_HTCX_vive_tracker_interaction)
 XRAPI_ATTR XrResult XRAPI_CALL enumerate_vive_tracker_paths(XrInstance instance, uint32_t capacity, uint32_t* count,
                                                             XrViveTrackerPathsHTCX* paths);
+// visibility_mask.cpp (XR_KHR_visibility_mask)
+XRAPI_ATTR XrResult XRAPI_CALL get_visibility_mask(XrSession session, XrViewConfigurationType view_configuration,
+                                                   uint32_t view_index, XrVisibilityMaskTypeKHR type,
+                                                   XrVisibilityMaskKHR* mask);
+// The scenario's mask change, at the first frame displayed from its t on (lock held).
+void change_visibility_mask_if_due(XrSession_T& session, double t_s);
 // conformance_automation.cpp (XR_EXT_conformance_automation)
 XRAPI_ATTR XrResult XRAPI_CALL set_input_device_active(XrSession session, XrPath interaction_profile,
                                                        XrPath top_level_path, XrBool32 is_active);

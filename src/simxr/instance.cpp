@@ -23,6 +23,7 @@ const XrExtensionProperties supported_extensions[] = {
      XR_EXT_eye_gaze_interaction_SPEC_VERSION},
     {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME,
      XR_KHR_composition_layer_depth_SPEC_VERSION},
+    {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_KHR_VISIBILITY_MASK_EXTENSION_NAME, XR_KHR_visibility_mask_SPEC_VERSION},
     {XR_TYPE_EXTENSION_PROPERTIES, nullptr, XR_EXT_CONFORMANCE_AUTOMATION_EXTENSION_NAME,
      XR_EXT_conformance_automation_SPEC_VERSION},
 };

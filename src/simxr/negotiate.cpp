@@ -89,6 +89,7 @@ const NamedFunction functions[] = {
     {"xrSetInputDeviceStateFloatEXT", as_void(set_input_device_state_float), XR_EXT_CONFORMANCE_AUTOMATION_EXTENSION_NAME},
     {"xrSetInputDeviceStateVector2fEXT", as_void(set_input_device_state_vector2f), XR_EXT_CONFORMANCE_AUTOMATION_EXTENSION_NAME},
     {"xrSetInputDeviceLocationEXT", as_void(set_input_device_location), XR_EXT_CONFORMANCE_AUTOMATION_EXTENSION_NAME},
+    {"xrGetVisibilityMaskKHR", as_void(get_visibility_mask), XR_KHR_VISIBILITY_MASK_EXTENSION_NAME},
     {"xrConvertTimespecTimeToTimeKHR", as_void(convert_timespec_time_to_time), XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME},
     {"xrConvertTimeToTimespecTimeKHR", as_void(convert_time_to_timespec_time), XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME},
 };

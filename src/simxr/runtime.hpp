@@ -72,6 +72,7 @@ struct XrSession_T {
   bool wait_in_progress = false;   // an xrWaitFrame is between its checks and its return
   bool wait_pending = false;       // xrWaitFrame returned, xrBeginFrame not yet called
   bool frame_in_progress = false;  // between xrBeginFrame and xrEndFrame
+  bool visibility_mask_changed = false;  // the scenario's visibility_mask_change_at_s has passed
   int64_t exit_after_frames = -1;  // the scenario's stop_after_frames (or MESEN_SIMXR_EXIT_AFTER_FRAMES), or -1
   // The scenario lost this session (XR_SESSION_STATE_LOSS_PENDING sent): its calls return
   // XR_ERROR_SESSION_LOST until it is destroyed (check_session).

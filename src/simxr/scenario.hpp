@@ -59,6 +59,9 @@ class Scenario {
   uint64_t seed = 0;                // the idle motions' phases
   bool eye_gaze = false;            // XR_EXT_eye_gaze_interaction is offered (off by default)
   int64_t stop_after_frames = -1;   // STOPPING after this many frames, or -1
+  // XR_KHR_visibility_mask: the lens area changes (as when the headset is refitted) at this t:
+  // XrEventDataVisibilityMaskChangedKHR for each eye, and a smaller visible area from then on.
+  std::optional<double> visibility_mask_change_at_s;
   // Capture every Nth projection layer, 0 = off. After from_environment: N > 0 exactly when
   // capture_dir is set (a directory without N gets one frame a second, N = rate rounded).
   int64_t capture_every_frames = 0;

@@ -22,6 +22,22 @@ XrPosef stage_from_local(const Scenario& scenario) {
   return {{0.0f, std::sin(0.5f * yaw_rad), 0.0f, std::cos(0.5f * yaw_rad)}, head.position};
 }
 
+// The session an event is about, or null.
+XrSession event_session(const XrEventDataBuffer& e) {
+  switch (e.type) {
+    case XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED:
+      return reinterpret_cast<const XrEventDataSessionStateChanged&>(e).session;
+    case XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED:
+      return reinterpret_cast<const XrEventDataInteractionProfileChanged&>(e).session;
+    case XR_TYPE_EVENT_DATA_VISIBILITY_MASK_CHANGED_KHR:
+      return reinterpret_cast<const XrEventDataVisibilityMaskChangedKHR&>(e).session;
+    case XR_TYPE_EVENT_DATA_REFERENCE_SPACE_CHANGE_PENDING:
+      return reinterpret_cast<const XrEventDataReferenceSpaceChangePending&>(e).session;
+    default:
+      return XR_NULL_HANDLE;
+  }
+}
+
 }  // namespace
 
 XrTime virtual_now(const XrSession_T& session) {
@@ -78,10 +94,7 @@ void destroy_session_locked(XrSession_T* session) {
   // Events about a destroyed session would hand the app a dangling handle.
   auto& events = session->instance->events;
   events.erase(std::remove_if(events.begin(), events.end(),
-                              [&](const XrEventDataBuffer& e) {
-                                return e.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED &&
-                                       reinterpret_cast<const XrEventDataSessionStateChanged&>(e).session == session;
-                              }),
+                              [&](const XrEventDataBuffer& e) { return event_session(e) == session; }),
                events.end());
   session->instance->session = nullptr;
   registry().sessions.erase(session);

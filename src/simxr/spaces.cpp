@@ -4,9 +4,9 @@
 // STAGE is the scenario's own frame.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "api.hpp"
+#include "eye_fov.hpp"
 #include "input.hpp"
 #include "pose_math.hpp"
 
@@ -16,9 +16,6 @@ namespace {
 constexpr float ipd_m = 0.063f;
 constexpr float stage_width_m = 3.0f;
 constexpr float stage_depth_m = 3.0f;
-// Per eye: ±45° vertically, and horizontally the angle whose tangent keeps square pixels at
-// the scenario's image size (tan = width/height · tan 45°).
-const float fov_half_vertical_rad = std::numbers::pi_v<float> / 4.0f;
 
 bool is_supported_type(XrReferenceSpaceType t) {
   return t == XR_REFERENCE_SPACE_TYPE_VIEW || t == XR_REFERENCE_SPACE_TYPE_LOCAL || t == XR_REFERENCE_SPACE_TYPE_STAGE;
@@ -152,16 +149,13 @@ XrResult locate_views(XrSession session, const XrViewLocateInfo* info, XrViewSta
   }
   const XrPosef base_from_head = compose(invert(base_in_stage->stage_from_device),
                                          head_in_stage(*session, info->displayTime).stage_from_device);
-  const Scenario& scenario = session->instance->scenario;
-  const float fov_half_horizontal_rad =
-      std::atan(static_cast<float>(scenario.eye_width_px) / static_cast<float>(scenario.eye_height_px));
+  const XrFovf fov = eye_fov(session->instance->scenario);
   for (uint32_t eye = 0; eye < eye_count; ++eye) {
     if (views[eye].type != XR_TYPE_VIEW) return XR_ERROR_VALIDATION_FAILURE;
     const float x_m = (eye == 0 ? -0.5f : 0.5f) * ipd_m;  // eye 0 is the left eye
     const XrPosef head_from_eye{{0.0f, 0.0f, 0.0f, 1.0f}, {x_m, 0.0f, 0.0f}};
     views[eye].pose = compose(base_from_head, head_from_eye);
-    views[eye].fov = {-fov_half_horizontal_rad, fov_half_horizontal_rad, fov_half_vertical_rad,
-                      -fov_half_vertical_rad};
+    views[eye].fov = fov;
   }
   state->viewStateFlags = XR_VIEW_STATE_ORIENTATION_VALID_BIT | XR_VIEW_STATE_POSITION_VALID_BIT |
                           XR_VIEW_STATE_ORIENTATION_TRACKED_BIT | XR_VIEW_STATE_POSITION_TRACKED_BIT;

@@ -21,6 +21,7 @@ mesen_test(simxr_unit_tests unit
   swapchain_test.cpp
   frame_capture_test.cpp
   depth_layer_test.cpp
+  visibility_mask_test.cpp
 )
 target_link_libraries(simxr_unit_tests PRIVATE PkgConfig::OPENXR_LOADER)
 # The input tests compare poses with the scenario's own answers.

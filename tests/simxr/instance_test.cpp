@@ -33,6 +33,8 @@ TEST(SimxrInstance, AdvertisesOnlyWhatWorks) {
   EXPECT_TRUE(contains(names, XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME));
   EXPECT_TRUE(contains(names, XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME));
   EXPECT_TRUE(contains(names, XR_KHR_VULKAN_ENABLE_EXTENSION_NAME));
+  EXPECT_TRUE(contains(names, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME));
+  EXPECT_TRUE(contains(names, XR_KHR_VISIBILITY_MASK_EXTENSION_NAME));
   EXPECT_FALSE(contains(names, "XR_KHR_opengl_enable"));  // no OpenGL
 }
 

@@ -47,6 +47,7 @@ eye_height_px = 900
 [session]
 stop_after_frames = 42
 lose_at_s = 1.5
+visibility_mask_change_at_s = 2.5
 [capture]
 every_frames = 10
 dir = "out"
@@ -63,6 +64,7 @@ dir = "out"
   EXPECT_EQ(s->eye_height_px, 900u);
   EXPECT_EQ(s->stop_after_frames, 42);
   EXPECT_EQ(s->session_loss_at_s(), 1.5);
+  EXPECT_EQ(s->visibility_mask_change_at_s, 2.5);
   EXPECT_EQ(s->capture_every_frames, 10);
   EXPECT_EQ(s->capture_dir, "out");
 }
@@ -161,6 +163,7 @@ TEST(ScenarioToml, SyntaxErrorHasFileAndLine) {
 TEST(ScenarioToml, UnknownKeysAreTyposNotIgnored) {
   EXPECT_EQ(error_of("seat = \"a\"\n[display]\nrate_hx = 90\n"),
             scene_path() + ":3:1: unknown key 'rate_hx' in [display] (known keys: rate_hz, eye_width_px, eye_height_px)");
+  EXPECT_THAT(error_of("[session]\nvisibility_mask_change_at_s = -1\n"), HasSubstr("visibility_mask_change_at_s"));
   EXPECT_THAT(error_of("colour = 1\n"), AllOf(StartsWith(scene_path() + ":1:1: unknown key 'colour' in the scenario")));
   EXPECT_THAT(error_of("[devices.head]\nmotion = \"idle\"\n"),
               AllOf(StartsWith(scene_path() + ":1:"), HasSubstr("unknown key 'head' in [devices]")));
