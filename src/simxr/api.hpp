@@ -140,6 +140,11 @@ XRAPI_ATTR XrResult XRAPI_CALL create_action_space(XrSession session, const XrAc
                                                    XrSpace* space);
 XrResult locate_with_action_spaces(const XrSpace_T& space, const XrSpace_T& base, XrTime time,
                                    XrSpaceLocation* location);
+// spaces.cpp: LOCAL as the head at t would set it (gravity aligned: its position and yaw only).
+XrPosef local_at_head(const Scenario& scenario, double t_s);
+// The scenario's recentre at the first frame displayed from its t on: LOCAL moves to the head
+// there, with XR_TYPE_EVENT_DATA_REFERENCE_SPACE_CHANGE_PENDING (lock held).
+void recenter_if_due(XrSession_T& session, XrTime display_time);
 // spaces.cpp: a reference space in stage at time (lock held): its pose, and with its velocities
 // (the head's motion for VIEW; LOCAL and STAGE are at rest in stage).
 XrPosef stage_from_reference_space(const XrSpace_T& space, XrTime time);

@@ -89,6 +89,7 @@ XrResult wait_frame(XrSession session, const XrFrameWaitInfo* info, XrFrameState
   }
   session->display_index = index;
   change_visibility_mask_if_due(*session, t_s);
+  recenter_if_due(*session, predicted);
   if (real) {
     // Until the period boundary the frame starts at, without the lock: other threads go on
     // (locating spaces, syncing actions, ending the previous frame). The session may be gone, or

@@ -78,6 +78,11 @@ struct XrSession_T {
   // XR_ERROR_SESSION_LOST until it is destroyed (check_session).
   bool lost = false;
   XrPosef stage_from_local{{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.0f}};  // the head at t = 0, yaw only
+  // The scenario's recentre (XrEventDataReferenceSpaceChangePending for LOCAL): LOCAL was
+  // previous_stage_from_local before local_changed_at, stage_from_local from then on.
+  bool recentered = false;
+  XrPosef previous_stage_from_local{{0.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 0.0f}};
+  XrTime local_changed_at = 0;
   std::vector<XrSpace_T*> spaces;
   std::unique_ptr<mesen::simxr::SessionInput, mesen::simxr::InputDeleter> input;  // attached actions, bindings
   // The app's Vulkan device (a session with a Vulkan graphics binding), else null (headless).

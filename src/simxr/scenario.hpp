@@ -62,6 +62,9 @@ class Scenario {
   // XR_KHR_visibility_mask: the lens area changes (as when the headset is refitted) at this t:
   // XrEventDataVisibilityMaskChangedKHR for each eye, and a smaller visible area from then on.
   std::optional<double> visibility_mask_change_at_s;
+  // The performer recentres (as SteamVR's "reset seated position"): LOCAL moves to the head at
+  // this t, announced by XrEventDataReferenceSpaceChangePending.
+  std::optional<double> recenter_at_s;
   // Capture every Nth projection layer, 0 = off. After from_environment: N > 0 exactly when
   // capture_dir is set (a directory without N gets one frame a second, N = rate rounded).
   int64_t capture_every_frames = 0;

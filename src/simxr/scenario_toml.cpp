@@ -253,13 +253,17 @@ bool Reader::read_display(const toml::table& root, Scenario& s) {
 bool Reader::read_session(const toml::table& root, Scenario& s, Scenario::Impl& impl) {
   const toml::table* t = table(root.get("session"), "session");
   if (t == nullptr) return error_.empty();
-  if (!check_keys(*t, "[session]", {"stop_after_frames", "lose_at_s", "visibility_mask_change_at_s"})) return false;
+  if (!check_keys(*t, "[session]", {"stop_after_frames", "lose_at_s", "visibility_mask_change_at_s", "recenter_at_s"}))
+    return false;
   double lose_at_s = -1.0;
   double mask_change_at_s = -1.0;
+  double recenter_at_s = -1.0;
   if (!integer(*t, "stop_after_frames", "session", 1, 1'000'000'000, s.stop_after_frames) ||
       !number(*t, "lose_at_s", "session", 0.0, 1e6, lose_at_s) ||
-      !number(*t, "visibility_mask_change_at_s", "session", 0.0, 1e6, mask_change_at_s))
+      !number(*t, "visibility_mask_change_at_s", "session", 0.0, 1e6, mask_change_at_s) ||
+      !number(*t, "recenter_at_s", "session", 0.0, 1e6, recenter_at_s))
     return false;
+  if (t->get("recenter_at_s") != nullptr) s.recenter_at_s = recenter_at_s;
   if (t->get("lose_at_s") != nullptr) impl.session_loss_at_s = lose_at_s;
   if (t->get("visibility_mask_change_at_s") != nullptr) s.visibility_mask_change_at_s = mask_change_at_s;
   return true;

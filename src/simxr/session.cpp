@@ -3,24 +3,14 @@
 // xrEndSession → IDLE → EXITING; LOSS_PENDING when the scenario loses it. Frames drive
 // SYNCHRONIZED → VISIBLE → FOCUSED (frame_loop.cpp).
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "api.hpp"
 #include "frame_clock.hpp"
-#include "pose_math.hpp"
 #include "swapchain.hpp"
 
 namespace mesen::simxr {
 namespace {
-
-// LOCAL (spec §7.1): at the head where the session starts, gravity aligned: the head's yaw only.
-XrPosef stage_from_local(const Scenario& scenario) {
-  const XrPosef head = scenario.pose("hmd", 0.0).stage_from_device;
-  const XrVector3f forward = rotate(head.orientation, {0.0f, 0.0f, -1.0f});
-  const float yaw_rad = std::atan2(-forward.x, -forward.z);
-  return {{0.0f, std::sin(0.5f * yaw_rad), 0.0f, std::cos(0.5f * yaw_rad)}, head.position};
-}
 
 // The session an event is about, or null.
 XrSession event_session(const XrEventDataBuffer& e) {
@@ -73,7 +63,7 @@ XrResult create_session(XrInstance instance, const XrSessionCreateInfo* info, Xr
   // A Vulkan graphics binding, or none with XR_MND_headless.
   if (const XrResult r = open_graphics_binding(*instance, *info, created->vulkan); r != XR_SUCCESS) return r;
   created->exit_after_frames = instance->scenario.stop_after_frames;  // MESEN_SIMXR_EXIT_AFTER_FRAMES merged in
-  created->stage_from_local = stage_from_local(instance->scenario);
+  created->stage_from_local = local_at_head(instance->scenario, 0.0);  // LOCAL: where the session starts
   created->instance = instance;
   created->clock_origin = monotonic_now();
   XrSession_T* s = created.release();

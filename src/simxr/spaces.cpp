@@ -28,10 +28,43 @@ DevicePose head_in_stage(const XrSession_T& session, XrTime time) {
 
 }  // namespace
 
+XrPosef local_at_head(const Scenario& scenario, double t_s) {
+  const XrPosef head = scenario.pose("hmd", t_s).stage_from_device;
+  const XrVector3f forward = rotate(head.orientation, {0.0f, 0.0f, -1.0f});
+  const float yaw_rad = std::atan2(-forward.x, -forward.z);
+  return {{0.0f, std::sin(0.5f * yaw_rad), 0.0f, std::cos(0.5f * yaw_rad)}, head.position};
+}
+
+void recenter_if_due(XrSession_T& session, XrTime display_time) {
+  const auto& at_s = session.instance->scenario.recenter_at_s;
+  const double t_s = static_cast<double>(display_time - session.clock_origin) * 1e-9;
+  if (!at_s || session.recentered || t_s < *at_s) return;
+  session.recentered = true;
+  session.previous_stage_from_local = session.stage_from_local;
+  session.stage_from_local = local_at_head(session.instance->scenario, t_s);
+  session.local_changed_at = display_time;
+  XrEventDataBuffer buffer{};
+  auto* pending = reinterpret_cast<XrEventDataReferenceSpaceChangePending*>(&buffer);
+  pending->type = XR_TYPE_EVENT_DATA_REFERENCE_SPACE_CHANGE_PENDING;
+  pending->next = nullptr;
+  pending->session = &session;
+  pending->referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
+  pending->changeTime = display_time;
+  pending->poseValid = XR_TRUE;
+  pending->poseInPreviousSpace = compose(invert(session.previous_stage_from_local), session.stage_from_local);
+  session.instance->events.push_back(buffer);
+}
+
 DevicePose reference_space_in_stage(const XrSpace_T& space, XrTime time) {
   DevicePose stage_from_reference;  // STAGE: the identity, at rest
   if (space.type == XR_REFERENCE_SPACE_TYPE_VIEW) stage_from_reference = head_in_stage(*space.session, time);
-  if (space.type == XR_REFERENCE_SPACE_TYPE_LOCAL) stage_from_reference.stage_from_device = space.session->stage_from_local;
+  if (space.type == XR_REFERENCE_SPACE_TYPE_LOCAL) {
+    // A recentre takes effect at its changeTime: times before it see the previous LOCAL.
+    const XrSession_T& session = *space.session;
+    stage_from_reference.stage_from_device =
+        session.recentered && time < session.local_changed_at ? session.previous_stage_from_local
+                                                              : session.stage_from_local;
+  }
   // The space's offset is fixed in the reference frame: it turns with it, so a point there moves
   // at v + ω × (its offset in stage axes).
   DevicePose out = stage_from_reference;

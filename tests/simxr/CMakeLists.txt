@@ -7,6 +7,7 @@ mesen_test(simxr_unit_tests unit
   frame_loop_test.cpp
   pipelined_frames_test.cpp
   spaces_test.cpp
+  recenter_test.cpp
   negotiation_test.cpp
   scenario_runtime_test.cpp
   actions_test.cpp

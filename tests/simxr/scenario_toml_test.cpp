@@ -48,6 +48,7 @@ eye_height_px = 900
 stop_after_frames = 42
 lose_at_s = 1.5
 visibility_mask_change_at_s = 2.5
+recenter_at_s = 3.5
 [capture]
 every_frames = 10
 dir = "out"
@@ -65,6 +66,7 @@ dir = "out"
   EXPECT_EQ(s->stop_after_frames, 42);
   EXPECT_EQ(s->session_loss_at_s(), 1.5);
   EXPECT_EQ(s->visibility_mask_change_at_s, 2.5);
+  EXPECT_EQ(s->recenter_at_s, 3.5);
   EXPECT_EQ(s->capture_every_frames, 10);
   EXPECT_EQ(s->capture_dir, "out");
 }
