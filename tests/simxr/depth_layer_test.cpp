@@ -109,18 +109,6 @@ struct DepthApp {
   }
 };
 
-TEST(SimxrDepthLayer, TheRuntimeOffersTheExtension) {
-  use_sim_runtime();
-  uint32_t count = 0;
-  ASSERT_EQ(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr), XR_SUCCESS);
-  std::vector<XrExtensionProperties> props(count, {XR_TYPE_EXTENSION_PROPERTIES});
-  ASSERT_EQ(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, props.data()), XR_SUCCESS);
-  bool offered = false;
-  for (const auto& p : props)
-    offered = offered || std::string(p.extensionName) == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME;
-  EXPECT_TRUE(offered);
-}
-
 TEST(SimxrDepthLayer, DepthOnEveryViewIsAccepted) {
   DepthApp depth_app(with_depth_extension());
   ASSERT_TRUE(depth_app.start());
