@@ -25,6 +25,14 @@ target_include_directories(mesen_showrender PUBLIC .)
 target_link_libraries(mesen_showrender PUBLIC mesen_broadcast mesen_show mesen_render PRIVATE fmt::fmt mesen_warnings)
 target_compile_definitions(mesen_showrender PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 
+# What every command shares: numeric validators, exit codes, the top-level dispatch.
+add_library(mesen_cli
+  cli/validators.cpp
+  cli/top_level.cpp
+)
+target_include_directories(mesen_cli PUBLIC .)
+target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warnings)
+
 add_executable(mesen
   main.cpp
   commands/gaze_split.cpp
@@ -37,7 +45,7 @@ add_executable(mesen
   commands/render.cpp
   commands/render_bench.cpp
 )
-target_link_libraries(mesen PRIVATE mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
+target_link_libraries(mesen PRIVATE mesen_cli mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
 target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")

@@ -1,16 +1,18 @@
-// mesen: one executable, one subcommand per role or tool. Errors become one line on stderr
-// and a non-zero exit (STYLE.md "Errors").
-#include <exception>
-
+// mesen: one executable, one subcommand per role or tool. Errors become one line on stderr and
+// one of the documented exit codes (STYLE.md "Errors"; cli/top_level.hpp).
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
+#include "cli/top_level.hpp"
 #include "commands/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mesen: gaze for avatars in a VR talk show (see README.md)", "mesen"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mesen 0.1.0");
+  app.footer(
+      "mesen help COMMAND (or mesen COMMAND --help) for a command's options and examples.\n"
+      "Exit codes: 0 done; 1 the work failed (a device, a write, the renderer); 2 bad arguments or\n"
+      "input, refused before any work.");
   mesen::app::add_gaze_split_command(app);
   mesen::app::add_gaze_sim_command(app);
   mesen::app::add_vad_commands(app);
@@ -20,13 +22,5 @@ int main(int argc, char** argv) {
   mesen::app::add_avatar_info_command(app);
   mesen::app::add_render_command(app);
   mesen::app::add_render_bench_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "mesen: {}\n", e.what());
-    return 1;
-  }
-  return 0;
+  return mesen::app::cli::run_command_line(app, argc, argv);
 }

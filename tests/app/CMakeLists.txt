@@ -2,6 +2,11 @@ mesen_test(gazesim_unit_tests unit
   seat_recorder_test.cpp
   report_test.cpp
 )
+
+mesen_test(cli_unit_tests unit
+  cli_test.cpp
+)
+target_link_libraries(cli_unit_tests PRIVATE mesen_cli)
 target_link_libraries(gazesim_unit_tests PRIVATE mesen_gazesim)
 
 mesen_test(gazesim_stats_tests stats
@@ -31,7 +36,24 @@ mesen_cli_test(gaze_split_bad_alpha FAILS ${MESEN} gaze-split --alpha 2 --yaw 10
 mesen_cli_test(gaze_split_needs_yaw FAILS ${MESEN} gaze-split MATCH "--yaw is required")
 mesen_cli_test(help OK ${MESEN} --help MATCH "gaze-sim")
 mesen_cli_test(gaze_sim_help OK ${MESEN} gaze-sim --help MATCH "--hold")
-mesen_cli_test(no_subcommand FAILS ${MESEN})
+# The command line a newcomer meets first (src/app/cli): help without a command, a mistyped
+# command named with the nearest, numbers that are not numbers, and the exit codes.
+mesen_cli_test(no_subcommand_prints_help OK ${MESEN} MATCH "Usage: mesen.*gaze-sim.*Exit codes: 0 done")
+mesen_cli_test(help_command OK ${MESEN} help gaze-split MATCH "--yaw")
+mesen_cli_test(help_alone OK ${MESEN} help MATCH "Usage: mesen")
+mesen_cli_test(help_unknown EXIT2 ${MESEN} help gaze-simm MATCH "unknown command 'gaze-simm'; did you mean gaze-sim\\?")
+mesen_cli_test(unknown_command EXIT2 ${MESEN} gaze-simm
+               MATCH "unknown command 'gaze-simm'; did you mean gaze-sim\\?\ncommands: gaze-split, gaze-sim,")
+mesen_cli_test(unknown_command_case EXIT2 ${MESEN} Render MATCH "did you mean render\\?")
+mesen_cli_test(unknown_command_far EXIT2 ${MESEN} banana MATCH "unknown command 'banana'\ncommands:")
+mesen_cli_test(gaze_split_nan EXIT2 ${MESEN} gaze-split --yaw nan MATCH "--yaw: 'nan' is not a finite number")
+mesen_cli_test(gaze_split_inf EXIT2 ${MESEN} gaze-split --yaw 10 --pitch -inf MATCH "--pitch: '-inf' is not a finite number")
+mesen_cli_test(gaze_split_not_a_number EXIT2 ${MESEN} gaze-split --yaw 20deg MATCH "--yaw: '20deg' is not a number")
+mesen_cli_test(gaze_split_out_of_range EXIT2 ${MESEN} gaze-split --yaw 200 MATCH "--yaw: 200 is not in -180 … 180")
+mesen_cli_test(gaze_sim_negative_seed EXIT2 ${MESEN} gaze-sim --seed -1 MATCH "--seed: '-1' is not a seed")
+mesen_cli_test(gaze_sim_fractional_seats EXIT2 ${MESEN} gaze-sim --seats 2.5 MATCH "--seats: '2.5' is not a whole number")
+mesen_cli_test(missing_avatar_is_bad_input EXIT2 ${MESEN} render --avatar /nonexistent.vrm --out /tmp/mesen_cli_x.png
+               MATCH "avatar file '/nonexistent.vrm'")
 mesen_cli_test(gaze_sim_missing_rttm FAILS ${MESEN} gaze-sim --rttm /nonexistent.rttm MATCH "nonexistent.rttm")
 mesen_cli_test(gaze_sim_bad_preset FAILS ${MESEN} gaze-sim --preset nope MATCH "--preset 'nope': unknown")
 mesen_cli_test(gaze_sim_bad_rttm FAILS ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/bad_fields.rttm
@@ -70,7 +92,7 @@ set_tests_properties(cli.audio_devices_virtual PROPERTIES ENVIRONMENT
 
 # make-conversation: arguments checked before any speech is made; a short run prints its summary.
 mesen_cli_test(make_conversation_bad_crosstalk FAILS ${MESEN} make-conversation --out-audio x.flac --out-labels x.rttm
-               --crosstalk-db 5 MATCH "--crosstalk-db: Value 5 not in range -30")
+               --crosstalk-db 5 MATCH "--crosstalk-db: 5 is not in -30 … -6")
 mesen_cli_test(make_conversation_needs_labels FAILS ${MESEN} make-conversation --out-audio x.flac
                MATCH "--out-labels is required")
 mesen_cli_test(make_conversation_bad_format FAILS ${MESEN} make-conversation --out-audio x.mp3 --out-labels x.rttm
@@ -139,7 +161,7 @@ mesen_cli_test(render_unknown_expression FAILS ${MESEN} render --expression aa=1
                MATCH "--expression 'wink': avatar '.*host.vrm' has no such expression \\(it has: .*aa .*blink")
 mesen_cli_test(render_unknown_camera FAILS ${MESEN} render --camera crane --out ${OUTDIR}/x.png
                MATCH "camera 'crane': the set has no such camera \\(it has: wide, twoshot, closeup-a, closeup-b\\)")
-mesen_cli_test(render_bad_look FAILS ${MESEN} render --look-yaw 120 --out ${OUTDIR}/x.png MATCH "--look-yaw: Value 120 not in range")
+mesen_cli_test(render_bad_look FAILS ${MESEN} render --look-yaw 120 --out ${OUTDIR}/x.png MATCH "--look-yaw: 120 is not in -90 … 90")
 mesen_cli_test(render_bad_time FAILS ${MESEN} render --time -1 --out ${OUTDIR}/x.png MATCH "--time")
 mesen_cli_test(render_time_past_the_conversation FAILS ${MESEN} render --time 500 --out ${OUTDIR}/x.png
   MATCH "--time 500.00: conversation audio '[^']*two_mics.flac' is 120.00 s long")

@@ -1,5 +1,5 @@
 # Runs COMMAND (arguments joined by |), checks its exit status against EXPECT (OK: zero, FAILS: non-zero and
-# not a crash) and, if MATCH is set, that stdout+stderr match it.
+# not a crash, EXIT1 / EXIT2: exactly that code) and, if MATCH is set, that stdout+stderr match it.
 string(REPLACE "|" ";" argv "${COMMAND}")
 execute_process(COMMAND ${argv} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")
@@ -12,6 +12,12 @@ if(EXPECT STREQUAL "FAILS")
   endif()
   if(NOT rc MATCHES "^[0-9]+$" OR rc GREATER 125)
     message(FATAL_ERROR "expected a clean failure, got '${rc}' (a crash?):\n${all}")
+  endif()
+endif()
+if(EXPECT MATCHES "^EXIT([0-9]+)$")
+  set(wanted ${CMAKE_MATCH_1})
+  if(NOT rc STREQUAL wanted)
+    message(FATAL_ERROR "expected exit ${wanted}, got '${rc}':\n${all}")
   endif()
 endif()
 if(MATCH AND NOT all MATCHES "${MATCH}")

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "mesen/avatar/load.hpp"
 #include "mesen/avatar/summary.hpp"
@@ -86,7 +87,7 @@ void add_avatar_info_command(CLI::App& app) {
     LoadOptions options;
     options.decode_images = !o->no_images;
     if (!o->bone_map.empty()) options.humanoid_mapping = read_humanoid_mapping_file(o->bone_map);
-    print_info(load_avatar(o->file, options));
+    print_info(cli::reading_input([&] { return load_avatar(o->file, options); }));
   });
 }
 

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
+#include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "gazesim/figures.hpp"
 #include "gazesim/report.hpp"
@@ -39,7 +41,7 @@ struct GazeSimArgs {
 std::vector<gaze::GazePreset> presets_from(const std::string& name) {
   if (name == "both") return {gaze::preset_paper(), gaze::preset_natural()};
   if (auto p = gaze::preset_by_name(name)) return {*p};
-  throw std::runtime_error(fmt::format("--preset '{}': unknown (use paper, natural or both)", name));
+  throw cli::UsageError(fmt::format("--preset '{}': unknown (use paper, natural or both)", name));
 }
 
 std::vector<gaze::SpeechState> held_states(const gaze::GazePreset& preset) {
@@ -54,7 +56,7 @@ void prepare_out_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
-    throw std::runtime_error(fmt::format("--out '{}': cannot create the directory ({})", dir,
+    throw cli::UsageError(fmt::format("--out '{}': cannot create the directory ({})", dir,
                                          ec ? ec.message() : "a file of that name is in the way"));
 }
 
@@ -63,15 +65,15 @@ void run(const GazeSimArgs& a) {
   std::optional<speech::VoiceActivity> activity;
   if (!a.hold) {
     if (!a.audio.empty()) {
-      const speech::AudioClip clip = speech::read_audio_file(a.audio);
+      const speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(a.audio); });
       if (clip.channels < 2)
-        throw std::runtime_error(fmt::format("audio file '{}': {} channel; gaze-sim needs one mic per seat (two or more)",
+        throw cli::UsageError(fmt::format("audio file '{}': {} channel; gaze-sim needs one mic per seat (two or more)",
                                              a.audio, clip.channels));
       activity = speech::detect(clip).activity;  // who speaks, as mesen hears it
     } else if (!a.rttm.empty()) {
-      activity = speech::read_rttm(a.rttm);
+      activity = cli::reading_input([&] { return speech::read_rttm(a.rttm); });
       if (activity->seats() < 2)
-        throw std::runtime_error(fmt::format("labels file '{}': only one speaker; a conversation needs two or more", a.rttm));
+        throw cli::UsageError(fmt::format("labels file '{}': only one speaker; a conversation needs two or more", a.rttm));
     } else {
       speech::ConversationShape shape;
       shape.seats = a.seats;
@@ -160,10 +162,10 @@ void add_gaze_sim_command(CLI::App& app) {
       "and the human figures of GAZE_MODEL.md §5");
   cmd->add_option("--preset", a->preset, "paper, natural or both")->capture_default_str();
   cmd->add_option("--seats", a->seats, "number of seats for a generated conversation or --hold")
-      ->check(CLI::Range(2, 16))->capture_default_str();
+      ->check(cli::integer_in(2, 16))->capture_default_str();
   cmd->add_option("--minutes", a->minutes, "length of the generated conversation (default 20), or of each held state (default 120)")
-      ->check(CLI::Range(0.05, 10000.0))->capture_default_str();
-  cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->capture_default_str();
+      ->check(cli::finite_in(0.05, 10000.0))->capture_default_str();
+  cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->check(cli::seed_value())->capture_default_str();
   cmd->add_option("--rttm", a->rttm, "per-seat voice activity (RTTM; speakers seat0, seat1, … or any names)")
       ->check(CLI::ExistingFile);
   auto* audio = cmd->add_option("--audio", a->audio, "a recording with one mic per seat: who speaks is detected from it")
@@ -172,12 +174,12 @@ void add_gaze_sim_command(CLI::App& app) {
   cmd->add_flag("--hold", a->hold, "hold each speech state for --minutes in turn (share → R, mean look → L)");
   cmd->add_option("--out", a->out_dir, "write trace_<preset>.csv and gaze_sim.png into this directory");
   cmd->add_flag("--json", a->json, "print the table as JSON (a list of rows)");
-  cmd->add_option("--alpha", a->alpha, "eye share α of every seat")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--beta", a->beta, "head gain β of every seat")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--sigma", a->sigma, "σ of α and β per shift")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--fps", a->fps, "simulation rate [Hz]")->check(CLI::Range(10.0, 1000.0))->capture_default_str();
+  cmd->add_option("--alpha", a->alpha, "eye share α of every seat")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--beta", a->beta, "head gain β of every seat")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--sigma", a->sigma, "σ of α and β per shift")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--fps", a->fps, "simulation rate [Hz]")->check(cli::finite_in(10.0, 1000.0))->capture_default_str();
   cmd->add_option("--plot-seconds", a->plot_seconds, "seconds of yaw drawn in the plot")
-      ->check(CLI::Range(1.0, 600.0))->capture_default_str();
+      ->check(cli::finite_in(1.0, 600.0))->capture_default_str();
   cmd->callback([a, cmd] {
     // §6: each state is held for hours; 20 minutes would leave ±5% on L only ~2.7σ wide.
     if (a->hold && cmd->count("--minutes") == 0) a->minutes = 120.0;

@@ -1,6 +1,7 @@
 // `mesen gaze-split`: the paper's head-eye split for one target direction, nothing else.
 #include <fmt/format.h>
 
+#include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "mesen/gaze/head_eye_split.hpp"
 
@@ -13,12 +14,12 @@ void add_gaze_split_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "gaze-split", "Print the paper's head-eye split (GAZE_MODEL.md §1, σ = 0) for one target direction");
-  cmd->add_option("--alpha", args->alpha, "eye share α")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--beta", args->beta, "head gain β")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--alpha", args->alpha, "eye share α")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--beta", args->beta, "head gain β")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
   cmd->add_option("--yaw", args->yaw_deg, "V_x: target yaw in the torso frame [deg]")
-      ->check(CLI::Range(-180.0, 180.0))->required();
+      ->check(cli::finite_in(-180.0, 180.0))->required();
   cmd->add_option("--pitch", args->pitch_deg, "V_y: target pitch in the torso frame [deg]")
-      ->check(CLI::Range(-90.0, 90.0))->capture_default_str();
+      ->check(cli::finite_in(-90.0, 90.0))->capture_default_str();
   cmd->callback([args] {
     const gaze::HeadEyeSplit s = gaze::split_gaze(args->yaw_deg, args->pitch_deg, args->alpha, args->beta);
     // + 0.0 turns −0 (0 · a negative angle) into 0 for printing.

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
+#include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "mesen/speech/audio_file.hpp"
 #include "mesen/speech/conversation_audio.hpp"
@@ -29,7 +31,7 @@ speech::AudioFormat format_of(const std::string& path, const std::string& option
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".flac") return speech::AudioFormat::Flac16;
   if (ext == ".wav") return speech::AudioFormat::Wav16;
-  throw std::runtime_error(fmt::format("{} '{}': write .flac or .wav", option, path));
+  throw cli::UsageError(fmt::format("{} '{}': write .flac or .wav", option, path));
 }
 
 // "a,b" → two voices; pitch and rate keep the seat's defaults, so "en-gb,en-gb+f4" still sounds
@@ -39,7 +41,7 @@ void set_voices(speech::ConversationAudioParams& params, const std::string& list
   const std::size_t comma = list.find(',');
   if (comma == std::string::npos || list.find(',', comma + 1) != std::string::npos || comma == 0 ||
       comma + 1 == list.size())
-    throw std::runtime_error(fmt::format("--voices '{}': give two espeak-ng voices, as in en-us,en-us+f3", list));
+    throw cli::UsageError(fmt::format("--voices '{}': give two espeak-ng voices, as in en-us,en-us+f3", list));
   params.voices[0].name = list.substr(0, comma);
   params.voices[1].name = list.substr(comma + 1);
 }
@@ -54,7 +56,7 @@ void write_labels(const std::string& path, const speech::VoiceActivity& labels, 
 void write_dry(const std::string& dir, const speech::ConversationAudio& audio) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) throw std::runtime_error(fmt::format("--dry-dir '{}': cannot create it ({})", dir, error.message()));
+  if (error) throw cli::UsageError(fmt::format("--dry-dir '{}': cannot create it ({})", dir, error.message()));
   for (int k = 0; k < 2; ++k)
     speech::write_audio_file((std::filesystem::path(dir) / fmt::format("seat{}.flac", k)).string(), audio.dry[k],
                              speech::AudioFormat::Flac16);
@@ -103,15 +105,16 @@ void add_make_conversation_command(CLI::App& app) {
   cmd->add_option("--out-audio", args->out_audio, "2-channel audio file to write (.flac or .wav, 16-bit)")
       ->required();
   cmd->add_option("--out-labels", args->out_labels, "RTTM labels to write (seat0, seat1)")->required();
-  cmd->add_option("--minutes", args->minutes, "length [min]")->check(CLI::Range(0.05, 240.0))->capture_default_str();
+  cmd->add_option("--minutes", args->minutes, "length [min]")->check(cli::finite_in(0.05, 240.0))->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the timeline, the sentences, the gains and the noise")
+      ->check(cli::seed_value())
       ->capture_default_str();
   cmd->add_option("--crosstalk-db", args->crosstalk_db, "gain g of the other voice in each mic [dB]")
-      ->check(CLI::Range(-30.0, -6.0))->capture_default_str();
+      ->check(cli::finite_in(-30.0, -6.0))->capture_default_str();
   cmd->add_option("--snr-db", args->snr_db, "own voice's active level over the noise in each mic [dB]")
-      ->check(CLI::Range(0.0, 60.0))->capture_default_str();
+      ->check(cli::finite_in(0.0, 60.0))->capture_default_str();
   cmd->add_option("--delay-ms", args->delay_ms, "crosstalk delay [ms] (default: drawn per mic in 2–6 ms)")
-      ->check(CLI::Range(2.0, 6.0));
+      ->check(cli::finite_in(2.0, 6.0));
   cmd->add_option("--noise", args->noise, "noise colour")->check(CLI::IsMember({"pink", "white"}))
       ->capture_default_str();
   cmd->add_option("--voices", args->voices, "two espeak-ng voices, seat0,seat1 (default en-us,en-us+f3)");

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
+#include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "mesen/render/device.hpp"
 #include "mesen/render/offscreen_target.hpp"
@@ -39,10 +41,10 @@ struct Args {
 
 void check_out(const std::string& out) {
   const std::filesystem::path path(out);
-  if (path.extension() != ".png") throw std::runtime_error(fmt::format("--out '{}': the picture is PNG: name it *.png", out));
+  if (path.extension() != ".png") throw cli::UsageError(fmt::format("--out '{}': the picture is PNG: name it *.png", out));
   const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   if (!std::filesystem::is_directory(folder))
-    throw std::runtime_error(fmt::format("--out '{}': folder '{}' does not exist (make it first)", out, folder.string()));
+    throw cli::UsageError(fmt::format("--out '{}': folder '{}' does not exist (make it first)", out, folder.string()));
 }
 
 void run(const Args& args) {
@@ -52,7 +54,7 @@ void run(const Args& args) {
   std::optional<render::Quality> asked_quality;
   if (!args.quality.empty()) {
     asked_quality = render::parse_quality(args.quality);
-    if (!asked_quality) throw std::runtime_error("--quality '" + args.quality + "': expected full or fast");
+    if (!asked_quality) throw cli::UsageError("--quality '" + args.quality + "': expected full or fast");
   }
   PoseOptions pose_options;
   if (!args.expressions.empty()) pose_options.expressions = parse_expression_list(args.expressions);
@@ -105,14 +107,14 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--camera", args->camera, "wide, twoshot, closeup-a, closeup-b (the set's cameras)")->capture_default_str();
   cmd->add_option("--time", args->time_s,
                   "a moment of the conversation [s]: the avatars' gaze, lids and mouths then (without: still, looking ahead)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(cli::finite_in(0.0, 1e6));
   cmd->add_option("--conversation", args->conversation, "the conversation for --time: audio with channel k = seat k's mic")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "the gaze's random seed for --time")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "the gaze's random seed for --time")->check(cli::seed_value())->capture_default_str();
   cmd->add_option("--expression", args->expressions, "expression weights name=weight,… (0…1), as in aa=0.8,blink=1");
   cmd->add_option("--look-yaw", args->look_yaw_deg, "eyes' yaw from the head [deg], + to the avatar's left (lookAt range maps apply)")
-      ->check(CLI::Range(-90.0f, 90.0f));
-  cmd->add_option("--look-pitch", args->look_pitch_deg, "eyes' pitch from the head [deg], + up")->check(CLI::Range(-90.0f, 90.0f));
+      ->check(cli::finite_in(-90.0, 90.0));
+  cmd->add_option("--look-pitch", args->look_pitch_deg, "eyes' pitch from the head [deg], + up")->check(cli::finite_in(-90.0, 90.0));
   cmd->add_option("--size", args->size, "picture size WIDTHxHEIGHT [px], each side 1…8192")->capture_default_str();
   cmd->add_option("--quality", args->quality,
                   "full (4x MSAA, 2048² shadow map, 3x3 shadow taps) or fast (1 sample, 1024², 1 tap); default: fast on a "

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
+#include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "mesen/render/device.hpp"
 #include "mesen/render/frame_readback.hpp"
@@ -157,7 +159,7 @@ void run(const Args& args) {
   std::optional<render::Quality> asked;
   if (!args.quality.empty()) {
     asked = render::parse_quality(args.quality);
-    if (!asked) throw std::runtime_error("--quality '" + args.quality + "': expected full or fast");
+    if (!asked) throw cli::UsageError("--quality '" + args.quality + "': expected full or fast");
   }
   std::vector<Case> cases;
   if (!args.size.empty()) {
@@ -235,7 +237,7 @@ void add_render_bench_command(CLI::App& app) {
   cmd->add_option("--size", args->size, "one size WIDTHxHEIGHT [px] only");
   cmd->add_flag("--stereo", args->stereo, "the stereo case only (2 views of 1512x1680)");
   cmd->add_flag("--show", args->show, "the show case only (program, stereo and 4 previews)");
-  cmd->add_option("--frames", args->frames, "frames timed per case")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--frames", args->frames, "frames timed per case")->check(cli::integer_in(1, 100000))->capture_default_str();
   cmd->add_option("--quality", args->quality, "full or fast (default: both)");
   cmd->add_flag("--software", args->software, "on the CPU (lavapipe)");
   cmd->add_flag("--json", args->json, "print the table as a JSON list of objects");

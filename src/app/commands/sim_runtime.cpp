@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "sim_runtime_example.hpp"
 
@@ -57,7 +58,7 @@ void add_sim_runtime_command(CLI::App& app) {
       "Example (") + sim_runtime_example_path + "):\n\n" + sim_runtime_example);
   cmd->add_flag("--print-manifest", *print_manifest, "print the absolute path of the runtime manifest (JSON)");
   cmd->callback([print_manifest] {
-    if (!*print_manifest) throw std::runtime_error("sim-runtime: give --print-manifest (see --help)");
+    if (!*print_manifest) throw cli::UsageError("sim-runtime: give --print-manifest (see --help)");
     const std::filesystem::path manifest = MESEN_SIMXR_MANIFEST;
     if (!std::filesystem::is_regular_file(manifest))
       throw std::runtime_error(fmt::format("runtime manifest '{}' is missing (build the mesen_simxr target)",

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "mesen/speech/audio_file.hpp"
 #include "mesen/speech/baseline_vads.hpp"
@@ -19,12 +20,12 @@ namespace mesen::app {
 namespace {
 
 speech::AudioClip read_conversation(const std::string& path) {
-  speech::AudioClip clip = speech::read_audio_file(path);
+  speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(path); });
   if (clip.channels < 2)
-    throw std::runtime_error(fmt::format("audio file '{}': {} channel; vad needs one channel per seat (two or more)",
+    throw cli::UsageError(fmt::format("audio file '{}': {} channel; vad needs one channel per seat (two or more)",
                                          path, clip.channels));
   if (clip.length_s() < 0.05)
-    throw std::runtime_error(fmt::format("audio file '{}': {:.0f} ms is too short to detect speech in", path,
+    throw cli::UsageError(fmt::format("audio file '{}': {:.0f} ms is too short to detect speech in", path,
                                          clip.length_s() * 1000.0));
   return clip;
 }
@@ -88,9 +89,9 @@ std::string table_of(const std::vector<Method>& methods) {
 
 void run_vad_eval(const std::string& audio, const std::string& labels_path, bool json) {
   const speech::AudioClip clip = read_conversation(audio);
-  const speech::VoiceActivity labels = speech::read_rttm(labels_path);
+  const speech::VoiceActivity labels = cli::reading_input([&] { return speech::read_rttm(labels_path); });
   if (labels.seats() > clip.channels)
-    throw std::runtime_error(fmt::format("labels file '{}' names {} seats but '{}' has {} channels", labels_path,
+    throw cli::UsageError(fmt::format("labels file '{}' names {} seats but '{}' has {} channels", labels_path,
                                          labels.seats(), audio, clip.channels));
   const double length_s = clip.length_s();
   std::vector<Method> methods;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cli/usage_error.hpp"
+
 namespace mesen::app {
 namespace {
 
@@ -26,17 +28,17 @@ std::vector<std::pair<std::string, float>> parse_expression_list(const std::stri
     const std::string where = "--expression '" + text + "': ";
     const size_t eq = item.find('=');
     if (item.empty() || eq == std::string::npos || eq == 0)
-      throw std::runtime_error(where + "'" + item + "' is not name=weight (as in aa=0.8,blink=1)");
+      throw cli::UsageError(where + "'" + item + "' is not name=weight (as in aa=0.8,blink=1)");
     const std::string name = trim(item.substr(0, eq));
     const std::string number = trim(item.substr(eq + 1));
     float weight = 0.0f;
     const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), weight);
     if (error != std::errc() || end != number.data() + number.size() || number.empty() || !std::isfinite(weight))
-      throw std::runtime_error(where + "weight '" + number + "' of " + name + " is not a number");
+      throw cli::UsageError(where + "weight '" + number + "' of " + name + " is not a number");
     if (weight < 0.0f || weight > 1.0f)
-      throw std::runtime_error(where + "weight " + number + " of " + name + " is outside 0…1");
+      throw cli::UsageError(where + "weight " + number + " of " + name + " is outside 0…1");
     for (const auto& [seen, w] : out)
-      if (seen == name) throw std::runtime_error(where + name + " is given twice");
+      if (seen == name) throw cli::UsageError(where + name + " is given twice");
     out.emplace_back(name, weight);
   }
   return out;
@@ -49,12 +51,12 @@ PictureSize parse_picture_size(const std::string& text, const std::string& optio
     uint32_t v = 0;
     const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), v);
     if (part.empty() || error != std::errc() || end != part.data() + part.size())
-      throw std::runtime_error(where + "expected WIDTHxHEIGHT in pixels, as in 1280x720");
+      throw cli::UsageError(where + "expected WIDTHxHEIGHT in pixels, as in 1280x720");
     if (v == 0 || v > max_picture_side_px)
-      throw std::runtime_error(where + "the " + what + " must be 1…" + std::to_string(max_picture_side_px) + " px");
+      throw cli::UsageError(where + "the " + what + " must be 1…" + std::to_string(max_picture_side_px) + " px");
     return v;
   };
-  if (x == std::string::npos) throw std::runtime_error(where + "expected WIDTHxHEIGHT in pixels, as in 1280x720");
+  if (x == std::string::npos) throw cli::UsageError(where + "expected WIDTHxHEIGHT in pixels, as in 1280x720");
   return {side(text.substr(0, x), "width"), side(text.substr(x + 1), "height")};
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/usage_error.hpp"
 #include "mesen/show/conversation_driver.hpp"
 #include "mesen/show/face_from_show.hpp"
 #include "mesen/show/gaze_seats.hpp"
@@ -21,17 +22,17 @@ void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::Avatar
   if (avatars.empty()) return;
   if (poses.size() != avatars.size())
     throw std::invalid_argument(fmt::format("pose_at_moment: {} poses for {} avatars", poses.size(), avatars.size()));
-  speech::AudioClip clip = speech::read_audio_file(moment.audio_path);
+  speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(moment.audio_path); });
   const std::string file = fmt::format("conversation audio '{}'", moment.audio_path);
   if (clip.sample_rate_hz < 8000)
-    throw std::runtime_error(fmt::format("{}: {} Hz, the speaker detector needs 8000 Hz or more", file, clip.sample_rate_hz));
+    throw cli::UsageError(fmt::format("{}: {} Hz, the speaker detector needs 8000 Hz or more", file, clip.sample_rate_hz));
   // The detector works in 10 ms hops of whole samples: 22 050 Hz and the like go to 48 kHz.
   if (clip.sample_rate_hz % 100 != 0) clip = speech::resample(clip, 48000);
   if (clip.channels < static_cast<int>(avatars.size()))
-    throw std::runtime_error(fmt::format("{}: {} channel{} for {} avatars (channel k is seat k's mic)", file, clip.channels,
+    throw cli::UsageError(fmt::format("{}: {} channel{} for {} avatars (channel k is seat k's mic)", file, clip.channels,
                                          clip.channels == 1 ? "" : "s", avatars.size()));
   if (!(moment.time_s >= 0.0) || moment.time_s > clip.length_s())
-    throw std::runtime_error(fmt::format("--time {:.2f}: {} is {:.2f} s long", moment.time_s, file, clip.length_s()));
+    throw cli::UsageError(fmt::format("--time {:.2f}: {} is {:.2f} s long", moment.time_s, file, clip.length_s()));
 
   show::ConversationSetup setup;
   setup.seats = show::gaze_seats(avatars, poses);

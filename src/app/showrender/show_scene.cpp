@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "cli/usage_error.hpp"
 #include "mesen/avatar/load.hpp"
 #include "mesen/show/seating.hpp"
 #include "set_lighting.hpp"
@@ -16,10 +17,10 @@ std::vector<std::string> bundled_avatar_paths() {
 
 ShowModels load_show_models(const std::string& set_path, const std::vector<std::string>& avatar_paths) {
   if (avatar_paths.size() > show::kSeatCount)
-    throw std::runtime_error("--avatar given " + std::to_string(avatar_paths.size()) + " times: the set has " +
+    throw cli::UsageError("--avatar given " + std::to_string(avatar_paths.size()) + " times: the set has " +
                              std::to_string(show::kSeatCount) + " seats");
-  ShowModels models{show::load_studio_set(set_path), {}, {}};
-  for (const std::string& path : avatar_paths) models.avatars.push_back(avatar::load_avatar(path));
+  ShowModels models{cli::reading_input([&] { return show::load_studio_set(set_path); }), {}, {}};
+  for (const std::string& path : avatar_paths) models.avatars.push_back(cli::reading_input([&] { return avatar::load_avatar(path); }));
   models.cameras = broadcast::camera_presets(models.set);
   return models;
 }
@@ -30,7 +31,7 @@ void check_expressions(const ShowModels& models, const PoseOptions& options) {
       if (model.find_expression(name) >= 0) continue;
       std::string known;
       for (const avatar::Expression& e : model.expressions) known += (known.empty() ? "" : " ") + e.name;
-      throw std::runtime_error("--expression '" + name + "': avatar '" + model.source + "' has no such expression (it has: " +
+      throw cli::UsageError("--expression '" + name + "': avatar '" + model.source + "' has no such expression (it has: " +
                                (known.empty() ? "none" : known) + ")");
     }
   }
