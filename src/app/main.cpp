@@ -9,10 +9,6 @@ int main(int argc, char** argv) {
   CLI::App app{"mesen: gaze for avatars in a VR talk show (see README.md)", "mesen"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mesen 0.1.0");
-  app.footer(
-      "mesen help COMMAND (or mesen COMMAND --help) for a command's options and examples.\n"
-      "Exit codes: 0 done; 1 the work failed (a device, a write, the renderer); 2 bad arguments or\n"
-      "input, refused before any work.");
   mesen::app::add_gaze_split_command(app);
   mesen::app::add_gaze_sim_command(app);
   mesen::app::add_vad_commands(app);
@@ -22,5 +18,10 @@ int main(int argc, char** argv) {
   mesen::app::add_avatar_info_command(app);
   mesen::app::add_render_command(app);
   mesen::app::add_render_bench_command(app);
+  // After the commands: CLI11 hands a parent's footer down to the subcommands made after it.
+  app.footer(
+      "mesen help COMMAND (or mesen COMMAND --help) for a command's options and examples.\n"
+      "Exit codes: 0 done; 1 the work failed (a device, a write, the renderer); 2 bad arguments or\n"
+      "input, refused before any work.");
   return mesen::app::cli::run_command_line(app, argc, argv);
 }

@@ -52,6 +52,20 @@ mesen_cli_test(gaze_split_not_a_number EXIT2 ${MESEN} gaze-split --yaw 20deg MAT
 mesen_cli_test(gaze_split_out_of_range EXIT2 ${MESEN} gaze-split --yaw 200 MATCH "--yaw: 200 is not in -180 … 180")
 mesen_cli_test(gaze_sim_negative_seed EXIT2 ${MESEN} gaze-sim --seed -1 MATCH "--seed: '-1' is not a seed")
 mesen_cli_test(gaze_sim_fractional_seats EXIT2 ${MESEN} gaze-sim --seats 2.5 MATCH "--seats: '2.5' is not a whole number")
+# ./dev demo: the options a user gives win over dev's defaults (tools/demo-command is what dev runs).
+set(DEMO_COMMAND ${PROJECT_SOURCE_DIR}/tools/demo-command)
+mesen_cli_test(dev_demo_user_options_win OK ${DEMO_COMMAND} --minutes 120 --seed 7
+               MATCH "^build/mesen\ngaze-sim\n--out\nout/gaze-sim\n--minutes\n120\n--seed\n7\n$")
+mesen_cli_test(dev_demo_defaults OK ${DEMO_COMMAND} MATCH "^build/mesen\ngaze-sim\n--minutes\n20\n--out\nout/gaze-sim\n$")
+mesen_cli_test(dev_demo_rttm_takes_no_minutes OK ${DEMO_COMMAND} --rttm x.rttm --out /tmp/o
+               MATCH "^build/mesen\ngaze-sim\n--rttm\nx.rttm\n--out\n/tmp/o\n$")
+mesen_cli_test(gaze_sim_seats_with_rttm EXIT2 ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm --seats 4
+               MATCH "--seats cannot take effect with --rttm: the labels decide the seats")
+mesen_cli_test(gaze_sim_minutes_with_rttm EXIT2 ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm
+               --minutes 3 MATCH "--minutes cannot take effect with --rttm")
+mesen_cli_test(gaze_sim_plot_seconds_without_out EXIT2 ${MESEN} gaze-sim --minutes 0.1 --plot-seconds 10
+               MATCH "--plot-seconds cannot take effect without --out")
+mesen_cli_test(gaze_sim_help_examples OK ${MESEN} gaze-sim --help MATCH "Examples:\n  mesen gaze-sim")
 mesen_cli_test(missing_avatar_is_bad_input EXIT2 ${MESEN} render --avatar /nonexistent.vrm --out /tmp/mesen_cli_x.png
                MATCH "avatar file '/nonexistent.vrm'")
 mesen_cli_test(gaze_sim_missing_rttm FAILS ${MESEN} gaze-sim --rttm /nonexistent.rttm MATCH "nonexistent.rttm")

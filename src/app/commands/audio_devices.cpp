@@ -2,6 +2,7 @@
 // configuration uses to pick each seat's microphone.
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "commands/commands.hpp"
 #include "mesen/speech/capture.hpp"
 
@@ -10,6 +11,7 @@ namespace mesen::app {
 void add_audio_devices_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "audio-devices", "List the audio input devices (index, name, host API, input channels, default rate)");
+  cli::examples(cmd, {"mesen audio-devices"});
   cmd->callback([] {
     const std::vector<speech::InputDeviceInfo> devices = speech::list_input_devices();
     if (devices.empty()) {

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "mesen/avatar/load.hpp"
@@ -83,6 +84,7 @@ void add_avatar_info_command(CLI::App& app) {
   cmd->add_option("file", o->file, "the avatar file")->required();
   cmd->add_option("--bone-map", o->bone_map, "for plain glTF: humanoid bones from this file ('bone = node name' lines)");
   cmd->add_flag("--no-images", o->no_images, "do not decode the images (faster)");
+  cli::examples(cmd, {"mesen avatar-info assets/avatars/host.vrm", "mesen avatar-info model.glb --bone-map bones.txt"});
   cmd->callback([o] {
     LoadOptions options;
     options.decode_images = !o->no_images;

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -58,6 +59,23 @@ void prepare_out_dir(const std::string& dir) {
   if (ec || !std::filesystem::is_directory(dir))
     throw cli::UsageError(fmt::format("--out '{}': cannot create the directory ({})", dir,
                                          ec ? ec.message() : "a file of that name is in the way"));
+}
+
+// Options that a given combination would silently ignore are refused, naming what decides instead.
+void refuse_options_without_effect(const CLI::App& cmd) {
+  const char* source = cmd.count("--rttm") ? "--rttm" : cmd.count("--audio") ? "--audio" : nullptr;
+  if (source != nullptr) {
+    const char* what = source == std::string("--rttm") ? "labels" : "recording";
+    if (cmd.count("--seats"))
+      throw cli::UsageError(fmt::format("--seats cannot take effect with {}: the {} decide the seats", source, what));
+    if (cmd.count("--minutes"))
+      throw cli::UsageError(fmt::format("--minutes cannot take effect with {}: the {} decide the length", source, what));
+    if (cmd.count("--hold"))
+      throw cli::UsageError(fmt::format("--hold holds each state by itself and reads no conversation: drop {} or --hold",
+                                        source));
+  }
+  if (cmd.count("--plot-seconds") && !cmd.count("--out"))
+    throw cli::UsageError("--plot-seconds cannot take effect without --out (the plot is written there)");
 }
 
 void run(const GazeSimArgs& a) {
@@ -164,7 +182,7 @@ void add_gaze_sim_command(CLI::App& app) {
   cmd->add_option("--seats", a->seats, "number of seats for a generated conversation or --hold")
       ->check(cli::integer_in(2, 16))->capture_default_str();
   cmd->add_option("--minutes", a->minutes, "length of the generated conversation (default 20), or of each held state (default 120)")
-      ->check(cli::finite_in(0.05, 10000.0))->capture_default_str();
+      ->check(cli::finite_in(0.05, 10000.0));
   cmd->add_option("--seed", a->seed, "random seed (same seed, same run)")->check(cli::seed_value())->capture_default_str();
   cmd->add_option("--rttm", a->rttm, "per-seat voice activity (RTTM; speakers seat0, seat1, … or any names)")
       ->check(CLI::ExistingFile);
@@ -180,7 +198,10 @@ void add_gaze_sim_command(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "simulation rate [Hz]")->check(cli::finite_in(10.0, 1000.0))->capture_default_str();
   cmd->add_option("--plot-seconds", a->plot_seconds, "seconds of yaw drawn in the plot")
       ->check(cli::finite_in(1.0, 600.0))->capture_default_str();
+  cli::examples(cmd, {"mesen gaze-sim --minutes 5 --seed 7", "mesen gaze-sim --hold --preset paper --json",
+                      "mesen gaze-sim --rttm labels.rttm --out out/gaze-sim"});
   cmd->callback([a, cmd] {
+    refuse_options_without_effect(*cmd);
     // §6: each state is held for hours; 20 minutes would leave ±5% on L only ~2.7σ wide.
     if (a->hold && cmd->count("--minutes") == 0) a->minutes = 120.0;
     run(*a);

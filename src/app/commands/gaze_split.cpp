@@ -1,6 +1,7 @@
 // `mesen gaze-split`: the paper's head-eye split for one target direction, nothing else.
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "mesen/gaze/head_eye_split.hpp"
@@ -20,6 +21,7 @@ void add_gaze_split_command(CLI::App& app) {
       ->check(cli::finite_in(-180.0, 180.0))->required();
   cmd->add_option("--pitch", args->pitch_deg, "V_y: target pitch in the torso frame [deg]")
       ->check(cli::finite_in(-90.0, 90.0))->capture_default_str();
+  cli::examples(cmd, {"mesen gaze-split --yaw 20", "mesen gaze-split --yaw -90 --pitch 15 --alpha 0.5"});
   cmd->callback([args] {
     const gaze::HeadEyeSplit s = gaze::split_gaze(args->yaw_deg, args->pitch_deg, args->alpha, args->beta);
     // + 0.0 turns −0 (0 · a negative angle) into 0 for printing.

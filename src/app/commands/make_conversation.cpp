@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -119,6 +120,7 @@ void add_make_conversation_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--voices", args->voices, "two espeak-ng voices, seat0,seat1 (default en-us,en-us+f3)");
   cmd->add_option("--dry-dir", args->dry_dir, "also write each seat's dry voice there (seat0.flac, seat1.flac)");
+  cli::examples(cmd, {"mesen make-conversation --out-audio talk.flac --out-labels talk.rttm --minutes 2", "mesen make-conversation --out-audio talk.wav --out-labels talk.rttm --snr-db 20 --seed 3"});
   cmd->callback([args] { run(*args); });
 }
 

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -121,6 +122,7 @@ void add_render_command(CLI::App& app) {
                   "software device, else full");
   cmd->add_option("--out", args->out, "the PNG to write (its folder must exist; an existing file is replaced)")->required();
   cmd->add_flag("--software", args->software, "render on the CPU (lavapipe), the device golden images are made on");
+  cli::examples(cmd, {"mesen render --camera wide --size 1280x720 --out wide.png", "mesen render --time 5 --camera closeup-a --size 640x360 --out closeup.png"});
   cmd->callback([args] { run(*args); });
 }
 

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -241,6 +242,7 @@ void add_render_bench_command(CLI::App& app) {
   cmd->add_option("--quality", args->quality, "full or fast (default: both)");
   cmd->add_flag("--software", args->software, "on the CPU (lavapipe)");
   cmd->add_flag("--json", args->json, "print the table as a JSON list of objects");
+  cli::examples(cmd, {"mesen render-bench --software --frames 6", "mesen render-bench --size 1280x720 --quality fast --json"});
   cmd->callback([args] { run(*args); });
 }
 

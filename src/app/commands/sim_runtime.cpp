@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "sim_runtime_example.hpp"
@@ -57,6 +58,7 @@ void add_sim_runtime_command(CLI::App& app) {
       "\n"
       "Example (") + sim_runtime_example_path + "):\n\n" + sim_runtime_example);
   cmd->add_flag("--print-manifest", *print_manifest, "print the absolute path of the runtime manifest (JSON)");
+  cli::examples(cmd, {"mesen sim-runtime --print-manifest", "XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest) hello_xr -g Vulkan2"});
   cmd->callback([print_manifest] {
     if (!*print_manifest) throw cli::UsageError("sim-runtime: give --print-manifest (see --help)");
     const std::filesystem::path manifest = MESEN_SIMXR_MANIFEST;

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "mesen/speech/audio_file.hpp"
@@ -117,6 +118,7 @@ void add_vad_commands(CLI::App& app) {
                                             "write RTTM");
   vad->add_option("--audio", *audio, "WAV or FLAC, channel k = seat k's mic")->required()->check(CLI::ExistingFile);
   vad->add_option("--out", *out, "RTTM file to write (default: standard output)");
+  cli::examples(vad, {"mesen vad --audio assets/conversation/two_mics.flac --out labels.rttm"});
   vad->callback([audio, out] { run_vad(*audio, *out); });
 
   auto eval_audio = std::make_shared<std::string>();
@@ -128,6 +130,7 @@ void add_vad_commands(CLI::App& app) {
   eval->add_option("--audio", *eval_audio, "WAV or FLAC, channel k = seat k's mic")->required()->check(CLI::ExistingFile);
   eval->add_option("--labels", *labels, "RTTM labels (speakers seat0, seat1, …)")->required()->check(CLI::ExistingFile);
   eval->add_flag("--json", *json, "print the figures as JSON");
+  cli::examples(eval, {"mesen vad-eval --audio assets/conversation/two_mics.flac --labels assets/conversation/two_mics.rttm"});
   eval->callback([eval_audio, labels, json] { run_vad_eval(*eval_audio, *labels, *json); });
 }
 
