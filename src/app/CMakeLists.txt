@@ -29,6 +29,7 @@ target_compile_definitions(mesen_showrender PRIVATE "MESEN_ASSET_DIR=\"${PROJECT
 add_library(mesen_cli
   cli/validators.cpp
   cli/top_level.cpp
+  cli/outputs.cpp
 )
 target_include_directories(mesen_cli PUBLIC .)
 target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warnings)

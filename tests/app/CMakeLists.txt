@@ -66,6 +66,18 @@ mesen_cli_test(gaze_sim_minutes_with_rttm EXIT2 ${MESEN} gaze-sim --rttm ${CMAKE
 mesen_cli_test(gaze_sim_plot_seconds_without_out EXIT2 ${MESEN} gaze-sim --minutes 0.1 --plot-seconds 10
                MATCH "--plot-seconds cannot take effect without --out")
 mesen_cli_test(gaze_sim_help_examples OK ${MESEN} gaze-sim --help MATCH "Examples:\n  mesen gaze-sim")
+# Outputs are checked before any work (cli/outputs.hpp).
+mesen_cli_test(render_out_is_a_folder EXIT2 ${MESEN} render --out ${CMAKE_CURRENT_BINARY_DIR} MATCH "is a folder")
+mesen_cli_test(render_out_under_a_file EXIT2 ${MESEN} render --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/x.png
+               MATCH "CMakeLists.txt' is not a folder")
+mesen_cli_test(vad_out_folder_missing EXIT2 ${MESEN} vad --audio ${PROJECT_SOURCE_DIR}/assets/conversation/two_mics.flac
+               --out /nonexistent/labels.rttm MATCH "--out '/nonexistent/labels.rttm': folder '/nonexistent' does not exist")
+mesen_cli_test(vad_out_wrong_extension EXIT2 ${MESEN} vad --audio ${PROJECT_SOURCE_DIR}/assets/conversation/two_mics.flac
+               --out labels.txt MATCH "name it \\*.rttm")
+mesen_cli_test(make_conversation_labels_folder_missing EXIT2 ${MESEN} make-conversation --out-audio /tmp/mesen_cli_a.flac
+               --out-labels /nonexistent/a.rttm MATCH "--out-labels '/nonexistent/a.rttm': folder '/nonexistent' does not exist")
+mesen_cli_test(gaze_sim_out_is_a_file EXIT2 ${MESEN} gaze-sim --minutes 0.1 --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
+               MATCH "a file of that name is in the way of the folder")
 mesen_cli_test(missing_avatar_is_bad_input EXIT2 ${MESEN} render --avatar /nonexistent.vrm --out /tmp/mesen_cli_x.png
                MATCH "avatar file '/nonexistent.vrm'")
 mesen_cli_test(gaze_sim_missing_rttm FAILS ${MESEN} gaze-sim --rttm /nonexistent.rttm MATCH "nonexistent.rttm")
@@ -78,7 +90,6 @@ mesen_cli_test(gaze_sim_json OK ${MESEN} gaze-sim --minutes 2 --json
                MATCH "^\\[\n  {\"preset\": \"paper\", \"state\": \"speech-start\", \"R\": 0.75, \"L_ms\": 1500, \"share_at_partner\": ")
 mesen_cli_test(gaze_sim_natural_figures OK ${MESEN} gaze-sim --minutes 3 --preset natural
                MATCH "speaker looks at listener")
-mesen_cli_test(gaze_sim_out_blocked FAILS ${MESEN} gaze-sim --minutes 1 --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt MATCH "--out .*cannot create")
 
 # --out writes a trace and a plot that a script can read back.
 add_test(NAME cli.gaze_sim_out
@@ -110,7 +121,7 @@ mesen_cli_test(make_conversation_bad_crosstalk FAILS ${MESEN} make-conversation 
 mesen_cli_test(make_conversation_needs_labels FAILS ${MESEN} make-conversation --out-audio x.flac
                MATCH "--out-labels is required")
 mesen_cli_test(make_conversation_bad_format FAILS ${MESEN} make-conversation --out-audio x.mp3 --out-labels x.rttm
-               MATCH "--out-audio 'x.mp3': write .flac or .wav")
+               MATCH "--out-audio 'x.mp3': name it \\*.flac or \\*.wav")
 mesen_cli_test(make_conversation_bad_voices FAILS ${MESEN} make-conversation --out-audio x.flac --out-labels x.rttm
                --voices en-us MATCH "--voices 'en-us': give two espeak-ng voices")
 mesen_cli_test(make_conversation_unknown_voice FAILS ${MESEN} make-conversation --minutes 0.05
@@ -183,7 +194,7 @@ mesen_cli_test(render_conversation_missing FAILS ${MESEN} render --time 1 --conv
   MATCH "/nonexistent/talk.flac")
 mesen_cli_test(render_out_folder_missing FAILS ${MESEN} render --out /nonexistent/dir/x.png
                MATCH "--out '/nonexistent/dir/x.png': folder '/nonexistent/dir' does not exist")
-mesen_cli_test(render_out_not_png FAILS ${MESEN} render --out ${OUTDIR}/x.jpg MATCH "x.jpg': the picture is PNG")
+mesen_cli_test(render_out_not_png FAILS ${MESEN} render --out ${OUTDIR}/x.jpg MATCH "x.jpg': name it \\*.png")
 mesen_cli_test(render_missing_avatar FAILS ${MESEN} render --avatar /nonexistent.vrm --out ${OUTDIR}/x.png
                MATCH "avatar file '/nonexistent.vrm': cannot open it")
 mesen_cli_test(render_three_avatars FAILS ${MESEN} render --avatar a.vrm --avatar b.vrm --avatar c.vrm --out ${OUTDIR}/x.png

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/outputs.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -53,14 +54,6 @@ std::vector<gaze::SpeechState> held_states(const gaze::GazePreset& preset) {
   return states;
 }
 
-void prepare_out_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw cli::UsageError(fmt::format("--out '{}': cannot create the directory ({})", dir,
-                                         ec ? ec.message() : "a file of that name is in the way"));
-}
-
 // Options that a given combination would silently ignore are refused, naming what decides instead.
 void refuse_options_without_effect(const CLI::App& cmd) {
   const char* source = cmd.count("--rttm") ? "--rttm" : cmd.count("--audio") ? "--audio" : nullptr;
@@ -80,6 +73,7 @@ void refuse_options_without_effect(const CLI::App& cmd) {
 
 void run(const GazeSimArgs& a) {
   const std::vector<gaze::GazePreset> presets = presets_from(a.preset);
+  if (!a.out_dir.empty()) cli::prepare_output_dir("--out", a.out_dir);  // before the conversation is read
   std::optional<speech::VoiceActivity> activity;
   if (!a.hold) {
     if (!a.audio.empty()) {
@@ -100,7 +94,6 @@ void run(const GazeSimArgs& a) {
       activity = speech::generate_conversation(shape);
     }
   }
-  if (!a.out_dir.empty()) prepare_out_dir(a.out_dir);
 
   gaze::Personality who{a.alpha, a.beta, a.sigma, a.sigma, false};
   gaze::Personality host = who;

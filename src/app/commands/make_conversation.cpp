@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/outputs.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -54,10 +55,7 @@ void write_labels(const std::string& path, const speech::VoiceActivity& labels, 
   if (!file.flush()) throw std::runtime_error(fmt::format("--out-labels '{}': write failed (disk full?)", path));
 }
 
-void write_dry(const std::string& dir, const speech::ConversationAudio& audio) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw cli::UsageError(fmt::format("--dry-dir '{}': cannot create it ({})", dir, error.message()));
+void write_dry(const std::string& dir, const speech::ConversationAudio& audio) {  // dir made by run()
   for (int k = 0; k < 2; ++k)
     speech::write_audio_file((std::filesystem::path(dir) / fmt::format("seat{}.flac", k)).string(), audio.dry[k],
                              speech::AudioFormat::Flac16);
@@ -79,6 +77,9 @@ std::string summary_of(const speech::ConversationAudio& audio, const speech::Con
 }
 
 void run(const Args& args) {
+  cli::check_output_file("--out-audio", args.out_audio, {".flac", ".wav"});
+  cli::check_output_file("--out-labels", args.out_labels, {".rttm"});
+  if (!args.dry_dir.empty()) cli::prepare_output_dir("--dry-dir", args.dry_dir);
   const speech::AudioFormat format = format_of(args.out_audio, "--out-audio");
   speech::ConversationAudioParams params;
   params.shape.length_s = args.minutes * 60.0;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/outputs.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -40,17 +41,9 @@ struct Args {
   std::string quality;
 };
 
-void check_out(const std::string& out) {
-  const std::filesystem::path path(out);
-  if (path.extension() != ".png") throw cli::UsageError(fmt::format("--out '{}': the picture is PNG: name it *.png", out));
-  const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  if (!std::filesystem::is_directory(folder))
-    throw cli::UsageError(fmt::format("--out '{}': folder '{}' does not exist (make it first)", out, folder.string()));
-}
-
 void run(const Args& args) {
   // Every argument is checked before the GPU is touched: a typo costs no device start-up.
-  check_out(args.out);
+  cli::check_output_file("--out", args.out, {".png"});
   const PictureSize size = parse_picture_size(args.size);
   std::optional<render::Quality> asked_quality;
   if (!args.quality.empty()) {

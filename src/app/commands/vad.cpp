@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/outputs.hpp"
 #include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
 #include "mesen/speech/audio_file.hpp"
@@ -32,6 +33,7 @@ speech::AudioClip read_conversation(const std::string& path) {
 }
 
 void run_vad(const std::string& audio, const std::string& out) {
+  if (!out.empty()) cli::check_output_file("--out", out, {".rttm"});
   const speech::AudioClip clip = read_conversation(audio);
   const speech::Detection detection = speech::detect(clip);
   const std::string file_id = std::filesystem::path(audio).stem().string();
