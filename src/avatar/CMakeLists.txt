@@ -9,6 +9,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(mesen_avatar
   gltf_file.cpp
+  file_kind.cpp
   json_depth.cpp
   gltf_schema.cpp
   accessors.cpp

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "file_kind.hpp"
 #include "steps.hpp"
 
 namespace mesen::avatar::detail {
@@ -94,6 +95,7 @@ std::span<const std::uint8_t> glb_json_chunk(std::span<const std::uint8_t> bytes
 tinygltf::Model parse_gltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::string& base_dir,
                            nlohmann::json& json) {
   if (bytes.empty()) ctx.fail("the file is empty");
+  if (const auto kind = non_gltf_kind(bytes)) ctx.fail("is " + *kind + ", not a glTF or VRM file (.vrm, .glb or .gltf)");
   if (bytes.size() > 0xffffffffu) ctx.fail("the file is over 4 GiB (glTF's limit)");
   const bool glb = is_glb(bytes);
   const int depth = json_nesting_depth(glb ? glb_json_chunk(bytes) : bytes);

@@ -34,6 +34,13 @@ const avatar::Node* child_named(const avatar::AvatarModel& model, int parent, co
 
 }  // namespace
 
+bool looks_like_a_set(const avatar::AvatarModel& model) {
+  if (model.humanoid.bone_count() > 0) return false;
+  for (const char* seat : seat_names)
+    if (find_node(model, seat) >= 0) return true;
+  return false;
+}
+
 StudioSet studio_set_from_model(avatar::AvatarModel model, const SetFileExtras& extras) {
   StudioSet set;
   const std::vector<glm::mat4> world_from_node = avatar::rest_model_from_node(model);

@@ -1,7 +1,10 @@
 // libsndfile and libsamplerate behind AudioClip.
 #include "mesen/speech/audio_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <memory>
 
 #include <fmt/format.h>
@@ -14,6 +17,17 @@ namespace {
 using SndFilePtr = std::unique_ptr<SNDFILE, decltype(&sf_close)>;
 
 constexpr long kMaxFrames = 48000L * 60 * 60 * 4;  // four hours at 48 kHz
+
+// "FLAC" or "WAV" when the file starts as one does, else null.
+const char* audio_kind_by_signature(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[12] = {};
+  in.read(head, sizeof head);
+  const auto got = in.gcount();
+  if (got >= 4 && std::memcmp(head, "fLaC", 4) == 0) return "FLAC";
+  if (got >= 12 && std::memcmp(head, "RIFF", 4) == 0 && std::memcmp(head + 8, "WAVE", 4) == 0) return "WAV";
+  return nullptr;
+}
 
 }  // namespace
 
@@ -29,8 +43,14 @@ AudioClip channel_of(const AudioClip& clip, int channel) {
 AudioClip read_audio_file(const std::string& path) {
   SF_INFO info{};
   SndFilePtr file(sf_open(path.c_str(), SFM_READ, &info), &sf_close);
-  if (!file)
+  if (!file) {
+    // A FLAC or WAV cut short fails to open with libsndfile's word for something else ("an
+    // unimplemented format"): what the file starts with tells a damaged one from a foreign one.
+    if (const char* kind = audio_kind_by_signature(path))
+      throw AudioFileError(fmt::format("audio file '{}': a {} file, but truncated or damaged ({})", path, kind,
+                                       sf_strerror(nullptr)));
     throw AudioFileError(fmt::format("audio file '{}': cannot read it ({})", path, sf_strerror(nullptr)));
+  }
   if (info.channels <= 0 || info.channels > 64 || info.samplerate < 8000 || info.samplerate > 384000)
     throw AudioFileError(fmt::format("audio file '{}': {} channels at {} Hz is not audio mesen can use", path,
                                      info.channels, info.samplerate));
@@ -44,10 +64,15 @@ AudioClip read_audio_file(const std::string& path) {
   clip.channels = info.channels;
   clip.samples.resize(static_cast<std::size_t>(info.frames) * info.channels);
   const sf_count_t read = sf_readf_float(file.get(), clip.samples.data(), info.frames);
-  if (read <= 0)
-    throw AudioFileError(fmt::format("audio file '{}': no samples could be read ({})", path,
-                                     sf_strerror(file.get())));
-  clip.samples.resize(static_cast<std::size_t>(read) * info.channels);  // a truncated file
+  // Fewer samples than the header promises: the file was cut short (a copy or a recording that
+  // stopped); reading the part would quietly shorten the conversation.
+  if (read < info.frames)
+    throw AudioFileError(fmt::format("audio file '{}': truncated: it holds {:.2f} s of the {:.2f} s its header promises{}",
+                                     path, static_cast<double>(std::max<sf_count_t>(read, 0)) / info.samplerate,
+                                     static_cast<double>(info.frames) / info.samplerate,
+                                     sf_error(file.get()) != SF_ERR_NO_ERROR
+                                         ? fmt::format(" ({})", sf_strerror(file.get()))
+                                         : std::string()));
   for (std::size_t i = 0; i < clip.samples.size(); ++i)
     if (!std::isfinite(clip.samples[i]))
       throw AudioFileError(fmt::format("audio file '{}': sample {} of channel {} is not a number", path,

@@ -78,6 +78,13 @@ mesen_cli_test(make_conversation_labels_folder_missing EXIT2 ${MESEN} make-conve
                --out-labels /nonexistent/a.rttm MATCH "--out-labels '/nonexistent/a.rttm': folder '/nonexistent' does not exist")
 mesen_cli_test(gaze_sim_out_is_a_file EXIT2 ${MESEN} gaze-sim --minutes 0.1 --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
                MATCH "a file of that name is in the way of the folder")
+# Files that are not what they are given as are named for what they are.
+mesen_cli_test(avatar_info_of_a_png EXIT2 ${MESEN} avatar-info ${PROJECT_SOURCE_DIR}/docs/images/render_wide.png
+               MATCH "is a PNG image, not a glTF or VRM file")
+mesen_cli_test(avatar_info_of_the_set OK ${MESEN} avatar-info ${PROJECT_SOURCE_DIR}/assets/set/studio.glb
+               MATCH "NOT AN AVATAR: this is a set")
+mesen_cli_test(render_with_the_set_as_avatar EXIT2 ${MESEN} render --avatar ${PROJECT_SOURCE_DIR}/assets/set/studio.glb
+               --out /tmp/mesen_cli_set.png MATCH "--avatar '.*studio.glb': this is a set")
 mesen_cli_test(missing_avatar_is_bad_input EXIT2 ${MESEN} render --avatar /nonexistent.vrm --out /tmp/mesen_cli_x.png
                MATCH "avatar file '/nonexistent.vrm'")
 mesen_cli_test(gaze_sim_missing_rttm FAILS ${MESEN} gaze-sim --rttm /nonexistent.rttm MATCH "nonexistent.rttm")

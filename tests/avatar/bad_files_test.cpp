@@ -33,6 +33,24 @@ TEST(AvatarBadFiles, TruncatedGlbNamesTheFile) {
   EXPECT_CONTAINS(e, "truncated");
 }
 
+// A picture, an archive, a recording or text given as an avatar is named for what it is, not fed
+// to the JSON parser (whose message would quote a binary byte).
+TEST(AvatarBadFiles, OtherKindsOfFileAreNamed) {
+  const auto kind_error = [](const std::string& magic) {
+    std::string bytes = magic;
+    bytes.resize(64, '\x01');
+    return error_of(bytes_of(bytes), "given.vrm");
+  };
+  EXPECT_CONTAINS(kind_error("\x89PNG\r\n\x1a\n"), "avatar file 'given.vrm': is a PNG image, not a glTF or VRM file");
+  EXPECT_CONTAINS(kind_error("\xff\xd8\xff\xe0"), "is a JPEG image, not a glTF or VRM file");
+  EXPECT_CONTAINS(kind_error(std::string("PK\x03\x04", 4)), "is a ZIP archive");
+  EXPECT_CONTAINS(kind_error("fLaC"), "is a FLAC recording");
+  EXPECT_CONTAINS(error_of(bytes_of("# My avatar\nA README, not a model.\n"), "notes.gltf"), "is plain text");
+  EXPECT_CONTAINS(kind_error(std::string("\x00\x01\x02", 3)), "is a binary file of an unknown kind");
+  // JSON that is not glTF still reaches the parser and gets its message.
+  EXPECT_EQ(error_of(bytes_of("{\"asset\": 1}"), "j.gltf").find("not a glTF or VRM file"), std::string::npos);
+}
+
 TEST(AvatarBadFiles, EmptyAndNotGltf) {
   EXPECT_CONTAINS(error_of({}, "empty.vrm"), "avatar file 'empty.vrm': the file is empty");
   EXPECT_CONTAINS(error_of(bytes_of("hello"), "text.gltf"), "avatar file 'text.gltf': ");

@@ -5,6 +5,7 @@ mesen_test(speech_unit_tests unit
   detector_test.cpp
   lip_sync_test.cpp
   vad_evaluation_test.cpp
+  audio_file_test.cpp
 )
 target_link_libraries(speech_unit_tests PRIVATE mesen_speech)
 target_compile_definitions(speech_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -7,6 +7,7 @@
 #include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
+#include "mesen/show/studio_set.hpp"
 #include "mesen/avatar/load.hpp"
 #include "mesen/avatar/summary.hpp"
 
@@ -49,6 +50,10 @@ void print_info(const AvatarModel& model) {
   }
   if (h.source != HumanoidSource::none)
     for (const HumanoidBone b : h.missing_required()) fmt::print("  {:<24} MISSING (required)\n", bone_name(b));
+  if (show::looks_like_a_set(model))
+    fmt::print("  NOT AN AVATAR: this is a set (it has seat nodes and no humanoid bones); give it to render --set\n");
+  else if (h.bone_count() == 0)
+    fmt::print("  NOT AN AVATAR: no humanoid bones (a plain glTF needs --bone-map; a VRM names its bones)\n");
 
   fmt::print("expressions: {}\n", model.expressions.size());
   for (const Expression& e : model.expressions)

@@ -20,7 +20,12 @@ ShowModels load_show_models(const std::string& set_path, const std::vector<std::
     throw cli::UsageError("--avatar given " + std::to_string(avatar_paths.size()) + " times: the set has " +
                              std::to_string(show::kSeatCount) + " seats");
   ShowModels models{cli::reading_input([&] { return show::load_studio_set(set_path); }), {}, {}};
-  for (const std::string& path : avatar_paths) models.avatars.push_back(cli::reading_input([&] { return avatar::load_avatar(path); }));
+  for (const std::string& path : avatar_paths) {
+    models.avatars.push_back(cli::reading_input([&] { return avatar::load_avatar(path); }));
+    if (show::looks_like_a_set(models.avatars.back()))
+      throw cli::UsageError("--avatar '" + path + "': this is a set (it has seat nodes and no humanoid bones), not an "
+                            "avatar; give it with --set");
+  }
   models.cameras = broadcast::camera_presets(models.set);
   return models;
 }

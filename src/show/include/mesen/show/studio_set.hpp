@@ -69,6 +69,10 @@ SetFileExtras read_set_file_extras(const std::string& path);
 // node 'seat_a' …"); the loader's AvatarError for a bad glTF file.
 StudioSet load_studio_set(const std::string& path);
 
+// Whether a loaded file is a set rather than an avatar: no humanoid bones and a seat_a or seat_b
+// node (what avatar-info and render --avatar tell the user when given the set).
+bool looks_like_a_set(const avatar::AvatarModel& model);
+
 // The same from a model already loaded and its file's extras (cameras and lights whose node the
 // loader did not keep are left out).
 StudioSet studio_set_from_model(avatar::AvatarModel model, const SetFileExtras& extras);
