@@ -101,6 +101,19 @@ VoiceActivity read_rttm(const std::string& path) {
   return parse_rttm(in, path);
 }
 
+std::vector<std::string> rttm_file_ids(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> ids;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string type, id;
+    if (!(fields >> type >> id) || type != "SPEAKER") continue;
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  }
+  return ids;
+}
+
 void write_rttm(std::ostream& out, const VoiceActivity& activity, const std::string& file_id) {
   for (int k = 0; k < activity.seats(); ++k)
     for (const Interval& i : activity.per_seat[k])

@@ -85,6 +85,10 @@ mesen_cli_test(avatar_info_of_the_set OK ${MESEN} avatar-info ${PROJECT_SOURCE_D
                MATCH "NOT AN AVATAR: this is a set")
 mesen_cli_test(render_with_the_set_as_avatar EXIT2 ${MESEN} render --avatar ${PROJECT_SOURCE_DIR}/assets/set/studio.glb
                --out /tmp/mesen_cli_set.png MATCH "--avatar '.*studio.glb': this is a set")
+mesen_cli_test(vad_eval_labels_of_another_recording OK ${MESEN} vad-eval
+               --audio ${PROJECT_SOURCE_DIR}/assets/conversation/two_mics.flac
+               --labels ${CMAKE_CURRENT_SOURCE_DIR}/../data/other_recording.rttm
+               MATCH "is for 'interview', not 'two_mics'.*run to 130.5 s, past the end of .*two_mics.flac' \\(120.0 s\\)")
 mesen_cli_test(missing_avatar_is_bad_input EXIT2 ${MESEN} render --avatar /nonexistent.vrm --out /tmp/mesen_cli_x.png
                MATCH "avatar file '/nonexistent.vrm'")
 mesen_cli_test(gaze_sim_missing_rttm FAILS ${MESEN} gaze-sim --rttm /nonexistent.rttm MATCH "nonexistent.rttm")

@@ -1,5 +1,6 @@
 // `mesen vad` and `mesen vad-eval`: detected speech per seat as RTTM, and its score against
 // labels beside WebRTC's VAD and "loudest channel wins".
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/examples.hpp"
 #include "cli/outputs.hpp"
@@ -90,6 +92,21 @@ std::string table_of(const std::vector<Method>& methods) {
   return out;
 }
 
+// Scoring labels of another recording gives numbers that mean nothing: say so on stderr (the
+// scores still print: a renamed file may be the right one).
+void warn_if_labels_are_of_another_recording(const std::string& audio, const std::string& labels_path,
+                                             const speech::VoiceActivity& labels, double audio_length_s) {
+  const std::string audio_id = std::filesystem::path(audio).stem().string();
+  const std::vector<std::string> ids = speech::rttm_file_ids(labels_path);
+  if (!ids.empty() && std::find(ids.begin(), ids.end(), audio_id) == ids.end())
+    fmt::print(stderr, "warning: labels file '{}' is for '{}', not '{}' (the audio's name): labels of another recording?\n",
+               labels_path, fmt::join(ids, "', '"), audio_id);
+  constexpr double slack_s = 0.5;
+  if (labels.length_s > audio_length_s + slack_s)
+    fmt::print(stderr, "warning: the labels in '{}' run to {:.1f} s, past the end of '{}' ({:.1f} s)\n", labels_path,
+               labels.length_s, audio, audio_length_s);
+}
+
 void run_vad_eval(const std::string& audio, const std::string& labels_path, bool json) {
   const speech::AudioClip clip = read_conversation(audio);
   const speech::VoiceActivity labels = cli::reading_input([&] { return speech::read_rttm(labels_path); });
@@ -97,6 +114,7 @@ void run_vad_eval(const std::string& audio, const std::string& labels_path, bool
     throw cli::UsageError(fmt::format("labels file '{}' names {} seats but '{}' has {} channels", labels_path,
                                          labels.seats(), audio, clip.channels));
   const double length_s = clip.length_s();
+  warn_if_labels_are_of_another_recording(audio, labels_path, labels, length_s);
   std::vector<Method> methods;
   methods.push_back({"mesen", speech::score(labels, speech::detect(clip).activity, length_s)});
   methods.push_back({"loudest-wins", speech::score(labels, speech::loudest_channel_wins(clip), length_s)});

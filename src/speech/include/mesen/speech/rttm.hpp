@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "mesen/speech/voice_activity.hpp"
 
@@ -18,6 +19,8 @@ struct RttmError : std::runtime_error {
 // Throws RttmError naming the file, the line and what is wrong.
 VoiceActivity read_rttm(const std::string& path);
 VoiceActivity parse_rttm(std::istream& in, const std::string& name_for_errors);
+// The file ids (second field) its SPEAKER lines name, in order of first use; none if unreadable.
+std::vector<std::string> rttm_file_ids(const std::string& path);
 void write_rttm(std::ostream& out, const VoiceActivity& activity, const std::string& file_id);
 
 }  // namespace mesen::speech
