@@ -98,7 +98,10 @@ mesen_cli_test(gaze_sim_bad_rttm FAILS ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_
 mesen_cli_test(gaze_sim_rttm OK ${MESEN} gaze-sim --preset paper --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm
                MATCH "paper +listening")
 mesen_cli_test(gaze_sim_json OK ${MESEN} gaze-sim --minutes 2 --json
-               MATCH "^\\[\n  {\"preset\": \"paper\", \"state\": \"speech-start\", \"R\": 0.75, \"L_ms\": 1500, \"share_at_partner\": ")
+               MATCH "^{\n  \"rows\": \\[\n    {\"preset\": \"paper\", \"state\": \"speech-start\", \"R\": 0.75, \"L_ms\": 1500, \"share_at_partner\": .*\"human_figures\": \\[\n    {\"preset\": \"paper\", \"figure\": \"listener looks at speaker\"")
+# A one-minute hold is judged with the tolerance a minute implies: every row of both presets ok.
+string(REPEAT "[^\n]*share ok, look ok\n" 11 every_row_ok)
+mesen_cli_test(gaze_sim_short_hold_is_judged_fairly OK ${MESEN} gaze-sim --hold --minutes 1 MATCH "${every_row_ok}")
 mesen_cli_test(gaze_sim_natural_figures OK ${MESEN} gaze-sim --minutes 3 --preset natural
                MATCH "speaker looks at listener")
 

@@ -112,6 +112,7 @@ void run(const GazeSimArgs& a) {
                           : a.rttm.empty() ? std::string("generated conversation") : "'" + a.rttm + "'", a.seed, a.fps);
   }
   std::string figures_text;
+  std::vector<std::pair<std::string, std::vector<HumanFigure>>> figures_by_preset;
   for (const gaze::GazePreset& preset : presets) {
     SimulationSetup setup;
     setup.preset = preset;
@@ -142,7 +143,8 @@ void run(const GazeSimArgs& a) {
       const SimulationStats stats = simulate_timeline(setup, *activity, sink);
       for (int s = 0; s < gaze::kSpeechStateCount; ++s)
         per_state.emplace_back(static_cast<gaze::SpeechState>(s), stats.state_total(static_cast<gaze::SpeechState>(s)));
-      figures_text += format_human_figures(preset.name, human_figures(preset, stats)) + "\n";
+      figures_by_preset.emplace_back(preset.name, human_figures(preset, stats));
+      figures_text += format_human_figures(preset.name, figures_by_preset.back().second) + "\n";
     }
     if (trace) trace->close();
     const auto rows = make_rows(preset, a.hold ? RunMode::Hold : RunMode::Timeline, per_state);
@@ -150,7 +152,7 @@ void run(const GazeSimArgs& a) {
   }
 
   if (a.json) {
-    fmt::print("{}", format_json(all_rows));
+    fmt::print("{}", format_json(all_rows, figures_by_preset));
   } else {
     text += format_table(all_rows, a.hold ? RunMode::Hold : RunMode::Timeline) + "\n" + figures_text;
     fmt::print("{}", text);

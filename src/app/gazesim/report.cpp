@@ -1,6 +1,7 @@
 // Tables for people and JSON for programs, from gaze-sim's statistics.
 #include "gazesim/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -39,10 +40,20 @@ std::vector<ReportRow> make_rows(const gaze::GazePreset& preset, RunMode mode,
     row.share_R = preset.gaze_for(state).share_R;
     row.mean_look_target_ms = preset.gaze_for(state).mean_look_ms;
     row.stats = stats;
-    row.share_tolerance = mode == RunMode::Hold ? kHoldShareTolerance : stats.share_tolerance();
-    row.share_ok = std::fabs(stats.share() - row.share_R) <= row.share_tolerance;
-    row.look_ok = mode == RunMode::Hold &&
-                  within_relative(stats.mean_look_ms(), row.mean_look_target_ms, kHoldLookTolerance);
+    // The tolerance the time in the state implies, as conversations use; a hold of hours is also
+    // held to GAZE_MODEL.md §6's ±0.02 and ±5%, never to less.
+    row.judged = stats.time_s >= kMinJudgedTimeS;
+    row.share_tolerance = stats.share_tolerance();
+    if (mode == RunMode::Hold) row.share_tolerance = std::max(row.share_tolerance, kHoldShareTolerance);
+    row.share_ok = row.judged && std::fabs(stats.share() - row.share_R) <= row.share_tolerance;
+    if (mode == RunMode::Hold) {
+      // A look's length spreads at most half its mean (a floor plus a gamma remainder of shape 4,
+      // GAZE_MODEL.md §2), so the mean of n looks is good to 4σ = 2 / √n of L.
+      row.look_tolerance =
+          std::max(kHoldLookTolerance, stats.looks > 0 ? 2.0 / std::sqrt(static_cast<double>(stats.looks)) : 1.0);
+      row.look_ok = row.judged && stats.looks > 0 &&
+                    within_relative(stats.mean_look_ms(), row.mean_look_target_ms, row.look_tolerance);
+    }
     rows.push_back(row);
   }
   return rows;
@@ -100,6 +111,13 @@ std::vector<HumanFigure> human_figures(const gaze::GazePreset& preset, const Sim
   return figures;
 }
 
+std::string check_text(const ReportRow& r, RunMode mode) {
+  if (!r.judged) return "too little time to judge";
+  std::string check = r.share_ok ? "share ok" : "SHARE OFF";
+  if (mode == RunMode::Hold) check += r.look_ok ? ", look ok" : ", LOOK OFF";
+  return check;
+}
+
 std::string format_table(const std::vector<ReportRow>& rows, RunMode mode) {
   std::string out;
   out += fmt::format("{:<8} {:<13} {:>7} {:>5} {:>15} {:>7} {:>13} {:>6} {:>9} {:>9} {:>7} {:>8}  {}\n",
@@ -109,15 +127,14 @@ std::string format_table(const std::vector<ReportRow>& rows, RunMode mode) {
                      "", "", "min", "", "(± tolerance)", "", "", "", "", "ms", "(mean °)", "");
   for (const ReportRow& r : rows) {
     const StateStats& s = r.stats;
-    std::string check = r.share_ok ? "share ok" : "SHARE OFF";
-    if (mode == RunMode::Timeline && s.time_s < kMinJudgedTimeS) check = "too little time to judge";
-    if (mode == RunMode::Hold) check += r.look_ok ? ", look ok" : ", LOOK OFF";
-    out += fmt::format("{:<8} {:<13} {:>7.1f} {:>5.2f} {:>7.3f} ± {:<5.3f} {:>7.0f} {:>13.0f} {:>6} {:>9} {:>9.0f} "
+    // No looks, no mean: "–", as the JSON's null.
+    const std::string mean_look = s.looks > 0 ? fmt::format("{:.0f}", s.mean_look_ms()) : "–";
+    const std::string averted = s.averts > 0 ? fmt::format("{:.0f}", s.mean_averted_ms()) : "–";
+    out += fmt::format("{:<8} {:<13} {:>7.1f} {:>5.2f} {:>7.3f} ± {:<5.3f} {:>7.0f} {:>13} {:>6} {:>9} {:>9} "
                        "{:>4.1f} ({:>4.1f}) {:>6.1f}  {}\n",
                        r.preset, gaze::speech_state_name(r.state), s.time_s / 60.0, r.share_R, s.share(),
-                       r.share_tolerance, r.mean_look_target_ms, s.mean_look_ms(), s.looks,
-                       s.censored_looks, s.mean_averted_ms(), s.per_min(s.shifts), s.mean_shift_deg(),
-                       s.per_min(s.blinks), check);
+                       r.share_tolerance, r.mean_look_target_ms, mean_look, s.looks, s.censored_looks, averted,
+                       s.per_min(s.shifts), s.mean_shift_deg(), s.per_min(s.blinks), check_text(r, mode));
   }
   if (mode == RunMode::Timeline)
     out += "mean look: complete looks only; looks cut by a state change are counted as censored.\n";
@@ -132,24 +149,39 @@ std::string format_human_figures(const std::string& preset, const std::vector<Hu
   return out;
 }
 
-std::string format_json(const std::vector<ReportRow>& rows) {
-  std::string out = "[\n";
+std::string format_json(const std::vector<ReportRow>& rows,
+                        const std::vector<std::pair<std::string, std::vector<HumanFigure>>>& figures) {
+  const RunMode mode = !rows.empty() && rows.front().look_tolerance > 0.0 ? RunMode::Hold : RunMode::Timeline;
+  const auto verdict = [](bool judged, bool ok) { return judged ? (ok ? "true" : "false") : "null"; };
+  std::string out = "{\n  \"rows\": [\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ReportRow& r = rows[i];
     const StateStats& s = r.stats;
     out += fmt::format(
-        "  {{\"preset\": \"{}\", \"state\": \"{}\", \"R\": {}, \"L_ms\": {}, \"share_at_partner\": {}, "
+        "    {{\"preset\": \"{}\", \"state\": \"{}\", \"R\": {}, \"L_ms\": {}, \"share_at_partner\": {}, "
         "\"share_tolerance\": {}, \"mean_look_ms\": {}, \"looks\": {}, \"censored_looks\": {}, "
         "\"mean_averted_ms\": {}, \"saccades_per_min\": {}, \"mean_saccade_deg\": {}, "
-        "\"blinks_per_min\": {}, \"time_s\": {}, \"share_ok\": {}, \"look_ok\": {}}}{}\n",
+        "\"blinks_per_min\": {}, \"time_s\": {}, \"judged\": {}, \"share_ok\": {}, \"look_tolerance\": {}, "
+        "\"look_ok\": {}, \"check\": \"{}\"}}{}\n",
         r.preset, gaze::speech_state_name(r.state), json_number(r.share_R), json_number(r.mean_look_target_ms),
         json_number(s.share()), json_number(r.share_tolerance),
         s.looks > 0 ? json_number(s.mean_look_ms()) : "null", s.looks, s.censored_looks,
         s.averts > 0 ? json_number(s.mean_averted_ms()) : "null", json_number(s.per_min(s.shifts)),
-        json_number(s.mean_shift_deg()), json_number(s.per_min(s.blinks)), json_number(s.time_s),
-        r.share_ok, r.look_ok, i + 1 < rows.size() ? "," : "");
+        json_number(s.mean_shift_deg()), json_number(s.per_min(s.blinks)), json_number(s.time_s), r.judged,
+        verdict(r.judged, r.share_ok), mode == RunMode::Hold ? json_number(r.look_tolerance) : "null",
+        mode == RunMode::Hold ? verdict(r.judged, r.look_ok) : "null", check_text(r, mode),
+        i + 1 < rows.size() ? "," : "");
   }
-  out += "]\n";
+  out += "  ],\n  \"human_figures\": [\n";
+  std::vector<std::string> items;
+  for (const auto& [preset, list] : figures)
+    for (const HumanFigure& f : list)
+      items.push_back(fmt::format("    {{\"preset\": \"{}\", \"figure\": \"{}\", \"source\": \"{}\", \"target\": \"{}\", "
+                                  "\"measured\": {}, \"measured_text\": \"{}\", \"ok\": {}}}",
+                                  preset, f.name, f.source, f.target_text, json_number(f.measured), f.measured_text,
+                                  f.ok));
+  for (std::size_t i = 0; i < items.size(); ++i) out += items[i] + (i + 1 < items.size() ? ",\n" : "\n");
+  out += "  ]\n}\n";
   return out;
 }
 
