@@ -243,3 +243,11 @@ mesen_cli_test(render_bench_json OK ${MESEN} render-bench --software --size 64x3
                MATCH "^\\[\n  {\"view\": \"64x36\", \"width\": 64, \"height\": 36, \"layers\": 1, \"quality\": \"fast\", \"fps\": [0-9.]+, .*\"gpu_ms\": {\"skinning\": [0-9.]+, \"shadow\": [0-9.]+, \"colour\": [0-9.]+.*}\n\\]")
 mesen_cli_test(render_bench_bad_quality FAILS ${MESEN} render-bench --quality best MATCH "--quality 'best': expected full or fast")
 set_tests_properties(cli.render_bench_small cli.render_bench_json PROPERTIES LABELS "cli;render")
+
+# Every command line of the README's fenced blocks runs (shortened), and prints what the README
+# shows of it: the README cannot drift from the program.
+add_test(NAME cli.readme_commands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh README.md $<TARGET_FILE_DIR:mesen>
+                 ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.readme_commands PROPERTIES LABELS "cli;render" TIMEOUT 900)
