@@ -238,6 +238,12 @@ set_tests_properties(cli.render_quality_full PROPERTIES PASS_REGULAR_EXPRESSION 
 mesen_cli_test(render_bad_quality FAILS ${MESEN} render --quality best --out ${OUTDIR}/x.png MATCH "--quality 'best': expected full or fast")
 mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x36 --frames 2
                MATCH "render-bench on llvmpipe.*\n64x36 +full +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*\n64x36 +fast +[0-9.]+")
+# --size with --stereo is one stereo case of that size per eye, nothing else; --size with --show cannot take effect.
+mesen_cli_test(render_bench_stereo_of_a_size OK ${MESEN} render-bench --software --size 64x36 --stereo --frames 1
+               --quality fast MATCH "\nstereo 2x64x36 +fast[^\n]*\n$")
+mesen_cli_test(render_bench_size_with_show EXIT2 ${MESEN} render-bench --size 64x36 --show
+               MATCH "--size cannot take effect with --show")
+set_tests_properties(cli.render_bench_stereo_of_a_size PROPERTIES LABELS "cli;render")
 # --json: one object per case and quality, the GPU's passes timed.
 mesen_cli_test(render_bench_json OK ${MESEN} render-bench --software --size 64x36 --frames 1 --quality fast --json
                MATCH "^\\[\n  {\"view\": \"64x36\", \"width\": 64, \"height\": 36, \"layers\": 1, \"quality\": \"fast\", \"fps\": [0-9.]+, .*\"gpu_ms\": {\"skinning\": [0-9.]+, \"shadow\": [0-9.]+, \"colour\": [0-9.]+.*}\n\\]")

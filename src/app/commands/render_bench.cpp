@@ -163,11 +163,17 @@ void run(const Args& args) {
     if (!asked) throw cli::UsageError("--quality '" + args.quality + "': expected full or fast");
   }
   std::vector<Case> cases;
-  if (!args.size.empty()) {
-    const PictureSize s = parse_picture_size(args.size);
-    cases.push_back({fmt::format("{}x{}", s.width_px, s.height_px), {{s, 1}}});
+  // What was asked, and only that: --size alone is one view of that size; with --stereo it is the
+  // size of each eye; the show's sizes are its own.
+  if (!args.size.empty() && args.show)
+    throw cli::UsageError("--size cannot take effect with --show (the show's views are 1280x720, 2x1512x1680 and 4x320x180)");
+  const std::optional<PictureSize> size =
+      args.size.empty() ? std::nullopt : std::optional<PictureSize>(parse_picture_size(args.size));
+  if (size && !args.stereo) cases.push_back({fmt::format("{}x{}", size->width_px, size->height_px), {{*size, 1}}});
+  if (args.stereo) {
+    const PictureSize eye = size.value_or(PictureSize{1512, 1680});
+    cases.push_back({fmt::format("stereo 2x{}x{}", eye.width_px, eye.height_px), {{eye, 2}}});
   }
-  if (args.stereo) cases.push_back({"stereo 2x1512x1680", {{{1512, 1680}, 2}}});
   if (args.show) cases.push_back(show_case());
   if (cases.empty())
     cases = {{"1280x720", {{{1280, 720}, 1}}},
@@ -235,8 +241,8 @@ void add_render_bench_command(CLI::App& app) {
       "set's depth pre-pass, outlines, blended, resolve).\n"
       "Stereo is one two-layer target drawn by multiview, or layer by layer where the renderer's automatic mode\n"
       "says the device's multiview is not sound (lavapipe).");
-  cmd->add_option("--size", args->size, "one size WIDTHxHEIGHT [px] only");
-  cmd->add_flag("--stereo", args->stereo, "the stereo case only (2 views of 1512x1680)");
+  cmd->add_option("--size", args->size, "one view of WIDTHxHEIGHT [px] only; with --stereo, each eye's size");
+  cmd->add_flag("--stereo", args->stereo, "the stereo case only (2 views of 1512x1680, or of --size)");
   cmd->add_flag("--show", args->show, "the show case only (program, stereo and 4 previews)");
   cmd->add_option("--frames", args->frames, "frames timed per case")->check(cli::integer_in(1, 100000))->capture_default_str();
   cmd->add_option("--quality", args->quality, "full or fast (default: both)");
