@@ -238,6 +238,11 @@ set_tests_properties(cli.render_quality_full PROPERTIES PASS_REGULAR_EXPRESSION 
 mesen_cli_test(render_bad_quality FAILS ${MESEN} render --quality best --out ${OUTDIR}/x.png MATCH "--quality 'best': expected full or fast")
 mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x36 --frames 2
                MATCH "render-bench on llvmpipe.*\n64x36 +full +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*\n64x36 +fast +[0-9.]+")
+# render --time says who speaks then and where each avatar looks.
+mesen_cli_test(render_time_says_who_speaks OK ${MESEN} render --software --time 5 --camera closeup-a --size 48x32
+               --out ${CMAKE_CURRENT_BINARY_DIR}/render_time_says.png
+               MATCH "at 5.00 s:\n  seat a speaking \\(speaking<5s\\), looking at seat b's[^\n]*\n  seat b not speaking \\(listening\\), looking ")
+set_tests_properties(cli.render_time_says_who_speaks PROPERTIES LABELS "cli;render")
 # --size with --stereo is one stereo case of that size per eye, nothing else; --size with --show cannot take effect.
 mesen_cli_test(render_bench_stereo_of_a_size OK ${MESEN} render-bench --software --size 64x36 --stereo --frames 1
                --quality fast MATCH "\nstereo 2x64x36 +fast[^\n]*\n$")

@@ -59,7 +59,9 @@ void run(const Args& args) {
   const ShowModels models = load_show_models(args.set, args.avatars.empty() ? bundled_avatar_paths() : args.avatars);
   const broadcast::CameraPreset& camera = broadcast::find_preset(models.cameras, args.camera);
   check_expressions(models, pose_options);
-  const std::vector<avatar::AvatarPose> poses = seated_poses(models, pose_options);  // reads --time's conversation
+  std::vector<SeatAtMoment> seats_at_moment;
+  const std::vector<avatar::AvatarPose> poses = seated_poses(models, pose_options, &seats_at_moment);  // reads --time's conversation
+  if (args.time_s) fmt::print("{}", describe_moment(*args.time_s, seats_at_moment));
 
   render::DeviceOptions device_options;
   if (args.software) device_options.preference = render::DevicePreference::software_only;

@@ -17,9 +17,9 @@ namespace mesen::app {
 
 std::string bundled_conversation_path() { return std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.flac"; }
 
-void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
-                    std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment) {
-  if (avatars.empty()) return;
+std::vector<SeatAtMoment> pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
+                                         std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment) {
+  if (avatars.empty()) return {};
   if (poses.size() != avatars.size())
     throw std::invalid_argument(fmt::format("pose_at_moment: {} poses for {} avatars", poses.size(), avatars.size()));
   speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(moment.audio_path); });
@@ -54,11 +54,40 @@ void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::Avatar
       spans[k] = std::span<const float>(mics[k].samples).subspan(size_t(h) * hop_samples, hop_samples);
     driver.push(spans);
   }
-  if (hops == 0) return;  // the very start: nobody has looked or spoken yet
+  if (hops == 0) return {};  // the very start: nobody has looked or spoken yet
+  std::vector<SeatAtMoment> seats;
   for (size_t k = 0; k < avatars.size(); ++k) {
-    show::apply_gaze(driver.gaze()[k], avatars[k], poses[k]);
+    const gaze::GazeOutput& g = driver.gaze()[k];
+    show::apply_gaze(g, avatars[k], poses[k]);
     show::apply_visemes(driver.voice()[k].visemes, avatars[k], poses[k]);
+    seats.push_back({driver.state(static_cast<int>(k)), g.target, g.head_yaw_deg, g.head_pitch_deg, g.left_eye.yaw_deg,
+                     g.left_eye.pitch_deg});
   }
+  return seats;
+}
+
+std::string describe_moment(double time_s, const std::vector<SeatAtMoment>& seats) {
+  const auto seat_name = [](int k) { return fmt::format("seat {}", static_cast<char>('a' + k)); };
+  if (seats.empty()) return fmt::format("at {:.2f} s: nobody has spoken or looked yet\n", time_s);
+  std::string out = fmt::format("at {:.2f} s:\n", time_s);
+  for (size_t k = 0; k < seats.size(); ++k) {
+    const SeatAtMoment& s = seats[k];
+    std::string looking;
+    switch (s.target.kind) {
+      case gaze::TargetKind::Face: looking = "at " + seat_name(s.target.seat) + "'s face"; break;
+      case gaze::TargetKind::UpperBody: looking = "at " + seat_name(s.target.seat) + "'s upper body"; break;
+      case gaze::TargetKind::Camera: looking = "at the camera"; break;
+      case gaze::TargetKind::Averted:
+        looking = fmt::format("away ({:.0f}° yaw, {:.0f}° pitch off {})", s.target.avert_yaw_deg,
+                              s.target.avert_pitch_deg, seat_name(s.target.seat));
+        break;
+    }
+    out += fmt::format("  {} {} ({}), looking {} (head yaw {:.0f}°, pitch {:.0f}°; eyes {:.0f}°, {:.0f}°)\n",
+                       seat_name(static_cast<int>(k)), gaze::is_speaking(s.state) ? "speaking" : "not speaking",
+                       gaze::speech_state_name(s.state), looking, s.head_yaw_deg, s.head_pitch_deg, s.eye_yaw_deg,
+                       s.eye_pitch_deg);
+  }
+  return out;
 }
 
 }  // namespace mesen::app

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mesen/avatar/pose.hpp"
+#include "mesen/gaze/types.hpp"
 #include "mesen/show/studio_set.hpp"
 
 namespace mesen::app {
@@ -21,10 +22,23 @@ struct ShowMoment {
   std::uint64_t seed = 1;                                // the gaze controllers' random streams
 };
 
+// What each seat does at the moment: its speech state and where it looks.
+struct SeatAtMoment {
+  gaze::SpeechState state = gaze::SpeechState::Idle;
+  gaze::GazeTarget target;
+  double head_yaw_deg = 0.0, head_pitch_deg = 0.0;  // head relative to the torso
+  double eye_yaw_deg = 0.0, eye_pitch_deg = 0.0;    // the left eye relative to the head
+};
+
 // Adds the conversation's gaze and mouths at moment.time_s to the seated poses (poses[k] for
-// avatars[k]). Throws std::runtime_error naming the file for audio that cannot be read, has
-// fewer channels than avatars, or is shorter than the time.
-void pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
-                    std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment);
+// avatars[k]) and says what each seat does then (empty at t = 0: nobody has spoken or looked).
+// Throws std::runtime_error naming the file for audio that cannot be read, has fewer channels
+// than avatars, or is shorter than the time.
+std::vector<SeatAtMoment> pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
+                                         std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment);
+
+// "at 5.00 s:" and a line a seat: "  seat a speaking (speaking<5s), looking at seat b's face (head
+// yaw 12°, pitch -3°; eyes 4°, -1°)".
+std::string describe_moment(double time_s, const std::vector<SeatAtMoment>& seats);
 
 }  // namespace mesen::app

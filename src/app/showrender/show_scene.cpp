@@ -42,7 +42,8 @@ void check_expressions(const ShowModels& models, const PoseOptions& options) {
   }
 }
 
-std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const PoseOptions& options) {
+std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const PoseOptions& options,
+                                             std::vector<SeatAtMoment>* seats_at_moment) {
   std::vector<avatar::AvatarPose> poses;
   for (size_t k = 0; k < models.avatars.size(); ++k) {
     avatar::AvatarPose pose;
@@ -50,7 +51,10 @@ std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const Pos
     show::add_seated_pose(pose);
     poses.push_back(pose);
   }
-  if (options.moment) pose_at_moment(models.set, models.avatars, poses, *options.moment);
+  if (options.moment) {
+    std::vector<SeatAtMoment> seats = pose_at_moment(models.set, models.avatars, poses, *options.moment);
+    if (seats_at_moment != nullptr) *seats_at_moment = std::move(seats);
+  }
   for (avatar::AvatarPose& pose : poses) {
     for (const auto& [name, weight] : options.expressions) pose.expression_weights[name] = weight;
     if (options.look_yaw_deg || options.look_pitch_deg) {

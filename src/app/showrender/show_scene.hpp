@@ -44,7 +44,9 @@ struct PoseOptions {
 void check_expressions(const ShowModels& models, const PoseOptions& options);
 
 // Each avatar seated at its seat, at the moment if any, with the expressions and look applied.
-std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const PoseOptions& options);
+// With a moment and seats_at_moment, what each seat does then goes there too.
+std::vector<avatar::AvatarPose> seated_poses(const ShowModels& models, const PoseOptions& options,
+                                             std::vector<SeatAtMoment>* seats_at_moment = nullptr);
 
 // Uploads the set and the avatars (the set draws as an unskinned avatar at the world origin)
 // and returns the scene that places them: instance 0 is the set, instance 1 + k avatar k.
