@@ -1,6 +1,7 @@
 mesen_test(gazesim_unit_tests unit
   seat_recorder_test.cpp
   report_test.cpp
+  trace_csv_test.cpp
 )
 
 mesen_test(cli_unit_tests unit
@@ -65,6 +66,10 @@ mesen_cli_test(gaze_sim_minutes_with_rttm EXIT2 ${MESEN} gaze-sim --rttm ${CMAKE
                --minutes 3 MATCH "--minutes cannot take effect with --rttm")
 mesen_cli_test(gaze_sim_plot_seconds_without_out EXIT2 ${MESEN} gaze-sim --minutes 0.1 --plot-seconds 10
                MATCH "--plot-seconds cannot take effect without --out")
+mesen_cli_test(gaze_sim_trace_size_said_first OK ${MESEN} gaze-sim --minutes 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/gaze_sim_decimated
+               --trace-every 9 MATCH "^gaze-sim: [^\n]*\n\ntrace: about [0-9.]+ MB a preset \\(2 seats, 300 frames, every 9th\\)\npreset ")
+mesen_cli_test(gaze_sim_trace_every_without_out EXIT2 ${MESEN} gaze-sim --minutes 0.1 --trace-every 3
+               MATCH "--trace-every cannot take effect without --out")
 mesen_cli_test(gaze_sim_help_examples OK ${MESEN} gaze-sim --help MATCH "Examples:\n  mesen gaze-sim")
 # Outputs are checked before any work (cli/outputs.hpp).
 mesen_cli_test(render_out_is_a_folder EXIT2 ${MESEN} render --out ${CMAKE_CURRENT_BINARY_DIR} MATCH "is a folder")

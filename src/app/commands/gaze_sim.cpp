@@ -1,6 +1,7 @@
 // `mesen gaze-sim`: N seats over a conversation (RTTM or generated), or each state held in
 // turn; prints the per-state table (or JSON) and the §5 comparison; with --out writes the
 // per-frame trace and the figures.
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -38,6 +39,7 @@ struct GazeSimArgs {
   double alpha = 1.0, beta = 1.0, sigma = 0.0;
   double fps = 90.0;
   double plot_seconds = 40.0;
+  int trace_every = 1;  // frames: a trace row every Nth frame
 };
 
 std::vector<gaze::GazePreset> presets_from(const std::string& name) {
@@ -69,6 +71,8 @@ void refuse_options_without_effect(const CLI::App& cmd) {
   }
   if (cmd.count("--plot-seconds") && !cmd.count("--out"))
     throw cli::UsageError("--plot-seconds cannot take effect without --out (the plot is written there)");
+  if (cmd.count("--trace-every") && !cmd.count("--out"))
+    throw cli::UsageError("--trace-every cannot take effect without --out (the trace is written there)");
 }
 
 void run(const GazeSimArgs& a) {
@@ -111,6 +115,21 @@ void run(const GazeSimArgs& a) {
                           !a.audio.empty() ? "speech detected in '" + a.audio + "'"
                           : a.rttm.empty() ? std::string("generated conversation") : "'" + a.rttm + "'", a.seed, a.fps);
   }
+  if (!a.out_dir.empty()) {
+    // The size up front: hours of trace are gigabytes.
+    const double length_s = a.hold ? a.minutes * 60.0 * static_cast<double>(held_states(presets.back()).size())
+                                   : activity->length_s;
+    const int seats = a.hold ? a.seats : activity->seats();
+    const double rows = length_s * a.fps / a.trace_every * seats;
+    const std::string note = fmt::format(
+        "trace: about {:.3g} MB a preset ({} seats, {:.0f} frames{}){}\n", rows * trace_row_bytes / 1e6, seats,
+        length_s * a.fps / a.trace_every, a.trace_every > 1 ? fmt::format(", every {}th", a.trace_every) : "",
+        rows * trace_row_bytes > 100e6 && a.trace_every == 1 ? "; --trace-every N keeps every Nth frame" : "");
+    // Said now, before the work, with the header (the table follows when the run is done).
+    fmt::print(a.json ? stderr : stdout, "{}{}", text, note);
+    std::fflush(a.json ? stderr : stdout);
+    text.clear();
+  }
   std::string figures_text;
   std::vector<std::pair<std::string, std::vector<HumanFigure>>> figures_by_preset;
   for (const gaze::GazePreset& preset : presets) {
@@ -129,7 +148,7 @@ void run(const GazeSimArgs& a) {
       FrameRecord shifted = frame;
       shifted.t_s += time_offset_s;
       figures.add(shifted);
-      if (trace) trace->add(shifted);
+      if (trace && std::llround(shifted.t_s * a.fps) % a.trace_every == 0) trace->add(shifted);
     };
 
     std::vector<std::pair<gaze::SpeechState, StateStats>> per_state;
@@ -186,7 +205,10 @@ void add_gaze_sim_command(CLI::App& app) {
   audio->excludes(cmd->get_option("--rttm"));
   cmd->add_flag("--hold", a->hold, "hold each speech state for --minutes in turn (share → R, mean look → L)");
   cmd->add_option("--out", a->out_dir, "write trace_<preset>.csv and gaze_sim.png into this directory");
-  cmd->add_flag("--json", a->json, "print the table as JSON (a list of rows)");
+  cmd->add_option("--trace-every", a->trace_every, "with --out: a trace row every Nth frame (the trace's size is said first)")
+      ->check(cli::integer_in(1, 1000000))
+      ->capture_default_str();
+  cmd->add_flag("--json", a->json, "print the table and the human figures as JSON");
   cmd->add_option("--alpha", a->alpha, "eye share α of every seat")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
   cmd->add_option("--beta", a->beta, "head gain β of every seat")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
   cmd->add_option("--sigma", a->sigma, "σ of α and β per shift")->check(cli::finite_in(0.0, 1.0))->capture_default_str();

@@ -2,6 +2,7 @@
 #include "gazesim/trace_csv.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <iterator>
 #include <stdexcept>
@@ -10,8 +11,9 @@
 
 namespace mesen::app {
 
-TraceCsv::TraceCsv(const std::string& path, std::string preset) : path_(path), preset_(std::move(preset)) {
-  file_ = std::fopen(path.c_str(), "w");
+TraceCsv::TraceCsv(const std::string& path, std::string preset)
+    : path_(path), partial_path_(path + ".partial"), preset_(std::move(preset)) {
+  file_ = std::fopen(partial_path_.c_str(), "w");
   if (!file_)
     throw std::runtime_error(fmt::format("trace file '{}': cannot create it ({})", path, std::strerror(errno)));
   buffer_ =
@@ -21,7 +23,9 @@ TraceCsv::TraceCsv(const std::string& path, std::string preset) : path_(path), p
 }
 
 TraceCsv::~TraceCsv() {
-  if (file_) std::fclose(file_);
+  if (!file_) return;
+  std::fclose(file_);
+  std::remove(partial_path_.c_str());  // not closed: the work stopped, and half a trace is no trace
 }
 
 void TraceCsv::add(const FrameRecord& f) {
@@ -44,8 +48,16 @@ void TraceCsv::close() {
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
   buffer_.clear();
-  if (!wrote || !closed)
-    throw std::runtime_error(fmt::format("trace file '{}': write failed ({}; disk full?)", path_, std::strerror(errno)));
+  if (!wrote || !closed) {
+    const std::string reason = std::strerror(errno);
+    std::remove(partial_path_.c_str());
+    throw std::runtime_error(fmt::format("trace file '{}': write failed ({}; disk full?)", path_, reason));
+  }
+  if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(partial_path_.c_str());
+    throw std::runtime_error(fmt::format("trace file '{}': cannot put it in place ({})", path_, reason));
+  }
 }
 
 }  // namespace mesen::app
