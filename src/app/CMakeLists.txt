@@ -30,6 +30,7 @@ add_library(mesen_cli
   cli/validators.cpp
   cli/top_level.cpp
   cli/outputs.cpp
+  cli/progress.cpp
 )
 target_include_directories(mesen_cli PUBLIC .)
 target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warnings)

@@ -170,7 +170,12 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
   const auto fade = static_cast<std::size_t>(kFade_s * rate);
   auto sample_at = [rate](double t_s) { return static_cast<std::size_t>(std::lround(t_s * rate)); };
 
-  for (const Interval& planned : plan.per_seat[seat]) {
+  const auto& planned_turns = plan.per_seat[seat];
+  for (size_t i = 0; i < planned_turns.size(); ++i) {
+    // Progress, in shares of the time the parts take: per seat 0.1 speaking its turns and 0.2
+    // resampling and levelling them; 0.05 mixing; 0.35 labelling both.
+    if (p.on_progress) p.on_progress(0.3 * seat + 0.1 * static_cast<double>(i) / static_cast<double>(planned_turns.size()));
+    const Interval& planned = planned_turns[i];
     RenderedTurn turn{seat, planned.start_s, planned.start_s, planned.length_s() < kBackchannelMax_s, {}};
     if (turn.backchannel) {
       const auto pick = static_cast<std::size_t>(rng.uniform01() * static_cast<double>(lines::backchannels().size()));
@@ -341,6 +346,7 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
   for (int k = 0; k < 2; ++k) {
     SeatRender seat = render_seat(k, p, out.plan, voices);
     out.turns.insert(out.turns.end(), seat.turns.begin(), seat.turns.end());
+    if (p.on_progress) p.on_progress(0.3 * k + 0.1);
     AudioClip at_espeak_rate{voices.rate_hz(), 1, std::move(seat.track)};
     AudioClip dry = resample(at_espeak_rate, p.sample_rate_hz);
     dry.samples.resize(frames, 0.0f);
@@ -365,6 +371,7 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
     out.noise_dbfs[k] = p.speech_level_dbfs + out.mic_gain_db[k] - p.snr_db;
   }
 
+  if (p.on_progress) p.on_progress(0.6);
   out.mix.sample_rate_hz = p.sample_rate_hz;
   out.mix.channels = 2;
   out.mix.samples.assign(frames * 2, 0.0f);
@@ -384,9 +391,11 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
 
   out.labels.length_s = p.shape.length_s;
   for (int k = 0; k < 2; ++k) {
+    if (p.on_progress) p.on_progress(0.65 + 0.175 * k);
     out.labels.seat_names.push_back(fmt::format("seat{}", k));
     out.labels.per_seat.push_back(label_speech(out.dry[k], p.labelling));
   }
+  if (p.on_progress) p.on_progress(1.0);
   return out;
 }
 

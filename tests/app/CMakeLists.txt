@@ -6,6 +6,7 @@ mesen_test(gazesim_unit_tests unit
 
 mesen_test(cli_unit_tests unit
   cli_test.cpp
+  progress_test.cpp
 )
 target_link_libraries(cli_unit_tests PRIVATE mesen_cli)
 target_link_libraries(gazesim_unit_tests PRIVATE mesen_gazesim)
@@ -121,7 +122,7 @@ set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
 mesen_cli_test(vad_mono FAILS ${MESEN} vad --audio ${DATA}/mono.wav MATCH "mono.wav': 1 channel.*one channel per seat")
 mesen_cli_test(vad_empty FAILS ${MESEN} vad --audio ${DATA}/empty.wav MATCH "empty.wav': (it holds no samples|cannot read)")
 mesen_cli_test(vad_nan FAILS ${MESEN} vad --audio ${DATA}/nan.wav MATCH "nan.wav': sample 1234 of channel 1 is not a number")
-mesen_cli_test(vad_truncated FAILS ${MESEN} vad --audio ${DATA}/truncated.flac MATCH "truncated.flac': cannot read it")
+mesen_cli_test(vad_truncated EXIT2 ${MESEN} vad --audio ${DATA}/truncated.flac MATCH "truncated.flac': a FLAC file, but truncated or damaged")
 mesen_cli_test(vad_missing FAILS ${MESEN} vad --audio /nonexistent.flac MATCH "nonexistent.flac")
 mesen_cli_test(vad_eval_needs_labels FAILS ${MESEN} vad-eval --audio ${DATA}/nan.wav MATCH "--labels is required")
 mesen_cli_test(vad_help OK ${MESEN} vad --help MATCH "--audio")

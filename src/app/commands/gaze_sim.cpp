@@ -11,6 +11,7 @@
 
 #include "cli/examples.hpp"
 #include "cli/outputs.hpp"
+#include "cli/progress.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -36,6 +37,7 @@ struct GazeSimArgs {
   bool hold = false;
   std::string out_dir;
   bool json = false;
+  bool quiet = false;
   double alpha = 1.0, beta = 1.0, sigma = 0.0;
   double fps = 90.0;
   double plot_seconds = 40.0;
@@ -132,6 +134,11 @@ void run(const GazeSimArgs& a) {
   }
   std::string figures_text;
   std::vector<std::pair<std::string, std::vector<HumanFigure>>> figures_by_preset;
+  // The run's length in simulated seconds, for the progress line (one preset after the other).
+  const double preset_length_s = a.hold ? a.minutes * 60.0 * static_cast<double>(held_states(presets.back()).size())
+                                        : activity->length_s;
+  cli::Progress progress = cli::Progress::on_stderr("gaze-sim", a.quiet);
+  double presets_done = 0.0;
   for (const gaze::GazePreset& preset : presets) {
     SimulationSetup setup;
     setup.preset = preset;
@@ -148,6 +155,7 @@ void run(const GazeSimArgs& a) {
       FrameRecord shifted = frame;
       shifted.t_s += time_offset_s;
       figures.add(shifted);
+      progress.update((presets_done + shifted.t_s / preset_length_s) / static_cast<double>(presets.size()));
       if (trace && std::llround(shifted.t_s * a.fps) % a.trace_every == 0) trace->add(shifted);
     };
 
@@ -166,10 +174,12 @@ void run(const GazeSimArgs& a) {
       figures_text += format_human_figures(preset.name, figures_by_preset.back().second) + "\n";
     }
     if (trace) trace->close();
+    presets_done += 1.0;
     const auto rows = make_rows(preset, a.hold ? RunMode::Hold : RunMode::Timeline, per_state);
     all_rows.insert(all_rows.end(), rows.begin(), rows.end());
   }
 
+  progress.finish();
   if (a.json) {
     fmt::print("{}", format_json(all_rows, figures_by_preset));
   } else {
@@ -209,6 +219,7 @@ void add_gaze_sim_command(CLI::App& app) {
       ->check(cli::integer_in(1, 1000000))
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "print the table and the human figures as JSON");
+  cmd->add_flag("--quiet", a->quiet, "no progress line on stderr");
   cmd->add_option("--alpha", a->alpha, "eye share α of every seat")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
   cmd->add_option("--beta", a->beta, "head gain β of every seat")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
   cmd->add_option("--sigma", a->sigma, "σ of α and β per shift")->check(cli::finite_in(0.0, 1.0))->capture_default_str();

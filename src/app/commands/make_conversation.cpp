@@ -12,6 +12,7 @@
 
 #include "cli/examples.hpp"
 #include "cli/outputs.hpp"
+#include "cli/progress.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -26,6 +27,7 @@ struct Args {
   std::string out_audio, out_labels, voices, dry_dir, noise = "pink";
   double minutes = 2.0, crosstalk_db = -12.0, snr_db = 20.0, delay_ms = 0.0;
   std::uint64_t seed = 1;
+  bool quiet = false;
 };
 
 speech::AudioFormat format_of(const std::string& path, const std::string& option) {
@@ -90,7 +92,10 @@ void run(const Args& args) {
   params.noise = args.noise == "white" ? speech::NoiseColour::White : speech::NoiseColour::Pink;
   set_voices(params, args.voices);
 
+  cli::Progress progress = cli::Progress::on_stderr("make-conversation", args.quiet);
+  params.on_progress = [&](double fraction) { progress.update(fraction); };
   const speech::ConversationAudio audio = speech::make_conversation_audio(params);
+  progress.finish();
   speech::write_audio_file(args.out_audio, audio.mix, format);
   write_labels(args.out_labels, audio.labels, std::filesystem::path(args.out_audio).stem().string());
   if (!args.dry_dir.empty()) write_dry(args.dry_dir, audio);
@@ -120,6 +125,7 @@ void add_make_conversation_command(CLI::App& app) {
   cmd->add_option("--noise", args->noise, "noise colour")->check(CLI::IsMember({"pink", "white"}))
       ->capture_default_str();
   cmd->add_option("--voices", args->voices, "two espeak-ng voices, seat0,seat1 (default en-us,en-us+f3)");
+  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
   cmd->add_option("--dry-dir", args->dry_dir, "also write each seat's dry voice there (seat0.flac, seat1.flac)");
   cli::examples(cmd, {"mesen make-conversation --out-audio talk.flac --out-labels talk.rttm --minutes 2", "mesen make-conversation --out-audio talk.wav --out-labels talk.rttm --snr-db 20 --seed 3"});
   cmd->callback([args] { run(*args); });

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/progress.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
@@ -33,6 +34,7 @@ struct Args {
   bool software = false;
   std::string quality;
   bool json = false;
+  bool quiet = false;
 };
 
 // One view of a case: a target of this size and layers, looking from the two-shot camera (a
@@ -191,6 +193,9 @@ void run(const Args& args) {
   if (!args.json)
     fmt::print("render-bench on {}: the set and two avatars, two-shot camera, {} frames a case\n", device.name(),
                args.frames);
+  // The table prints a row a case as it goes; --json prints at the end, so it shows progress.
+  cli::Progress progress = cli::Progress::on_stderr("render-bench", args.quiet || !args.json);
+  const double case_count = static_cast<double>(qualities.size() * cases.size());
   for (const render::Quality quality : qualities) {
     render::Renderer renderer(device, quality);
     const render::Scene scene = upload_show(renderer, models, seated_poses(models, {}));
@@ -209,8 +214,10 @@ void run(const Args& args) {
     for (const Case& c : cases) {
       results.push_back(run_case(device, renderer, models, scene.avatars, c, args.frames));
       if (!args.json) print_row(results.back());
+      progress.update(static_cast<double>(results.size()) / case_count);
     }
   }
+  progress.finish();
   if (args.json) {
     fmt::print("[\n");
     for (size_t i = 0; i < results.size(); ++i) {
@@ -242,6 +249,7 @@ void add_render_bench_command(CLI::App& app) {
       "Stereo is one two-layer target drawn by multiview, or layer by layer where the renderer's automatic mode\n"
       "says the device's multiview is not sound (lavapipe).");
   cmd->add_option("--size", args->size, "one view of WIDTHxHEIGHT [px] only; with --stereo, each eye's size");
+  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr (shown with --json)");
   cmd->add_flag("--stereo", args->stereo, "the stereo case only (2 views of 1512x1680, or of --size)");
   cmd->add_flag("--show", args->show, "the show case only (program, stereo and 4 previews)");
   cmd->add_option("--frames", args->frames, "frames timed per case")->check(cli::integer_in(1, 100000))->capture_default_str();

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -51,6 +52,8 @@ struct ConversationAudioParams {
   double sentence_pause_max_s = 0.45;
   SpeechLabelling labelling;
   std::string espeak_data_path;  // empty: the installed espeak-ng data
+  // Told the fraction done (0…1) as the work goes (each turn spoken, then the mix); may be empty.
+  std::function<void(double fraction)> on_progress;
 };
 
 struct RenderedTurn {
