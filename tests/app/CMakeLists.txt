@@ -244,6 +244,8 @@ set_tests_properties(cli.render_quality_full PROPERTIES PASS_REGULAR_EXPRESSION 
 mesen_cli_test(render_bad_quality FAILS ${MESEN} render --quality best --out ${OUTDIR}/x.png MATCH "--quality 'best': expected full or fast")
 mesen_cli_test(render_bench_small OK ${MESEN} render-bench --software --size 64x36 --frames 2
                MATCH "render-bench on llvmpipe.*\n64x36 +full +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*\n64x36 +fast +[0-9.]+")
+mesen_cli_test(render_seed_without_time EXIT2 ${MESEN} render --seed 3 --out /tmp/mesen_cli_seed.png
+               MATCH "--seed cannot take effect without --time")
 # render --time says who speaks then and where each avatar looks.
 mesen_cli_test(render_time_says_who_speaks OK ${MESEN} render --software --time 5 --camera closeup-a --size 48x32
                --out ${CMAKE_CURRENT_BINARY_DIR}/render_time_says.png

@@ -118,7 +118,12 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "the PNG to write (its folder must exist; an existing file is replaced)")->required();
   cmd->add_flag("--software", args->software, "render on the CPU (lavapipe), the device golden images are made on");
   cli::examples(cmd, {"mesen render --camera wide --size 1280x720 --out wide.png", "mesen render --time 5 --camera closeup-a --size 640x360 --out closeup.png"});
-  cmd->callback([args] { run(*args); });
+  cmd->callback([args, cmd] {
+    for (const char* needs_time : {"--conversation", "--seed"})
+      if (cmd->count(needs_time) && !args->time_s)
+        throw cli::UsageError(fmt::format("{} cannot take effect without --time (it is the moment's)", needs_time));
+    run(*args);
+  });
 }
 
 }  // namespace mesen::app
