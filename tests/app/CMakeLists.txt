@@ -74,6 +74,8 @@ mesen_cli_test(gaze_sim_trace_every_without_out EXIT2 ${MESEN} gaze-sim --minute
 mesen_cli_test(gaze_sim_help_examples OK ${MESEN} gaze-sim --help MATCH "Examples:\n  mesen gaze-sim")
 # Outputs are checked before any work (cli/outputs.hpp).
 mesen_cli_test(render_out_is_a_folder EXIT2 ${MESEN} render --out ${CMAKE_CURRENT_BINARY_DIR} MATCH "is a folder")
+# /proc takes no files, for root too: refused before the device starts, not at the end.
+mesen_cli_test(render_out_unwritable EXIT2 ${MESEN} render --out /proc/mesen_x.png MATCH "folder '/proc' is not writable")
 mesen_cli_test(render_out_under_a_file EXIT2 ${MESEN} render --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/x.png
                MATCH "CMakeLists.txt' is not a folder")
 mesen_cli_test(vad_out_folder_missing EXIT2 ${MESEN} vad --audio ${PROJECT_SOURCE_DIR}/assets/conversation/two_mics.flac

@@ -1,9 +1,12 @@
 #include "cli/outputs.hpp"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -27,8 +30,15 @@ void check_writable_folder(const std::string& option, const std::string& path, c
     throw UsageError(fmt::format("{} '{}': folder '{}' does not exist (make it first)", option, path, folder.string()));
   if (!fs::is_directory(folder, ec))
     throw UsageError(fmt::format("{} '{}': '{}' is not a folder", option, path, folder.string()));
-  if (access(folder.c_str(), W_OK | X_OK) != 0)
-    throw UsageError(fmt::format("{} '{}': folder '{}' is not writable", option, path, folder.string()));
+  // Writable is what a file made there says: access() lets root through on read-only trees such as
+  // /sys and /proc, where the work would only fail at its end.
+  std::string probe = (folder / ".mesen-write-check-XXXXXX").string();
+  const int fd = mkstemp(probe.data());
+  if (fd < 0)
+    throw UsageError(fmt::format("{} '{}': folder '{}' is not writable ({})", option, path, folder.string(),
+                                 std::strerror(errno)));
+  close(fd);
+  unlink(probe.c_str());
 }
 
 }  // namespace
