@@ -31,6 +31,7 @@ add_library(mesen_cli
   cli/top_level.cpp
   cli/outputs.cpp
   cli/progress.cpp
+  cli/interrupt_cleanup.cpp
 )
 target_include_directories(mesen_cli PUBLIC .)
 target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warnings)

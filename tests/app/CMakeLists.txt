@@ -272,3 +272,8 @@ add_test(NAME cli.readme_commands
                  ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.readme_commands PROPERTIES LABELS "cli;render" TIMEOUT 900)
+
+add_test(NAME cli.interrupt_leaves_no_partial_trace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_leaves_no_partial.sh $<TARGET_FILE:mesen>
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupted_gaze_sim)
+set_tests_properties(cli.interrupt_leaves_no_partial_trace PROPERTIES LABELS cli TIMEOUT 120)

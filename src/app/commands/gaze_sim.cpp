@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/interrupt_cleanup.hpp"
 #include "cli/outputs.hpp"
 #include "cli/progress.hpp"
 #include "cli/usage_error.hpp"
@@ -147,8 +148,12 @@ void run(const GazeSimArgs& a) {
     setup.fps = a.fps;
     setup.seed = a.seed;
     std::unique_ptr<TraceCsv> trace;
-    if (!a.out_dir.empty())
-      trace = std::make_unique<TraceCsv>(fmt::format("{}/trace_{}.csv", a.out_dir, preset.name), preset.name);
+    std::unique_ptr<cli::RemovedOnInterrupt> partial_trace;  // Ctrl-C leaves no half trace behind
+    if (!a.out_dir.empty()) {
+      const std::string path = fmt::format("{}/trace_{}.csv", a.out_dir, preset.name);
+      partial_trace = std::make_unique<cli::RemovedOnInterrupt>(path + ".partial");
+      trace = std::make_unique<TraceCsv>(path, preset.name);
+    }
     figures.begin_preset(preset.name);
     double time_offset_s = 0.0;
     const FrameSink sink = [&](const FrameRecord& frame) {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cli/examples.hpp"
+#include "cli/interrupt_cleanup.hpp"
 #include "cli/outputs.hpp"
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
@@ -79,6 +80,7 @@ void run(const Args& args) {
   const render::ViewTarget view{broadcast::preset_view(camera, float(size.width_px) / float(size.height_px)), &target};
   if (const VkResult r = renderer.render({&view, 1}); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
   if (const VkResult r = renderer.finish(); r != VK_SUCCESS) throw std::runtime_error(renderer.last_error());
+  const cli::RemovedOnInterrupt partial(args.out + ".partial");  // write_png's temporary name
   render::write_png(args.out, render::read_rgba8(device, target));
   fmt::print("wrote {} ({}x{}, camera {}, {} avatar{}, quality {}) on {}\n", args.out, size.width_px, size.height_px,
              camera.name, models.avatars.size(), models.avatars.size() == 1 ? "" : "s", render::quality_name(quality),
