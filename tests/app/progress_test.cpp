@@ -72,6 +72,27 @@ TEST(Progress, ATerminalLineIsRedrawnInPlaceAtMostFourTimesASecond) {
   EXPECT_EQ(text.substr(text.rfind('\r')), "\rrender-bench: 100% · 0:01 elapsed\x1b[K\n");
 }
 
+TEST(Progress, ClearErasesTheTerminalLineForTheWorksOwnOutput) {
+  Captured out;
+  double now = 0.0;
+  Progress p("render-bench", out.file, true, [&] { return now; });
+  p.update(0.5);
+  p.clear();
+  EXPECT_EQ(out.text(), "\rrender-bench: 50% · 0:00 elapsed · 0:00 left\x1b[K\r\x1b[K");
+  now = 0.1;  // within a quarter second, but the line was erased: drawn again at once
+  p.update(0.6);
+  EXPECT_NE(out.text().find("\x1b[K\r\x1b[K\rrender-bench: 60%"), std::string::npos) << out.text();
+}
+
+TEST(Progress, ClearWritesNothingToPlainOutput) {
+  Captured out;
+  double now = 0.0;
+  Progress p("work", out.file, false, [&] { return now; });
+  p.update(0.5);
+  p.clear();
+  EXPECT_EQ(out.text(), "");
+}
+
 TEST(Progress, QuietDrawsNothing) {
   Progress p = Progress::on_stderr("quiet", true);
   p.update(0.5);  // stderr is untouched (nothing to assert on but that this neither draws nor fails)

@@ -57,6 +57,13 @@ void Progress::finish() {
   if (terminal_ || said_anything_) draw(1.0, elapsed, true);
 }
 
+void Progress::clear() {
+  if (out_ == nullptr || !terminal_ || !said_anything_) return;
+  fmt::print(out_, "\r\x1b[K");
+  std::fflush(out_);
+  last_draw_s_ = -1.0;  // drawn again at the next update
+}
+
 void Progress::draw(double fraction, double elapsed_s, bool last) {
   std::string line = fmt::format("{}: {:.0f}% · {} elapsed", what_, 100.0 * fraction, clock_text(elapsed_s));
   if (!last && fraction > 0.01) line += fmt::format(" · {} left", clock_text(elapsed_s * (1.0 - fraction) / fraction));

@@ -21,6 +21,9 @@ class Progress {
   void update(double fraction);
   // The work is done: a terminal's line ends with 100%; plain output says so if it said anything.
   void finish();
+  // Before the work prints a line of its own to the same terminal: the progress line is erased
+  // (the next update draws it again).
+  void clear();
 
  private:
   void draw(double fraction, double elapsed_s, bool last);

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <ctime>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -76,8 +77,10 @@ Case show_case() {
   return c;
 }
 
+// on_frame(fraction of the case done) after each timed frame, outside the time measured.
 Result run_case(render::Device& device, render::Renderer& renderer, const ShowModels& models,
-                const std::vector<render::AvatarInstance>& avatars, const Case& c, int frames) {
+                const std::vector<render::AvatarInstance>& avatars, const Case& c, int frames,
+                const std::function<void(double)>& on_frame) {
   const VkSampleCountFlagBits samples = render::quality_settings(renderer.quality()).samples;
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   std::vector<render::ViewTarget> views;
@@ -116,6 +119,7 @@ Result run_case(render::Device& device, render::Renderer& renderer, const ShowMo
     check(renderer, renderer.render(views, readbacks));
     take_finished();
     cpu_s += thread_cpu_s() - cpu_before_s;
+    on_frame(static_cast<double>(k + 1) / frames);
   }
   check(renderer, renderer.finish());
   take_finished();
@@ -193,8 +197,7 @@ void run(const Args& args) {
   if (!args.json)
     fmt::print("render-bench on {}: the set and two avatars, two-shot camera, {} frames a case\n", device.name(),
                args.frames);
-  // The table prints a row a case as it goes; --json prints at the end, so it shows progress.
-  cli::Progress progress = cli::Progress::on_stderr("render-bench", args.quiet || !args.json);
+  cli::Progress progress = cli::Progress::on_stderr("render-bench", args.quiet);
   const double case_count = static_cast<double>(qualities.size() * cases.size());
   for (const render::Quality quality : qualities) {
     render::Renderer renderer(device, quality);
@@ -212,9 +215,11 @@ void run(const Args& args) {
       fmt::print("{}\n", header);
     }
     for (const Case& c : cases) {
-      results.push_back(run_case(device, renderer, models, scene.avatars, c, args.frames));
+      const double cases_done = static_cast<double>(results.size());
+      results.push_back(run_case(device, renderer, models, scene.avatars, c, args.frames,
+                                 [&](double f) { progress.update((cases_done + f) / case_count); }));
+      progress.clear();  // the row prints on stdout, which may be the same terminal
       if (!args.json) print_row(results.back());
-      progress.update(static_cast<double>(results.size()) / case_count);
     }
   }
   progress.finish();
@@ -249,7 +254,7 @@ void add_render_bench_command(CLI::App& app) {
       "Stereo is one two-layer target drawn by multiview, or layer by layer where the renderer's automatic mode\n"
       "says the device's multiview is not sound (lavapipe).");
   cmd->add_option("--size", args->size, "one view of WIDTHxHEIGHT [px] only; with --stereo, each eye's size");
-  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr (shown with --json)");
+  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
   cmd->add_flag("--stereo", args->stereo, "the stereo case only (2 views of 1512x1680, or of --size)");
   cmd->add_flag("--show", args->show, "the show case only (program, stereo and 4 previews)");
   cmd->add_option("--frames", args->frames, "frames timed per case")->check(cli::integer_in(1, 100000))->capture_default_str();
