@@ -11,6 +11,7 @@ add_library(mesen_show
   gaze_seats.cpp
   conversation_driver.cpp
   face_from_show.cpp
+  tracked_pose.cpp
 )
 target_include_directories(mesen_show PUBLIC include)
 target_link_libraries(mesen_show PUBLIC mesen_avatar mesen_gaze mesen_speech glm::glm PRIVATE nlohmann_json::nlohmann_json mesen_warnings)
