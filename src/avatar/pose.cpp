@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string_view>
 
 namespace mesen::avatar {
 namespace {
@@ -66,17 +68,31 @@ void blend_color(MaterialColors& c, const MaterialColors& base, const MaterialCo
 // VRM 1.0 expressions.md: weights clamped, binary ones snapped, then each group (blink, lookAt,
 // mouth) scaled by 1 − Σ of the other expressions' override amounts (block: 1 when active,
 // blend: the weight), never below 0.
-std::vector<float> expression_weights(const AvatarModel& model, const AvatarPose& pose) {
-  std::map<std::string, float, std::less<>> asked = pose.expression_weights;
-  if (model.look_at && model.look_at->type == LookAtType::expression && pose.look)
-    for (const auto& [name, w] : look_at_expression_weights(*model.look_at, *pose.look)) asked[name] = w;
+// An expression-type lookAt's weight for one of its four expressions, or nullopt for any other
+// name (what look_at_expression_weights gives, without building a map).
+std::optional<float> look_at_weight(const LookAt& la, const LookAngles& look, std::string_view name) {
+  if (name == "lookLeft") return look.yaw_deg > 0.0f ? la.horizontal_outer.map(look.yaw_deg) : 0.0f;
+  if (name == "lookRight") return look.yaw_deg < 0.0f ? la.horizontal_outer.map(-look.yaw_deg) : 0.0f;
+  if (name == "lookUp") return look.pitch_deg > 0.0f ? la.vertical_up.map(look.pitch_deg) : 0.0f;
+  if (name == "lookDown") return look.pitch_deg < 0.0f ? la.vertical_down.map(-look.pitch_deg) : 0.0f;
+  return std::nullopt;
+}
 
-  std::vector<float> w(model.expressions.size(), 0.0f);
+// Every expression's weight as applied, into w (its storage reused): the pose's, the lookAt's
+// over them, clamped, binary ones rounded, then the override rules.
+void expression_weights(const AvatarModel& model, const AvatarPose& pose, std::vector<float>& w) {
+  const bool look_expressions = model.look_at && model.look_at->type == LookAtType::expression && pose.look;
+  w.assign(model.expressions.size(), 0.0f);
   for (std::size_t i = 0; i < w.size(); ++i) {
     const Expression& e = model.expressions[i];
-    const auto it = asked.find(e.name);
-    if (it == asked.end() || !std::isfinite(it->second)) continue;
-    w[i] = std::clamp(it->second, 0.0f, 1.0f);
+    std::optional<float> asked;
+    if (look_expressions) asked = look_at_weight(*model.look_at, *pose.look, e.name);
+    if (!asked) {
+      const auto it = pose.expression_weights.find(e.name);
+      if (it != pose.expression_weights.end()) asked = it->second;
+    }
+    if (!asked || !std::isfinite(*asked)) continue;
+    w[i] = std::clamp(*asked, 0.0f, 1.0f);
     if (e.is_binary) w[i] = w[i] > 0.5f ? 1.0f : 0.0f;
   }
   float blink = 1.0f, look = 1.0f, mouth = 1.0f;
@@ -92,7 +108,6 @@ std::vector<float> expression_weights(const AvatarModel& model, const AvatarPose
     if (is_look_at_expression(name)) w[i] *= std::max(0.0f, look);
     if (is_mouth_expression(name)) w[i] *= std::max(0.0f, mouth);
   }
-  return w;
 }
 
 }  // namespace
@@ -124,10 +139,19 @@ std::vector<glm::mat4> rest_model_from_node(const AvatarModel& model) {
 }
 
 EvaluatedPose evaluate_pose(const AvatarModel& model, const AvatarPose& pose) {
+  EvaluatedPose out;
+  PoseScratch scratch;
+  evaluate_pose(model, pose, out, scratch);
+  return out;
+}
+
+void evaluate_pose(const AvatarModel& model, const AvatarPose& pose, EvaluatedPose& out, PoseScratch& scratch) {
   const std::size_t n_nodes = model.nodes.size();
   // Rest rotations in the model frame (scale left out: a rotation frame, not a transform).
-  std::vector<glm::quat> rest_rotation(n_nodes);
-  std::vector<glm::quat> local_rotation(n_nodes);
+  std::vector<glm::quat>& rest_rotation = scratch.rest_rotation;
+  std::vector<glm::quat>& local_rotation = scratch.local_rotation;
+  rest_rotation.resize(n_nodes);
+  local_rotation.resize(n_nodes);
   for (const int n : model.node_order) {
     const Node& node = model.nodes[static_cast<std::size_t>(n)];
     rest_rotation[static_cast<std::size_t>(n)] =
@@ -150,7 +174,6 @@ EvaluatedPose evaluate_pose(const AvatarModel& model, const AvatarPose& pose) {
     local_rotation[static_cast<std::size_t>(n)] = glm::normalize(glm::inverse(parent) * q * parent * node.rotation);
   }
 
-  EvaluatedPose out;
   out.model_from_node.assign(n_nodes, glm::mat4(1.0f));
   for (const int n : model.node_order) {
     const Node& node = model.nodes[static_cast<std::size_t>(n)];
@@ -167,10 +190,11 @@ EvaluatedPose evaluate_pose(const AvatarModel& model, const AvatarPose& pose) {
       out.model_from_bind[s][j] = out.model_from_node[static_cast<std::size_t>(skin.joints[j])] * skin.joint_from_bind[j];
   }
 
-  out.expression_weights = expression_weights(model, pose);
+  expression_weights(model, pose, out.expression_weights);
   out.morph_weights_by_node.resize(n_nodes);
-  for (std::size_t n = 0; n < n_nodes; ++n) out.morph_weights_by_node[n] = model.nodes[n].morph_weights;
-  std::vector<MaterialColors> base(model.materials.size());
+  for (std::size_t n = 0; n < n_nodes; ++n) out.morph_weights_by_node[n] = model.nodes[n].morph_weights;  // capacity kept
+  std::vector<MaterialColors>& base = scratch.base_colors;
+  base.resize(model.materials.size());
   for (std::size_t m = 0; m < model.materials.size(); ++m) base[m] = base_colors(model.materials[m]);
   out.material_colors = base;
   for (std::size_t e = 0; e < model.expressions.size(); ++e) {
@@ -183,7 +207,6 @@ EvaluatedPose evaluate_pose(const AvatarModel& model, const AvatarPose& pose) {
   }
   for (auto& weights : out.morph_weights_by_node)
     for (float& w : weights) w = std::clamp(w, 0.0f, 1.0f);
-  return out;
 }
 
 }  // namespace mesen::avatar

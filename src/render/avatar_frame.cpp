@@ -107,7 +107,8 @@ void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Frame
   for (const AvatarInstance& instance : instances) {
     const GpuAvatar& gpu = *avatars[instance.avatar];
     const avatar::AvatarModel& model = gpu.model;
-    const avatar::EvaluatedPose pose = avatar::evaluate_pose(model, instance.pose);
+    avatar::EvaluatedPose& pose = scratch.pose;  // storage reused frame after frame
+    avatar::evaluate_pose(model, instance.pose, pose, scratch.pose_scratch);
     const glm::mat4& world_from_model = instance.pose.world_from_model;
     // Bones lie inside the body; 0.3 m round them covers a head, hair or a hand's fingertips.
     WorldBounds nodes;

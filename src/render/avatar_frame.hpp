@@ -6,6 +6,7 @@
 #include "avatar_pipeline.hpp"
 #include "gpu_avatar.hpp"
 #include "light_cull.hpp"
+#include "mesen/avatar/pose.hpp"
 #include "shadow_fit.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/scene.hpp"
@@ -62,6 +63,8 @@ struct AvatarFrameBuffers {
     std::vector<GpuMaterial> materials;
     std::vector<AvatarDraw> opaque, outlines, blended;
     std::vector<uint32_t> skin_base;
+    avatar::EvaluatedPose pose;  // each instance's in turn
+    avatar::PoseScratch pose_scratch;
   } scratch;
 };
 

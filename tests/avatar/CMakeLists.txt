@@ -18,6 +18,12 @@ target_link_libraries(avatar_unit_tests PRIVATE mesen_avatar mesen_avatar_test_f
 # Debian's assimp-testmodels (valid samples and the broken glTF2 files); tests skip without it.
 target_compile_definitions(avatar_unit_tests PRIVATE MESEN_ASSIMP_GLTF2_DIR="/usr/share/assimp/models/glTF2")
 
+# evaluate_pose allocates nothing once its storage has grown: a program of its own, because it
+# counts allocations by replacing the global operator new.
+mesen_test(avatar_allocation_tests unit pose_allocation_test.cpp)
+target_link_libraries(avatar_allocation_tests PRIVATE mesen_avatar)
+target_compile_definitions(avatar_allocation_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
 # The test avatars as files, for the CLI tests (tests/app).
 add_executable(write_test_avatars write_test_avatars.cpp)
 target_link_libraries(write_test_avatars PRIVATE mesen_avatar_test_files mesen_warnings)

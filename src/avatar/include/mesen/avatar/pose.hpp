@@ -50,6 +50,15 @@ struct EvaluatedPose {
 
 EvaluatedPose evaluate_pose(const AvatarModel& model, const AvatarPose& pose);
 
+// What evaluate_pose works in, kept between calls.
+struct PoseScratch {
+  std::vector<glm::quat> rest_rotation, local_rotation;  // by node
+  std::vector<MaterialColors> base_colors;               // by material
+};
+// The same into out, reusing out's and scratch's storage: once they have grown to a model's
+// size, a frame's evaluation allocates nothing (the renderer poses every avatar every frame).
+void evaluate_pose(const AvatarModel& model, const AvatarPose& pose, EvaluatedPose& out, PoseScratch& scratch);
+
 // The rest pose's model_from_node (no pose, no expressions).
 std::vector<glm::mat4> rest_model_from_node(const AvatarModel& model);
 
