@@ -45,12 +45,8 @@ bool suggests_for(const SessionInput& input, const InteractionProfile& profile, 
 }
 
 void queue_profile_changed(SessionInput& input) {
-  XrEventDataBuffer buffer{};
-  auto* changed = reinterpret_cast<XrEventDataInteractionProfileChanged*>(&buffer);
-  changed->type = XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED;
-  changed->next = nullptr;
-  changed->session = input.session;
-  input.instance->events.push_back(buffer);
+  push_event(*input.instance,
+             XrEventDataInteractionProfileChanged{XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED, nullptr, input.session});
 }
 
 }  // namespace

@@ -11,14 +11,8 @@ Registry& registry() {
 
 void push_session_state(XrSession_T& session, XrSessionState state, XrTime time) {
   session.state = state;
-  XrEventDataBuffer buffer{};
-  auto* changed = reinterpret_cast<XrEventDataSessionStateChanged*>(&buffer);
-  changed->type = XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED;
-  changed->next = nullptr;
-  changed->session = &session;
-  changed->state = state;
-  changed->time = time;
-  session.instance->events.push_back(buffer);
+  push_event(*session.instance,
+             XrEventDataSessionStateChanged{XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED, nullptr, &session, state, time});
 }
 
 XrResult poll_event(XrInstance instance, XrEventDataBuffer* event) {

@@ -151,7 +151,16 @@ void copy_name(char (&dst)[N], const std::string& text) {
   copy_text(dst, N, text);
 }
 
-// Events: queued per instance, handed out by xrPollEvent in order.
+// Events: queued per instance, handed out by xrPollEvent in order. push_event queues one of the
+// API's event structs (its type and fields set; next is cleared) as the buffer xrPollEvent fills.
+template <typename Event>
+void push_event(XrInstance_T& instance, Event event) {
+  static_assert(sizeof(Event) <= sizeof(XrEventDataBuffer));
+  event.next = nullptr;
+  XrEventDataBuffer buffer{};
+  std::memcpy(&buffer, &event, sizeof event);
+  instance.events.push_back(buffer);
+}
 void push_session_state(XrSession_T& session, XrSessionState state, XrTime time);
 XrTime virtual_now(const XrSession_T& session);
 

@@ -43,16 +43,11 @@ void recenter_if_due(XrSession_T& session, XrTime display_time) {
   session.previous_stage_from_local = session.stage_from_local;
   session.stage_from_local = local_at_head(session.instance->scenario, t_s);
   session.local_changed_at = display_time;
-  XrEventDataBuffer buffer{};
-  auto* pending = reinterpret_cast<XrEventDataReferenceSpaceChangePending*>(&buffer);
-  pending->type = XR_TYPE_EVENT_DATA_REFERENCE_SPACE_CHANGE_PENDING;
-  pending->next = nullptr;
-  pending->session = &session;
-  pending->referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
-  pending->changeTime = display_time;
-  pending->poseValid = XR_TRUE;
-  pending->poseInPreviousSpace = compose(invert(session.previous_stage_from_local), session.stage_from_local);
-  session.instance->events.push_back(buffer);
+  push_event(*session.instance,
+             XrEventDataReferenceSpaceChangePending{
+                 XR_TYPE_EVENT_DATA_REFERENCE_SPACE_CHANGE_PENDING, nullptr, &session, XR_REFERENCE_SPACE_TYPE_LOCAL,
+                 display_time, XR_TRUE,
+                 compose(invert(session.previous_stage_from_local), session.stage_from_local)});
 }
 
 DevicePose reference_space_in_stage(const XrSpace_T& space, XrTime time) {

@@ -123,16 +123,10 @@ void change_visibility_mask_if_due(XrSession_T& session, double t_s) {
       !extension_on(*session.instance, XR_KHR_VISIBILITY_MASK_EXTENSION_NAME))
     return;
   session.visibility_mask_changed = true;
-  for (uint32_t eye = 0; eye < 2; ++eye) {
-    XrEventDataBuffer buffer{};
-    auto* changed = reinterpret_cast<XrEventDataVisibilityMaskChangedKHR*>(&buffer);
-    changed->type = XR_TYPE_EVENT_DATA_VISIBILITY_MASK_CHANGED_KHR;
-    changed->next = nullptr;
-    changed->session = &session;
-    changed->viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
-    changed->viewIndex = eye;
-    session.instance->events.push_back(buffer);
-  }
+  for (uint32_t eye = 0; eye < 2; ++eye)
+    push_event(*session.instance,
+               XrEventDataVisibilityMaskChangedKHR{XR_TYPE_EVENT_DATA_VISIBILITY_MASK_CHANGED_KHR, nullptr, &session,
+                                                   XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, eye});
 }
 
 }  // namespace mesen::simxr

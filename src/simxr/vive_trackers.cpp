@@ -9,12 +9,9 @@ namespace mesen::simxr {
 void queue_tracker_connected(XrInstance_T& instance, const TrackerState& tracker) {
   auto& paths = input_of(instance).connected_event_paths;
   paths.push_back({XR_TYPE_VIVE_TRACKER_PATHS_HTCX, nullptr, tracker.persistent_path, tracker.role_path});
-  XrEventDataBuffer buffer{};
-  auto* connected = reinterpret_cast<XrEventDataViveTrackerConnectedHTCX*>(&buffer);
-  connected->type = XR_TYPE_EVENT_DATA_VIVE_TRACKER_CONNECTED_HTCX;
-  connected->next = nullptr;
-  connected->paths = &paths.back();  // a deque never moves its elements on push_back
-  instance.events.push_back(buffer);
+  // A deque never moves its elements on push_back: the event's pointer stays good.
+  push_event(instance, XrEventDataViveTrackerConnectedHTCX{XR_TYPE_EVENT_DATA_VIVE_TRACKER_CONNECTED_HTCX, nullptr,
+                                                           &paths.back()});
 }
 
 void init_input(XrInstance_T& instance) {
