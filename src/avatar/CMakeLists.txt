@@ -27,6 +27,7 @@ add_library(mesen_avatar
   expressions.cpp
   pose.cpp
   two_bone_ik.cpp
+  first_person.cpp
   influences.cpp
   tangents.cpp
   summary.cpp

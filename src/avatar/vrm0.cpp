@@ -172,6 +172,21 @@ void convert_vrm0(LoadContext& ctx, const nlohmann::json& value, AvatarModel& ou
 
   // firstPerson → lookAt. The offset is in Unity's axes (0.x exporters negate z going to glTF).
   if (const auto fp = vrm.object("firstPerson")) {
+    // meshAnnotations name meshes; every node that shows the mesh takes the flag.
+    const auto annotations = fp->array("meshAnnotations");
+    for (size_t k = 0; k < annotations.size(); ++k) {
+      const JsonObject a(ctx, *annotations[k], "VRM.firstPerson.meshAnnotations[" + std::to_string(k) + "]");
+      const int mesh = a.integer("mesh", -1);
+      const std::string flag_name = a.string("firstPersonFlag", "Auto");
+      FirstPerson flag = FirstPerson::automatic;
+      if (flag_name == "Both") flag = FirstPerson::both;
+      else if (flag_name == "ThirdPersonOnly") flag = FirstPerson::third_person_only;
+      else if (flag_name == "FirstPersonOnly") flag = FirstPerson::first_person_only;
+      else if (flag_name != "Auto") ctx.warn("VRM.firstPerson.meshAnnotations[" + std::to_string(k) + "]: firstPersonFlag '" +
+                                             flag_name + "' is none of Auto, Both, ThirdPersonOnly, FirstPersonOnly; Auto used");
+      for (Node& node : out.nodes)
+        if (node.mesh == mesh && mesh >= 0) node.first_person = flag;
+    }
     LookAt la;
     const std::string type = fp->string("lookAtTypeName", "Bone");
     la.type = type == "BlendShape" ? LookAtType::expression : LookAtType::bone;

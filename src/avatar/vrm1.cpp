@@ -136,6 +136,25 @@ void convert_vrm1(LoadContext& ctx, const nlohmann::json& value, AvatarModel& ou
       }
   }
 
+  if (const auto fp = vrm.object("firstPerson")) {
+    const auto annotations = fp->array("meshAnnotations");
+    for (size_t k = 0; k < annotations.size(); ++k) {
+      const JsonObject a(ctx, *annotations[k], "VRMC_vrm.firstPerson.meshAnnotations[" + std::to_string(k) + "]");
+      const int node = a.integer("node", -1);
+      const std::string type = a.string("type", "auto");
+      if (node < 0 || node >= static_cast<int>(out.nodes.size())) {
+        a.fail_field("node", "is " + std::to_string(node) + ", past the file's " + std::to_string(out.nodes.size()) + " nodes");
+        continue;
+      }
+      FirstPerson& flag = out.nodes[static_cast<size_t>(node)].first_person;
+      if (type == "auto") flag = FirstPerson::automatic;
+      else if (type == "both") flag = FirstPerson::both;
+      else if (type == "thirdPersonOnly") flag = FirstPerson::third_person_only;
+      else if (type == "firstPersonOnly") flag = FirstPerson::first_person_only;
+      else a.fail_field("type", "is '" + type + "' (auto, both, thirdPersonOnly or firstPersonOnly)");
+    }
+  }
+
   const auto look = vrm.object("lookAt");
   LookAt la;
   if (look) {

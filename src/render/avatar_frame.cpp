@@ -132,7 +132,9 @@ void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Frame
       materials.push_back(gpu_material(model.materials[m], pose.material_colors[m]));
     materials.push_back(gpu_material(avatar::Material{}, avatar::MaterialColors{glm::vec4(1.0f), {}, {}, {}, {}, {}}));
 
-    for (const int n : gpu.mesh_nodes) {
+    const uint8_t shown_bit = instance.first_person ? GpuAvatar::shown_first_person : GpuAvatar::shown_third_person;
+    for (size_t mesh_node = 0; mesh_node < gpu.mesh_nodes.size(); ++mesh_node) {
+      const int n = gpu.mesh_nodes[mesh_node];
       const avatar::Node& node = model.nodes[static_cast<size_t>(n)];
       uint32_t joint_base;
       const bool rigid = node.skin < 0;
@@ -149,8 +151,10 @@ void prepare_avatar_frame(Device& device, AvatarFrameBuffers& frame, const Frame
         if (weights[t] != 0.0f) morphs.push_back({static_cast<uint32_t>(t), weights[t]});
       const auto active_count = static_cast<uint32_t>(morphs.size()) - active_base;
 
-      for (const GpuPrimitive& prim : gpu.meshes[static_cast<size_t>(node.mesh)]) {
-        if (prim.index_count == 0) continue;
+      const std::vector<GpuPrimitive>& prims = gpu.meshes[static_cast<size_t>(node.mesh)];
+      for (size_t p = 0; p < prims.size(); ++p) {
+        const GpuPrimitive& prim = prims[p];
+        if (prim.index_count == 0 || (gpu.shown_by_mesh_node[mesh_node][p] & shown_bit) == 0) continue;
         SkinJob job{&gpu, &prim, {}};
         SkinJobConstants& c = job.constants;
         c.joint_base = joint_base;

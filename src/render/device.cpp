@@ -23,6 +23,16 @@ VKAPI_ATTR VkBool32 VKAPI_CALL keep_message(VkDebugUtilsMessageSeverityFlagBitsE
   return VK_FALSE;
 }
 
+VkDebugUtilsMessengerCreateInfoEXT keeping_messages(Device::MessageLog* log) {
+  VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = keep_message;
+  info.pUserData = log;
+  return info;
+}
+
 bool layer_present(const char* name) {
   uint32_t count = 0;
   vk_check(vkEnumerateInstanceLayerProperties(&count, nullptr), "vkEnumerateInstanceLayerProperties");
@@ -114,24 +124,12 @@ DeviceRecipe::DeviceRecipe(uint32_t queue_family, const std::vector<std::string>
 
 Device::Device(const DeviceOptions& options) {
   const InstanceRecipe recipe(options);
-  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  messenger_info.messageSeverity =
-      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-  messenger_info.pfnUserCallback = keep_message;
-  messenger_info.pUserData = log_.get();
+  const VkDebugUtilsMessengerCreateInfoEXT messenger_info = keeping_messages(log_.get());
   VkInstanceCreateInfo instance_info = recipe.info();
   if (options.validation) instance_info.pNext = &messenger_info;  // also reports on vkCreateInstance
   vk_check(vkCreateInstance(&instance_info, nullptr, &instance_), "vkCreateInstance");
   try {
-    if (options.validation) {
-      const auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      if (create_messenger == nullptr) throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is missing");
-      vk_check(create_messenger(instance_, &messenger_info, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
-    }
+    if (options.validation) make_messenger();
 
     uint32_t count = 0;
     vk_check(vkEnumeratePhysicalDevices(instance_, &count, nullptr), "vkEnumeratePhysicalDevices");
@@ -181,11 +179,29 @@ Device::Device(const ExternalDevice& external) : owns_(false) {
   vkGetPhysicalDeviceProperties(physical_device_, &properties_);
   vkGetDeviceQueue(device_, queue_family_, external.queue_index, &queue_);
   try {
+    if (external.collect_validation) make_messenger();
     make_own_objects();
   } catch (...) {
     destroy();
     throw;
   }
+}
+
+void Device::make_messenger() {
+  const VkDebugUtilsMessengerCreateInfoEXT info = keeping_messages(log_.get());
+  const auto create_messenger =
+      reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+  if (create_messenger == nullptr)
+    throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is missing (was the instance made with VK_EXT_debug_utils?)");
+  vk_check(create_messenger(instance_, &info, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT");
+}
+
+void Device::destroy_messenger() {
+  if (messenger_ == VK_NULL_HANDLE) return;
+  const auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+  if (destroy_messenger != nullptr) destroy_messenger(instance_, messenger_, nullptr);
+  messenger_ = VK_NULL_HANDLE;
 }
 
 void Device::make_own_objects() {
@@ -209,19 +225,15 @@ void Device::destroy() {
   one_time_fence_.reset();
   one_time_pool_.reset();
   allocator_.reset();
-  if (!owns_) {  // the maker's to destroy
+  if (!owns_) {  // the maker's to destroy; the messenger is the Device's
+    destroy_messenger();
     device_ = VK_NULL_HANDLE;
     instance_ = VK_NULL_HANDLE;
     return;
   }
   if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
   device_ = VK_NULL_HANDLE;
-  if (messenger_ != VK_NULL_HANDLE) {
-    const auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy_messenger != nullptr) destroy_messenger(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
+  destroy_messenger();
   if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
   instance_ = VK_NULL_HANDLE;
 }

@@ -2,6 +2,8 @@
 // descriptor sets in gpu_avatar_materials.cpp.
 #include "gpu_avatar.hpp"
 
+#include "mesen/avatar/first_person.hpp"
+
 #include "gpu_avatar_materials.hpp"
 #include "mesen/avatar/pose.hpp"
 #include "mesen/avatar/tangents.hpp"
@@ -108,8 +110,17 @@ std::unique_ptr<GpuAvatar> upload_avatar(Device& device, const AvatarPipeline& p
                                 " morph deltas are more than a storage buffer index reaches");
   g->morph_deltas = upload_buffer(device, std::as_bytes(std::span(deltas)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                   name + " morph deltas");
-  for (const int n : model.node_order)
-    if (model.nodes[static_cast<size_t>(n)].mesh >= 0) g->mesh_nodes.push_back(n);
+  for (const int n : model.node_order) {
+    const int mesh = model.nodes[static_cast<size_t>(n)].mesh;
+    if (mesh < 0) continue;
+    g->mesh_nodes.push_back(n);
+    // What the wearer's own eyes see of it (AvatarInstance::first_person), decided once here.
+    std::vector<uint8_t> shown;
+    for (const avatar::Primitive& prim : model.meshes[static_cast<size_t>(mesh)].primitives)
+      shown.push_back(uint8_t((avatar::hidden_in_first_person(model, n, prim) ? 0 : GpuAvatar::shown_first_person) |
+                              (avatar::only_in_first_person(model, n) ? 0 : GpuAvatar::shown_third_person)));
+    g->shown_by_mesh_node.push_back(std::move(shown));
+  }
 
   bind_materials(device, pipeline, model, *g, name);
 

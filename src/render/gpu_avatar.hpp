@@ -44,6 +44,10 @@ struct GpuAvatar {
   avatar::AvatarModel model;  // images' pixels dropped once uploaded
   std::vector<std::vector<GpuPrimitive>> meshes;  // [mesh][primitive]
   std::vector<int> mesh_nodes;                    // nodes that show a mesh, in node order
+  // [mesh_nodes index][primitive]: shown_first_person (seen by the wearer from inside its head,
+  // avatar/first_person.hpp) and shown_third_person bits.
+  static constexpr uint8_t shown_first_person = 1, shown_third_person = 2;
+  std::vector<std::vector<uint8_t>> shown_by_mesh_node;
   Buffer morph_deltas;
   std::vector<Image> images;  // glTF images that materials use, as sRGB or linear views
   Image white;                // 1×1 white, for every texture a material does not have

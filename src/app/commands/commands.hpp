@@ -14,5 +14,6 @@ void add_sim_runtime_command(CLI::App& app);
 void add_avatar_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_render_bench_command(CLI::App& app);
+void add_participant_command(CLI::App& app);
 
 }  // namespace mesen::app

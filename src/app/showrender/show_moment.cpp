@@ -17,30 +17,41 @@ namespace mesen::app {
 
 std::string bundled_conversation_path() { return std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.flac"; }
 
+speech::AudioClip read_conversation(const std::string& path, size_t seats) {
+  speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(path); });
+  const std::string file = fmt::format("conversation audio '{}'", path);
+  if (clip.sample_rate_hz < 8000)
+    throw cli::UsageError(fmt::format("{}: {} Hz, the speaker detector needs 8000 Hz or more", file, clip.sample_rate_hz));
+  // The detector works in 10 ms hops of whole samples: 22 050 Hz and the like go to 48 kHz.
+  if (clip.sample_rate_hz % 100 != 0) clip = speech::resample(clip, 48000);
+  if (clip.channels < static_cast<int>(seats))
+    throw cli::UsageError(fmt::format("{}: {} channel{} for {} avatars (channel k is seat k's mic)", file, clip.channels,
+                                         clip.channels == 1 ? "" : "s", seats));
+  return clip;
+}
+
+show::ConversationSetup conversation_setup(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
+                                           const std::vector<avatar::AvatarPose>& seated, int sample_rate_hz,
+                                           std::uint64_t seed) {
+  show::ConversationSetup setup;
+  setup.seats = show::gaze_seats(avatars, seated);
+  setup.sample_rate_hz = sample_rate_hz;
+  setup.seed = seed;
+  for (const show::SetCamera& c : set.cameras)
+    if (c.node_name == "camera_wide") setup.camera_world_m = glm::dvec3(c.world_from_camera[3]);
+  return setup;
+}
+
 std::vector<SeatAtMoment> pose_at_moment(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
                                          std::vector<avatar::AvatarPose>& poses, const ShowMoment& moment) {
   if (avatars.empty()) return {};
   if (poses.size() != avatars.size())
     throw std::invalid_argument(fmt::format("pose_at_moment: {} poses for {} avatars", poses.size(), avatars.size()));
-  speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(moment.audio_path); });
-  const std::string file = fmt::format("conversation audio '{}'", moment.audio_path);
-  if (clip.sample_rate_hz < 8000)
-    throw cli::UsageError(fmt::format("{}: {} Hz, the speaker detector needs 8000 Hz or more", file, clip.sample_rate_hz));
-  // The detector works in 10 ms hops of whole samples: 22 050 Hz and the like go to 48 kHz.
-  if (clip.sample_rate_hz % 100 != 0) clip = speech::resample(clip, 48000);
-  if (clip.channels < static_cast<int>(avatars.size()))
-    throw cli::UsageError(fmt::format("{}: {} channel{} for {} avatars (channel k is seat k's mic)", file, clip.channels,
-                                         clip.channels == 1 ? "" : "s", avatars.size()));
+  const speech::AudioClip clip = read_conversation(moment.audio_path, avatars.size());
   if (!(moment.time_s >= 0.0) || moment.time_s > clip.length_s())
-    throw cli::UsageError(fmt::format("--time {:.2f}: {} is {:.2f} s long", moment.time_s, file, clip.length_s()));
-
-  show::ConversationSetup setup;
-  setup.seats = show::gaze_seats(avatars, poses);
-  setup.sample_rate_hz = clip.sample_rate_hz;
-  setup.seed = moment.seed;
-  for (const show::SetCamera& c : set.cameras)
-    if (c.node_name == "camera_wide") setup.camera_world_m = glm::dvec3(c.world_from_camera[3]);
-  show::ConversationDriver driver(setup);
+    throw cli::UsageError(fmt::format("--time {:.2f}: conversation audio '{}' is {:.2f} s long", moment.time_s,
+                                      moment.audio_path, clip.length_s()));
+  show::ConversationDriver driver(conversation_setup(set, avatars, poses, clip.sample_rate_hz, moment.seed));
 
   std::vector<speech::AudioClip> mics;
   for (size_t k = 0; k < avatars.size(); ++k) mics.push_back(speech::channel_of(clip, static_cast<int>(k)));

@@ -9,7 +9,9 @@
 
 #include "mesen/avatar/pose.hpp"
 #include "mesen/gaze/types.hpp"
+#include "mesen/show/conversation_driver.hpp"
 #include "mesen/show/studio_set.hpp"
+#include "mesen/speech/audio_file.hpp"
 
 namespace mesen::app {
 
@@ -21,6 +23,16 @@ struct ShowMoment {
   std::string audio_path = bundled_conversation_path();  // one channel per seated avatar, or more
   std::uint64_t seed = 1;                                // the gaze controllers' random streams
 };
+
+// A conversation's audio for seats avatars, at a rate of whole 10 ms hops (resampled to 48 kHz
+// where it is not). Throws cli::UsageError naming the file when it cannot be read, has fewer
+// channels than seats, or a rate under 8 kHz.
+speech::AudioClip read_conversation(const std::string& path, size_t seats);
+// The conversation pipeline for the seated avatars (seated[k] posing avatars[k]), the set's wide
+// camera as the camera gaze may look at.
+show::ConversationSetup conversation_setup(const show::StudioSet& set, const std::vector<avatar::AvatarModel>& avatars,
+                                           const std::vector<avatar::AvatarPose>& seated, int sample_rate_hz,
+                                           std::uint64_t seed);
 
 // What each seat does at the moment: its speech state and where it looks.
 struct SeatAtMoment {

@@ -19,6 +19,11 @@ namespace mesen::avatar {
 enum class AvatarFormat { gltf, vrm0, vrm1 };
 const char* format_name(AvatarFormat format);  // "glTF 2.0", "VRM 0.x", "VRM 1.0"
 
+// Whether a mesh is seen from its own wearer's eyes (VRM 1.0 firstPerson.meshAnnotations' type;
+// VRM 0.x firstPersonFlag): auto (the default, and plain glTF) leaves it to the geometry: what
+// is skinned mostly to the head is hidden from inside (first_person_hidden in pose.hpp).
+enum class FirstPerson { automatic, both, third_person_only, first_person_only };
+
 struct Node {
   std::string name;
   int parent = -1;  // -1: a scene root (its parent frame is the model frame)
@@ -30,6 +35,7 @@ struct Node {
   int mesh = -1;
   int skin = -1;
   std::vector<float> morph_weights;  // this instance's rest weights (node.weights, else mesh.weights)
+  FirstPerson first_person = FirstPerson::automatic;  // a mesh node's annotation
 };
 
 struct MorphTarget {

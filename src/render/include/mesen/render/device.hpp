@@ -87,6 +87,9 @@ struct ExternalDevice {
   VkDevice device = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
   uint32_t queue_index = 0;
+  // The Device then keeps the validation layer's messages (validation_messages()): the instance
+  // must have been made with VK_EXT_debug_utils (InstanceRecipe with validation asks for it).
+  bool collect_validation = false;
 };
 
 class Device {
@@ -96,7 +99,7 @@ class Device {
   // Uses what someone else made, and destroys none of it (only what the Device makes on it: the
   // allocator's memory, its command pool and fence). Throws when a handle is null or the
   // physical device is not Vulkan 1.3 with a graphics queue at queue_family. Validation messages
-  // are the maker's to collect (validation_messages() stays empty).
+  // are kept only when external.collect_validation says so.
   explicit Device(const ExternalDevice& external);
   ~Device();
   Device(const Device&) = delete;
@@ -152,6 +155,8 @@ class Device {
   bool owns_ = true;
 
   void make_own_objects();  // the allocator, the one-time pool and fence
+  void make_messenger();    // validation messages into log_
+  void destroy_messenger();
 };
 
 }  // namespace mesen::render

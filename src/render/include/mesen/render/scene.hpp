@@ -41,6 +41,10 @@ struct AvatarInstance {
   // rigid, unmorphed surfaces' depth first in every view and keeps their shadow map, drawing it
   // again only when they, the light or the map's fit change (Renderer::set_static_shadow_cache).
   bool fixed = false;
+  // Seen by its wearer from inside its head (the participant's own avatar): what its VRM
+  // firstPerson annotations (or, without them, its geometry) hide from the wearer is not drawn
+  // (avatar/first_person.hpp), nor its shadow; firstPersonOnly meshes are drawn only then.
+  bool first_person = false;
 };
 
 struct DirectionalLight {

@@ -1,0 +1,116 @@
+// `mesen participant`: one performer in the headset, through OpenXR (the simulated runtime
+// without one: XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest)).
+#include <cstdlib>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/examples.hpp"
+#include "cli/usage_error.hpp"
+#include "cli/validators.hpp"
+#include "commands/commands.hpp"
+#include "participant/participant_run.hpp"
+#include "showrender/show_moment.hpp"
+#include "showrender/show_scene.hpp"
+
+namespace mesen::app {
+namespace {
+
+struct Args {
+  bool solo = false;
+  std::string seat = "a";
+  std::string conversation = bundled_conversation_path();
+  std::uint64_t seed = 1;
+  std::string set = bundled_set_path();
+  std::vector<std::string> avatars;
+  std::string quality;
+  std::string head = "hmd";
+  double blend = 0.5;
+  std::string performer;
+  std::optional<double> calibrate_s;
+  bool validation = false;
+  std::string space = "local";
+  double resolution_scale = 1.0;
+  std::optional<uint64_t> frames;
+};
+
+std::filesystem::path config_home() {
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg != nullptr && *xdg != '\0') return xdg;
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') return std::filesystem::path(home) / ".config";
+  return std::filesystem::current_path() / ".config";
+}
+
+void run(const Args& a) {
+  if (!a.solo)
+    throw cli::UsageError("joining a studio's show is not built yet (the studio issue): run --solo, one performer with the "
+                          "other seat from the bundled conversation");
+  ParticipantOptions o;
+  if (a.seat.size() != 1 || a.seat[0] < 'a' || a.seat[0] > 'b')
+    throw cli::UsageError("--seat '" + a.seat + "': expected a or b");
+  o.seat = a.seat[0] - 'a';
+  o.conversation = a.conversation;
+  o.seed = a.seed;
+  o.set = a.set;
+  o.avatars = a.avatars.empty() ? bundled_avatar_paths() : a.avatars;
+  if (!a.quality.empty()) {
+    o.quality = render::parse_quality(a.quality);
+    if (!o.quality) throw cli::UsageError("--quality '" + a.quality + "': expected full or fast");
+  }
+  const auto mode = show::head_mode_from_name(a.head);
+  if (!mode) throw cli::UsageError("--head '" + a.head + "': expected model, hmd or blend");
+  o.head_mode = *mode;
+  o.blend_weight = a.blend;
+  o.performer = a.performer;
+  o.calibrate_countdown_s = a.calibrate_s;
+  o.config_home = config_home();
+  o.validation = a.validation;
+  if (a.space != "local" && a.space != "stage") throw cli::UsageError("--space '" + a.space + "': expected local or stage");
+  o.base = a.space == "stage" ? xr::BaseSpace::stage : xr::BaseSpace::local;
+  o.resolution_scale = a.resolution_scale;
+  o.frames = a.frames;
+  run_participant(o);
+}
+
+}  // namespace
+
+void add_participant_command(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("participant", "One performer in the headset: their avatar's body and their view of the show");
+  cmd->footer(
+      "Reads the headset, the two controllers and the chest tracker through OpenXR, turns them into the\n"
+      "performer's avatar (torso from the tracker, arms by IK to the controllers, fingers by trigger and\n"
+      "squeeze, head and eyes by --head) and draws the performer's stereo view of the set with the other\n"
+      "avatar in it. --solo: the other seat talks and looks as in the conversation file (its mic, and this\n"
+      "performer's, from the file). Hold menu 2 s, or give --calibrate S, sitting upright and looking ahead\n"
+      "(arms out for the countdown) to calibrate; with --performer NAME it is kept in\n"
+      "$XDG_CONFIG_HOME/mesen/performers/NAME.toml. Without a headset: the simulated one,\n"
+      "XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest). Runs until the runtime ends the session,\n"
+      "--frames, or Ctrl-C; then prints frames drawn and missed, CPU and GPU ms per frame.");
+  cmd->add_flag("--solo", args->solo, "one performer; the other seat from --conversation (required until the studio exists)");
+  cmd->add_option("--seat", args->seat, "which seat this performer takes: a or b")->capture_default_str();
+  cmd->add_option("--conversation", args->conversation, "audio with channel k = seat k's mic")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
+  cmd->add_option("--set", args->set, "the set (glTF with seat and camera nodes)")->capture_default_str();
+  cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar per seat (twice: seat a, then seat b)");
+  cmd->add_option("--quality", args->quality, "full or fast (render's); default fast on a software device, else full");
+  cmd->add_option("--head", args->head,
+                  "model (head and eyes from the gaze model), hmd (head from the headset, eyes from the model), blend")
+      ->capture_default_str();
+  cmd->add_option("--blend", args->blend, "with --head blend: the share of the model's head turn added to the headset's")
+      ->check(cli::finite_in(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--performer", args->performer, "the performer's name: their calibration is read and kept under it");
+  cmd->add_option("--calibrate", args->calibrate_s, "calibrate after this countdown [s] from the first frame")
+      ->check(cli::finite_in(0.0, 600.0));
+  cmd->add_option("--space", args->space, "local (seated, the default) or stage (the room's floor)")->capture_default_str();
+  cmd->add_option("--resolution-scale", args->resolution_scale, "of the runtime's recommended eye size, 0.1 to 1")
+      ->check(cli::finite_in(0.1, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--frames", args->frames, "end the session after this many frames")->check(cli::integer_in(1, 100000000));
+  cmd->add_flag("--validation", args->validation, "Vulkan validation on; any message fails the run (exit 1)");
+  cli::examples(cmd, {"XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest) mesen participant --solo --frames 900",
+                      "mesen participant --solo --performer alice --calibrate 5"});
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace mesen::app

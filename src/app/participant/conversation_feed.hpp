@@ -1,0 +1,36 @@
+// The show's conversation pipeline fed from a recorded conversation as the show's time goes on:
+// every seat's mic from its channel of the file, hop by hop up to the frame's time (silence after
+// the file's end), so the seats the file plays talk and look as they did, and the performer's own
+// seat, when its mic is the file's too, gets its gaze and mouth the same way.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mesen/show/conversation_driver.hpp"
+#include "mesen/speech/audio_file.hpp"
+
+namespace mesen::app {
+
+class ConversationFeed {
+ public:
+  // clip: read_conversation's; one channel per seat of setup.
+  ConversationFeed(speech::AudioClip clip, show::ConversationSetup setup);
+
+  // Pushes every whole hop that ends at or before time_s. Times must not go back.
+  void advance_to(double time_s);
+  double length_s() const { return clip_.length_s(); }
+  const show::ConversationDriver& driver() const { return driver_; }
+  bool started() const { return hops_ > 0; }  // before the first hop nobody has looked or spoken
+
+ private:
+  speech::AudioClip clip_;
+  std::vector<speech::AudioClip> mics_;
+  show::ConversationDriver driver_;
+  std::vector<float> silence_;
+  std::vector<std::span<const float>> spans_;
+  long hops_ = 0;
+};
+
+}  // namespace mesen::app

@@ -1,0 +1,381 @@
+// The participant's run: setup (show, conversation, calibration, runtime, Vulkan, renderer), then
+// sessions, each from creation to EXITING or loss, frame by frame.
+#include "participant/participant_run.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <memory>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "cli/usage_error.hpp"
+#include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/renderer.hpp"
+#include "mesen/show/face_from_show.hpp"
+#include "mesen/xr/controls.hpp"
+#include "mesen/xr/swapchain.hpp"
+#include "mesen/xr/xr_result.hpp"
+#include "participant/calibration_step.hpp"
+#include "participant/conversation_feed.hpp"
+#include "participant/frame_stats.hpp"
+#include "participant/xr_poses.hpp"
+#include "showrender/show_moment.hpp"
+#include "showrender/show_scene.hpp"
+
+namespace mesen::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> stop_requested{false};
+extern "C" void on_stop_signal(int) { stop_requested = true; }
+
+// How long the loop waits for the runtime to make a session READY (or to end it) before giving up.
+constexpr double kIdleLimitS = 30.0;
+// A lost session is made again after this pause, at most this many times.
+constexpr auto kRecreatePause = std::chrono::milliseconds(200);
+constexpr int kMaxRecreations = 10;
+// The swapchain image is waited on for at most this long a frame (the runtime still holds it).
+constexpr XrDuration kImageWaitNs = 100'000'000;
+
+char seat_letter(int seat) { return static_cast<char>('a' + seat); }
+
+enum class SessionEnd { exit, recreate };
+
+// Everything that outlives a session: the show and its renderer, the conversation, the body.
+struct Show {
+  const ParticipantOptions& options;
+  const xr::Runtime& runtime;
+  xr::VulkanBinding& binding;
+  ShowModels& models;
+  std::vector<avatar::AvatarPose> seated;  // every seat at rest
+  render::Renderer& renderer;
+  std::vector<render::AvatarInstance> instances;  // 0: the set; 1 + k: seat k
+  ConversationFeed& feed;
+  std::optional<show::Calibration> stored;  // the performer's, from their file
+  std::filesystem::path calibration_file;
+  std::optional<show::BodySolver> body;
+  CalibrationStep step{options.calibrate_countdown_s};
+  FrameStats stats;
+  std::optional<XrTime> first_display_time;
+  std::string last_status, last_prompt;
+  double last_gpu_ms = -1.0;
+  int session_number = 0;
+
+  show::BodySetup body_setup(const show::Calibration& c) const {
+    show::BodySetup setup;
+    setup.world_from_seat_hips = models.set.world_from_seat_hips[size_t(options.seat)];
+    setup.calibration = c;
+    setup.head_mode = options.head_mode;
+    setup.blend_weight = options.blend_weight;
+    return setup;
+  }
+  show::Calibration current;  // what the body is placed by now
+  void start_body(const show::Calibration& c) {
+    current = c;
+    body.emplace(models.avatars[size_t(options.seat)], body_setup(c));
+  }
+
+  SessionEnd run_session();
+  void calibrate_if_due(double t_s, const show::TrackingSample& sample, const xr::ControlsState& controls,
+                        xr::Controls& inputs);
+  void pose_seats(const show::TrackingSample& sample);
+};
+
+void Show::calibrate_if_due(double t_s, const show::TrackingSample& sample, const xr::ControlsState& controls,
+                            xr::Controls& inputs) {
+  if (!body && sample.head) {
+    // Until the performer calibrates: their stored calibration, else the first tracked frame's
+    // head as the upright one (no arm span, so the avatar keeps its size).
+    show::Calibration c = stored.value_or(show::calibrate(sample));
+    if (!stored) c.arm_span_m = 0.0;
+    start_body(c);
+    fmt::print("t={:.2f} s: body from {}\n", t_s, stored ? "the calibration in " + calibration_file.string()
+                                                        : std::string("the first tracked frame (hold menu 2 s to calibrate)"));
+  }
+  const bool menu = controls.hands[0].menu || controls.hands[1].menu;
+  const bool countdown_before = step.countdown_done();
+  if (step.update(t_s, menu) && sample.head) {
+    show::Calibration c = show::calibrate(sample);
+    // Held menu: the hands are not out to the sides; keep the span measured before.
+    if (countdown_before == step.countdown_done()) c.arm_span_m = stored ? stored->arm_span_m : 0.0;
+    stored = c;
+    start_body(c);
+    std::string saved;
+    if (!calibration_file.empty()) {
+      try {
+        show::write_calibration(calibration_file, options.performer, c);
+        saved = ", saved to " + calibration_file.string();
+      } catch (const std::exception& e) {
+        saved = fmt::format(" (not saved: {})", e.what());
+      }
+    }
+    fmt::print("t={:.2f} s: calibrated: eyes {:.2f} m up, arm span {:.2f} m, avatar scale {:.2f}{}\n", t_s, c.eyes_stage_m.y,
+               c.arm_span_m, body->avatar_scale(), saved);
+    for (int hand = 0; hand < 2; ++hand) inputs.vibrate(hand, 0.5f, 100'000'000);
+  }
+  if (step.prompt() != last_prompt) {
+    if (!step.prompt().empty()) fmt::print("t={:.2f} s: {}\n", t_s, step.prompt());
+    last_prompt = step.prompt();
+  }
+}
+
+void Show::pose_seats(const show::TrackingSample& sample) {
+  const auto& driver = feed.driver();
+  const int own = options.seat;
+  for (size_t k = 0; k < models.avatars.size(); ++k) {
+    avatar::AvatarPose& pose = instances[1 + k].pose;
+    const gaze::GazeOutput* gaze = feed.started() ? &driver.gaze()[k] : nullptr;
+    if (int(k) == own && body) {
+      pose.bone_rotations = {};
+      pose.expression_weights.clear();
+      pose.look.reset();
+      body->solve(sample, gaze, pose);
+    } else {
+      // Another seat: seated, its head, eyes and lids from the conversation's gaze.
+      pose.bone_rotations = seated[k].bone_rotations;
+      pose.world_from_model = seated[k].world_from_model;
+      pose.expression_weights.clear();
+      pose.look.reset();
+      if (gaze != nullptr) show::apply_gaze(*gaze, models.avatars[k], pose);
+    }
+    if (feed.started()) show::apply_visemes(driver.voice()[k].visemes, models.avatars[k], pose);
+  }
+}
+
+SessionEnd Show::run_session() {
+  ++session_number;
+  xr::Session session(runtime, binding, options.base);
+  xr::Controls controls(runtime, session.handle());
+  for (const std::string& w : controls.warnings()) fmt::print("warning: {}\n", w);
+  std::optional<xr::StereoSwapchain> swapchain;
+  std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
+  const auto drop_swapchain = [&] {
+    renderer.finish();  // nothing of ours still draws into the runtime's images
+    targets.clear();
+    swapchain.reset();
+  };
+  const render::QualitySettings quality = render::quality_settings(renderer.quality());
+  const xr::EyeView& eye = runtime.eye_views()[0];
+  const uint32_t width_px = std::max(16u, uint32_t(double(eye.width_px) * options.resolution_scale));
+  const uint32_t height_px = std::max(16u, uint32_t(double(eye.height_px) * options.resolution_scale));
+  bool exit_requested = false;
+  std::optional<XrPosef> recentre;  // the base space's new origin in the old, from recentre_time on
+  XrTime recentre_time = 0;
+  Clock::time_point idle_since = Clock::now();
+  int failed_frames = 0;
+  std::mutex& queue = binding.device().queue_mutex();
+  std::array<xr::EyeViews, 1> views_storage{};
+  xr::EyeViews& views = views_storage[0];
+  xr::ControlsState controls_state;
+
+  for (;;) {
+    const xr::Events events = session.drain_events();
+    if (events.instance_loss_pending) {
+      fmt::print("the OpenXR runtime is going away (instance loss pending): ending the show\n");
+      drop_swapchain();
+      return SessionEnd::exit;
+    }
+    for (const XrSessionState state : events.states) {
+      fmt::print("session {}: {}\n", session_number, xr::state_name(state));
+      switch (xr::action_for(state)) {
+        case xr::SessionAction::begin:
+          xr::check(session.begin(), "xrBeginSession");
+          if (!swapchain) {
+            swapchain.emplace(session.handle(), width_px, height_px);
+            for (const VkImage image : swapchain->images())
+              targets.push_back(std::make_unique<render::OffscreenTarget>(
+                  binding.device(), render::TargetDesc{width_px, height_px, quality.samples, 2}, render::ExternalImage{image}));
+          }
+          break;
+        case xr::SessionAction::end:
+          drop_swapchain();
+          xr::check(session.end(), "xrEndSession");
+          break;
+        case xr::SessionAction::recreate:
+          fmt::print("session {} lost: making a new one\n", session_number);
+          drop_swapchain();
+          return SessionEnd::recreate;
+        case xr::SessionAction::exit:
+          drop_swapchain();
+          return SessionEnd::exit;
+        case xr::SessionAction::none: break;
+      }
+    }
+    if (events.interaction_profile_changed)
+      fmt::print("controllers: left {}, right {}\n", controls.profile(0).empty() ? "none" : controls.profile(0),
+                 controls.profile(1).empty() ? "none" : controls.profile(1));
+    if (events.base_space_moved) {
+      recentre = events.base_space_moved;
+      recentre_time = events.base_space_change_time;
+    }
+    if (stop_requested && session.running() && !exit_requested) {
+      fmt::print("stopping (interrupted): asking the runtime to end the session\n");
+      session.request_exit();
+      exit_requested = true;
+    }
+    if (!session.running()) {
+      if (std::chrono::duration<double>(Clock::now() - idle_since).count() > kIdleLimitS)
+        throw std::runtime_error(fmt::format("the OpenXR runtime left session {} in {} for {:.0f} s", session_number,
+                                             xr::state_name(session.state()), kIdleLimitS));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));  // the runtime's next state, polled
+      continue;
+    }
+    idle_since = Clock::now();
+
+    XrFrameState frame{XR_TYPE_FRAME_STATE};
+    XrResult r = session.wait_frame(frame);
+    if (r == XR_ERROR_SESSION_LOST || r == XR_ERROR_SESSION_NOT_RUNNING) continue;  // the events say what next
+    if (XR_FAILED(r) || XR_FAILED(r = session.begin_frame())) {
+      if (++failed_frames == 1 || failed_frames % 100 == 0)
+        fmt::print("frame not run ({}): {}\n", failed_frames, xr::describe("xrWaitFrame/xrBeginFrame", r));
+      if (failed_frames > 1000) throw std::runtime_error(xr::describe("xrWaitFrame/xrBeginFrame", r) + " for 1000 frames");
+      continue;
+    }
+    failed_frames = 0;
+    const Clock::time_point cpu_start = Clock::now();
+    const XrTime time = frame.predictedDisplayTime;
+    if (!first_display_time) first_display_time = time;
+    const double t_s = double(time - *first_display_time) * 1e-9;
+
+    if (recentre && time >= recentre_time) {
+      // The performer recentred: where their head is now is where the avatar's eyes are.
+      show::Calibration c = current;
+      c.eyes_stage_m = {0.0, 0.0, 0.0};
+      c.facing_yaw_deg = 0.0;
+      if (body) start_body(c);
+      fmt::print("t={:.2f} s: recentred\n", t_s);
+      recentre.reset();
+    }
+
+    XrSpaceLocation head{XR_TYPE_SPACE_LOCATION};
+    std::optional<XrPosef> head_pose;
+    const XrSpaceLocationFlags valid = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
+    if (XR_SUCCEEDED(xrLocateSpace(session.view_space(), session.base_space(), time, &head)) &&
+        (head.locationFlags & valid) == valid)
+      head_pose = head.pose;
+    controls.read(session.base_space(), time, controls_state);
+    const show::TrackingSample sample = tracking_sample(t_s, head_pose, controls_state);
+    calibrate_if_due(t_s, sample, controls_state, controls);
+    feed.advance_to(t_s);
+    pose_seats(sample);
+    if (body && body->status() != last_status) {
+      last_status = body->status();
+      fmt::print("t={:.2f} s: seat {} {}\n", t_s, seat_letter(options.seat), last_status);
+    }
+
+    bool drawn = false;
+    const bool located = XR_SUCCEEDED(session.locate_views(time, views)) && views.orientation_valid;
+    if (frame.shouldRender && located && swapchain && body) {
+      uint32_t index = 0;
+      {
+        const std::lock_guard lock(queue);
+        r = swapchain->acquire(index, kImageWaitNs);
+      }
+      if (r == XR_SUCCESS) {
+        if (!renderer.set_avatars(instances)) fmt::print("frame: {}\n", renderer.last_error());
+        renderer.set_pass_timing(!binding.device().is_software() || stats.frames() % 30 == 0);
+        const VkResult drew = renderer.render_stereo(eye_view(views.views[0], body->world_from_stage(), 0),
+                                                     eye_view(views.views[1], body->world_from_stage(), 1), *targets[index]);
+        {
+          const std::lock_guard lock(queue);
+          swapchain->release();
+        }
+        drawn = drew == VK_SUCCESS;
+        if (!drawn) fmt::print("t={:.2f} s: frame not drawn: {}\n", t_s, renderer.last_error());
+      } else if (XR_FAILED(r) || r == XR_TIMEOUT_EXPIRED) {
+        fmt::print("t={:.2f} s: frame not drawn: {}\n", t_s, xr::describe("xrAcquireSwapchainImage/xrWaitSwapchainImage", r));
+      }
+    }
+    {
+      const std::lock_guard lock(queue);
+      r = session.end_frame(time, runtime.blend_mode(), drawn ? &views : nullptr, drawn ? swapchain->handle() : XR_NULL_HANDLE,
+                            {int32_t(width_px), int32_t(height_px)});
+    }
+    if (XR_FAILED(r) && r != XR_ERROR_SESSION_LOST) fmt::print("t={:.2f} s: {}\n", t_s, xr::describe("xrEndFrame", r));
+    // Timestamps cost a CPU rasteriser a flush per pass: there, every 30th frame is timed.
+    const render::PassTimes& gpu = renderer.pass_times();
+    if (gpu.measured && gpu.total_ms() != last_gpu_ms) {
+      last_gpu_ms = gpu.total_ms();
+      stats.add_gpu_ms(last_gpu_ms);
+    }
+    stats.add(time, frame.predictedDisplayPeriod, drawn,
+              std::chrono::duration<double, std::milli>(Clock::now() - cpu_start).count());
+    if (options.frames && stats.frames() >= *options.frames && !exit_requested) {
+      session.request_exit();
+      exit_requested = true;
+    }
+  }
+}
+
+}  // namespace
+
+void run_participant(const ParticipantOptions& options) {
+  ShowModels models = load_show_models(options.set, options.avatars);
+  if (options.seat >= int(models.avatars.size()))
+    throw cli::UsageError(fmt::format("--seat {}: the show seats {} avatar{}", seat_letter(options.seat), models.avatars.size(),
+                                      models.avatars.size() == 1 ? "" : "s"));
+  const std::vector<avatar::AvatarPose> seated = seated_poses(models, {});
+  speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
+  const int rate_hz = clip.sample_rate_hz;
+  ConversationFeed feed(std::move(clip), conversation_setup(models.set, models.avatars, seated, rate_hz, options.seed));
+
+  std::optional<show::Calibration> stored;
+  std::filesystem::path calibration_file;
+  if (!options.performer.empty()) {
+    calibration_file = cli::reading_input([&] { return show::calibration_path(options.config_home, options.performer); });
+    if (std::filesystem::exists(calibration_file))
+      stored = cli::reading_input([&] { return show::read_calibration(calibration_file); });
+  }
+
+  std::unique_ptr<xr::Runtime> runtime;
+  try {
+    runtime = std::make_unique<xr::Runtime>(xr::RuntimeOptions{"mesen participant", options.api_layers});
+  } catch (const xr::MissingRuntime& e) {
+    throw cli::UsageError(e.what());
+  }
+  xr::VulkanBinding binding(*runtime, options.validation);
+  const render::Quality quality = render::choose_quality(options.quality, binding.device().is_software());
+  render::Renderer renderer(binding.device(), quality);
+  renderer.set_frame_timeout_ms(10'000);  // a frame on the GPU longer than this is a fault, not a wait
+  const render::Scene scene = upload_show(renderer, models, seated);
+  renderer.set_scene(scene);
+  const xr::EyeView& eye = runtime->eye_views()[0];
+  fmt::print("participant: seat {} on '{}' ({}), Vulkan on {}, quality {}, head mode {}, eyes {}x{} px{}\n",
+             seat_letter(options.seat), runtime->system_name(), runtime->runtime_name(), binding.device().name(),
+             render::quality_name(quality), show::head_mode_name(options.head_mode),
+             uint32_t(eye.width_px * options.resolution_scale), uint32_t(eye.height_px * options.resolution_scale),
+             runtime->has_vive_trackers() ? ", Vive trackers" : ", no tracker extension");
+
+  Show show{options, *runtime, binding, models, seated, renderer, scene.avatars, feed, stored, calibration_file};
+  show.instances[1 + size_t(options.seat)].first_person = true;  // the performer's own, seen from inside
+  stop_requested = false;
+  const auto previous_int = std::signal(SIGINT, on_stop_signal);
+  const auto previous_term = std::signal(SIGTERM, on_stop_signal);
+  int recreations = 0;
+  try {
+    while (show.run_session() == SessionEnd::recreate) {
+      if (++recreations > kMaxRecreations)
+        throw std::runtime_error(fmt::format("the session was lost {} times: giving up", recreations));
+      std::this_thread::sleep_for(kRecreatePause);
+    }
+  } catch (...) {
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+    throw;
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  renderer.finish();
+  fmt::print("{}\n", show.stats.report());
+  if (options.validation) {
+    const std::vector<std::string> messages = binding.device().validation_messages();
+    fmt::print("Vulkan validation: {} message{}\n", messages.size(), messages.size() == 1 ? "" : "s");
+    for (const std::string& m : messages) fmt::print("  {}\n", m);
+    if (!messages.empty()) throw std::runtime_error(fmt::format("{} Vulkan validation messages", messages.size()));
+  }
+}
+
+}  // namespace mesen::app
