@@ -277,3 +277,12 @@ add_test(NAME cli.interrupt_leaves_no_partial_trace
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_leaves_no_partial.sh $<TARGET_FILE:mesen>
                  ${CMAKE_CURRENT_BINARY_DIR}/interrupted_gaze_sim)
 set_tests_properties(cli.interrupt_leaves_no_partial_trace PROPERTIES LABELS cli TIMEOUT 120)
+
+# `mesen participant` on the simulated headset through the stock loader (label client): the
+# performer's view captured and checked against where the poses put things.
+add_executable(participant_client_tests participant_view_test.cpp participant_faults_test.cpp participant_run.cpp)
+target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender mesen_warnings)
+target_compile_definitions(participant_client_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\""
+                                                            "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
+add_dependencies(participant_client_tests mesen mesen_simxr)
+gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -15,7 +15,7 @@ double quantile(std::vector<double> values, double q) {
 }
 
 void FrameStats::add(int64_t display_time_ns, int64_t period_ns, bool drawn, double cpu_ms) {
-  if (frames_ > 0 && period_ns > 0 && display_time_ns > last_display_ns_) {
+  if (last_display_ns_ > 0 && period_ns > 0 && display_time_ns > last_display_ns_) {
     // Periods between this frame's display and the last one's with no frame of ours.
     const int64_t periods = (display_time_ns - last_display_ns_ + period_ns / 2) / period_ns;
     if (periods > 1) missed_ += uint64_t(periods - 1);

@@ -15,6 +15,8 @@ class FrameStats {
   // One frame: its predicted display time and period [ns], whether it was drawn, its CPU time.
   void add(int64_t display_time_ns, int64_t period_ns, bool drawn, double cpu_ms);
   void add_gpu_ms(double ms) { gpu_ms_.push_back(ms); }
+  // A new session's frames follow: its clock owes nothing to the last one's.
+  void new_session() { last_display_ns_ = 0; }
 
   uint64_t frames() const { return frames_; }
   uint64_t drawn() const { return drawn_; }

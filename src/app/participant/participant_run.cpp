@@ -147,6 +147,7 @@ void Show::pose_seats(const show::TrackingSample& sample) {
 
 SessionEnd Show::run_session() {
   ++session_number;
+  stats.new_session();
   xr::Session session(runtime, binding, options.base);
   xr::Controls controls(runtime, session.handle());
   for (const std::string& w : controls.warnings()) fmt::print("warning: {}\n", w);
