@@ -128,6 +128,17 @@ BodySolver::BodySolver(const avatar::AvatarModel& model, const BodySetup& setup)
     if (!model.humanoid.has(b))
       throw std::runtime_error(fmt::format("avatar '{}': it has no {} bone, which a performer's body needs", model.source,
                                            avatar::bone_name(b)));
+  place();
+}
+
+void BodySolver::set_calibration(const Calibration& calibration) {
+  setup_.calibration = calibration;
+  place();
+}
+
+void BodySolver::place() {
+  const avatar::AvatarModel& model = model_;
+  const BodySetup& setup = setup_;
   scale_ = show::avatar_scale(setup.calibration, model);
   const glm::mat4 unscaled = world_from_model_at_seat(model, setup.world_from_seat_hips);
   const glm::vec3 hips_model = glm::vec3(avatar::rest_model_from_node(model)[size_t(model.humanoid.node(HumanoidBone::hips))][3]);

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <regex>
 
+#include <fmt/format.h>
+
+#include "mesen/render/png_file.hpp"
 #include "participant_run.hpp"
 
 namespace mesen::app::test {
@@ -71,6 +74,51 @@ TEST(ParticipantFaults, ARuntimeDrivenStopEndsTheRunCleanly) {
   EXPECT_NE(find_in_order(run.output, {"session 1: FOCUSED", "session 1: STOPPING", "session 1: EXITING", "frames: 44 drawn of 45"}),
             std::string::npos)
       << run.output;
+}
+
+// The share of pixels in the top half of both eyes that differ by more than a few levels.
+double top_half_difference(const render::RgbaImage& a, const render::RgbaImage& b) {
+  if (a.width_px != b.width_px || a.height_px != b.height_px || a.width_px == 0) return 1.0;
+  size_t differ = 0, count = 0;
+  for (uint32_t y = 0; y < a.height_px / 2; ++y)
+    for (uint32_t x = 0; x < a.width_px; ++x, ++count) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d += std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c]));
+      if (d > 12) ++differ;
+    }
+  return double(differ) / double(count);
+}
+
+TEST(ParticipantFaults, ARecentrePutsTheHeadThereAtTheAvatarsEyes) {
+  // The performer slides 20 cm to the left, then recentres (SteamVR's "reset seated position"):
+  // from then on the view is the one of a performer who never moved.
+  const std::string capture = "[capture]\nevery_frames = 9\n";
+  const std::filesystem::path moved = fresh_dir("recentre"), still = fresh_dir("not_recentred");
+  write(moved / "scenario.toml", std::string(kSmallHeadset) + capture + R"(
+[session]
+recenter_at_s = 1.0
+[devices.hmd]
+motion = "keyframes"
+keyframes = [
+  { t_s = 0.0, position = [0.0, 1.2, 0.0] },
+  { t_s = 0.1, position = [0.0, 1.2, 0.0] },
+  { t_s = 0.3, position = [-0.2, 1.2, 0.0] },
+]
+)");
+  write(still / "scenario.toml", std::string(kSmallHeadset) + capture + "[devices.hmd]\nmotion = \"still\"\nposition = [0.0, 1.2, 0.0]\n");
+  const ParticipantRun run = run_mesen({"participant", "--solo", "--frames", "46"}, simulated_headset(moved / "scenario.toml", moved));
+  const ParticipantRun reference =
+      run_mesen({"participant", "--solo", "--frames", "46"}, simulated_headset(still / "scenario.toml", still));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(reference.exit_code, 0) << reference.output;
+  EXPECT_TRUE(std::regex_search(run.output, std::regex("t=1\\.0[0-9] s: recentred"))) << run.output;
+  const auto frame = [](const std::filesystem::path& dir, int n) {
+    return render::read_png((dir / fmt::format("frame_{:06d}.png", n)).string());
+  };
+  // Slid and not yet recentred (frame 27, t = 0.9 s): the view is 20 cm off the reference's.
+  EXPECT_GT(top_half_difference(frame(moved, 27), frame(still, 27)), 0.03);
+  // Recentred (frame 45, t = 1.5 s): the reference's view again.
+  EXPECT_LT(top_half_difference(frame(moved, 45), frame(still, 45)), 0.005);
 }
 
 TEST(ParticipantFaults, NoRuntimeSaysWhatToDoAndExits2) {

@@ -13,8 +13,10 @@ mesen_test(avatar_unit_tests unit
   pose_test.cpp
   two_bone_ik_test.cpp
   tangents_test.cpp
+  first_person_test.cpp
 )
 target_link_libraries(avatar_unit_tests PRIVATE mesen_avatar mesen_avatar_test_files)
+target_compile_definitions(avatar_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 # Debian's assimp-testmodels (valid samples and the broken glTF2 files); tests skip without it.
 target_compile_definitions(avatar_unit_tests PRIVATE MESEN_ASSIMP_GLTF2_DIR="/usr/share/assimp/models/glTF2")
 

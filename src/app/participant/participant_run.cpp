@@ -75,7 +75,8 @@ struct Show {
   show::Calibration current;  // what the body is placed by now
   void start_body(const show::Calibration& c) {
     current = c;
-    body.emplace(models.avatars[size_t(options.seat)], body_setup(c));
+    if (body) body->set_calibration(c);  // the devices' losses and eases go on
+    else body.emplace(models.avatars[size_t(options.seat)], body_setup(c));
   }
 
   SessionEnd run_session();

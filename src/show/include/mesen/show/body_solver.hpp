@@ -46,6 +46,10 @@ class BodySolver {
   // head, the arms).
   BodySolver(const avatar::AvatarModel& model, const BodySetup& setup);
 
+  // A new calibration (the performer calibrated or recentred): the stage placed and the avatar
+  // scaled anew, the devices' losses and eases carried on as they were.
+  void set_calibration(const Calibration& calibration);
+
   // The performer's stage in the show's world (rigid, metres).
   const glm::dmat4& world_from_stage() const { return world_from_stage_; }
   double avatar_scale() const { return scale_; }
@@ -64,7 +68,7 @@ class BodySolver {
   const glm::dvec3& wrist_target_world(BodyDevice hand) const { return wrist_target_[hand == BodyDevice::left_hand ? 0 : 1]; }
 
  private:
-  struct Rest;
+  void place();  // everything that follows from the seat and the calibration
   void solve_torso(const TrackingSample& sample, avatar::AvatarPose& pose);
   void solve_arm(int side, const std::optional<gaze::Pose>& grip_stage, const HandControls& controls,
                  avatar::AvatarPose& pose);
