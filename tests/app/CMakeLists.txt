@@ -286,3 +286,15 @@ target_compile_definitions(participant_client_tests PRIVATE "MESEN_EXE=\"$<TARGE
                                                             "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
 add_dependencies(participant_client_tests mesen mesen_simxr)
 gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# mesen participant's arguments and its live mic, on the simulated headset (tiny eyes, 20 frames).
+mesen_cli_test(participant_needs_solo EXIT2 ${MESEN} participant MATCH "run --solo")
+mesen_cli_test(participant_bad_head EXIT2 ${MESEN} participant --solo --head sideways MATCH "--head 'sideways': expected model, hmd or blend")
+mesen_cli_test(participant_bad_seat EXIT2 ${MESEN} participant --solo --seat c MATCH "--seat 'c': expected a or b")
+mesen_cli_test(participant_mic_channel_alone EXIT2 ${MESEN} participant --solo --mic-channel 1 MATCH "--mic-channel cannot take effect without --mic")
+mesen_cli_test(participant_live_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic mesen_cli_mic
+               MATCH "mic: seat a from 'mesen_cli_mic' at 48000 Hz.*frames: 19 drawn of 20")
+mesen_cli_test(participant_missing_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic no_such_mic
+               MATCH "mic: seat a silent \\(no device\\): .*no_such_mic.*frames: 19 drawn of 20")
+set_tests_properties(cli.participant_live_mic cli.participant_missing_mic PROPERTIES ENVIRONMENT
+  "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST};ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${CMAKE_CURRENT_SOURCE_DIR}/../data/capture.asoundrc;HOME=${CMAKE_CURRENT_BINARY_DIR}")

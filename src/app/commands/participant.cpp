@@ -32,6 +32,8 @@ struct Args {
   std::string space = "local";
   double resolution_scale = 1.0;
   std::optional<uint64_t> frames;
+  std::string mic;
+  int mic_channel = 0;
 };
 
 std::filesystem::path config_home() {
@@ -68,6 +70,13 @@ void run(const Args& a) {
   o.base = a.space == "stage" ? xr::BaseSpace::stage : xr::BaseSpace::local;
   o.resolution_scale = a.resolution_scale;
   o.frames = a.frames;
+  if (!a.mic.empty()) {
+    const bool index = a.mic.find_first_not_of("0123456789") == std::string::npos;
+    o.mic = index ? speech::CaptureDevice::at_index(std::stoi(a.mic)) : speech::CaptureDevice::named(a.mic);
+    o.mic_channel = a.mic_channel;
+  } else if (a.mic_channel != 0) {
+    throw cli::UsageError("--mic-channel cannot take effect without --mic");
+  }
   run_participant(o);
 }
 
@@ -107,6 +116,10 @@ void add_participant_command(CLI::App& app) {
       ->check(cli::finite_in(0.1, 1.0))
       ->capture_default_str();
   cmd->add_option("--frames", args->frames, "end the session after this many frames")->check(cli::integer_in(1, 100000000));
+  cmd->add_option("--mic", args->mic,
+                  "the performer's own mic, live: a device's name (part of it) or index as `mesen audio-devices` lists it; "
+                  "without: their channel of --conversation");
+  cmd->add_option("--mic-channel", args->mic_channel, "the mic's input channel, from 0")->check(cli::integer_in(0, 63));
   cmd->add_flag("--validation", args->validation, "Vulkan validation on; any message fails the run (exit 1)");
   cli::examples(cmd, {"XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest) mesen participant --solo --frames 900",
                       "mesen participant --solo --performer alice --calibrate 5"});

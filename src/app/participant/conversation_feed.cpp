@@ -12,14 +12,25 @@ ConversationFeed::ConversationFeed(speech::AudioClip clip, show::ConversationSet
   spans_.resize(seats);
 }
 
+void ConversationFeed::set_live_seat(int seat, LiveRead read) {
+  live_seat_ = seat;
+  live_read_ = std::move(read);
+  live_hop_.assign(silence_.size(), 0.0f);
+}
+
 void ConversationFeed::advance_to(double time_s) {
   const size_t hop = size_t(driver_.hop_samples());
   const long due = static_cast<long>(std::floor(time_s / driver_.hop_s() + 1e-9));
   for (; hops_ < due; ++hops_) {
     const size_t start = size_t(hops_) * hop;
-    for (size_t k = 0; k < mics_.size(); ++k)
+    for (size_t k = 0; k < mics_.size(); ++k) {
+      if (int(k) == live_seat_) {
+        spans_[k] = live_read_(live_hop_) ? std::span<const float>(live_hop_) : std::span<const float>(silence_);
+        continue;
+      }
       spans_[k] = start + hop <= mics_[k].samples.size() ? std::span<const float>(mics_[k].samples).subspan(start, hop)
                                                          : std::span<const float>(silence_);
+    }
     driver_.push(spans_);
   }
 }

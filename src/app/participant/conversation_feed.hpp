@@ -4,6 +4,7 @@
 // seat, when its mic is the file's too, gets its gaze and mouth the same way.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,11 @@ class ConversationFeed {
   // clip: read_conversation's; one channel per seat of setup.
   ConversationFeed(speech::AudioClip clip, show::ConversationSetup setup);
 
+  // One seat's mic live instead of from the file: read fills one hop and says whether it could
+  // (false: that hop is silence, as a mic that is down or behind).
+  using LiveRead = std::function<bool(std::span<float>)>;
+  void set_live_seat(int seat, LiveRead read);
+
   // Pushes every whole hop that ends at or before time_s. Times must not go back.
   void advance_to(double time_s);
   double length_s() const { return clip_.length_s(); }
@@ -28,7 +34,9 @@ class ConversationFeed {
   speech::AudioClip clip_;
   std::vector<speech::AudioClip> mics_;
   show::ConversationDriver driver_;
-  std::vector<float> silence_;
+  std::vector<float> silence_, live_hop_;
+  int live_seat_ = -1;
+  LiveRead live_read_;
   std::vector<std::span<const float>> spans_;
   long hops_ = 0;
 };

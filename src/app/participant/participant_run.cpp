@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -63,6 +64,10 @@ struct Show {
   std::string last_status, last_prompt;
   double last_gpu_ms = -1.0;
   int session_number = 0;
+  speech::AudioCapture* mic = nullptr;  // the performer's live mic, if any
+  std::function<double()> wall_s;       // the mic's clock: seconds of real time since the start
+  std::optional<speech::SeatState> mic_state;
+  void watch_mic(double t_s);
 
   show::BodySetup body_setup(const show::Calibration& c) const {
     show::BodySetup setup;
@@ -121,6 +126,19 @@ void Show::calibrate_if_due(double t_s, const show::TrackingSample& sample, cons
     if (!step.prompt().empty()) fmt::print("t={:.2f} s: {}\n", t_s, step.prompt());
     last_prompt = step.prompt();
   }
+}
+
+void Show::watch_mic(double t_s) {
+  if (mic == nullptr) return;
+  mic->update(wall_s());
+  const speech::SeatStatus& status = mic->status(0);
+  if (mic_state == status.state) return;
+  mic_state = status.state;
+  if (status.state == speech::SeatState::Running)
+    fmt::print("t={:.2f} s: mic: seat {} from '{}' at {} Hz\n", t_s, seat_letter(options.seat), status.device, status.device_rate_hz);
+  else
+    fmt::print("t={:.2f} s: mic: seat {} silent ({}): {}\n", t_s, seat_letter(options.seat), speech::to_string(status.state),
+               status.message);
 }
 
 void Show::pose_seats(const show::TrackingSample& sample) {
@@ -261,6 +279,7 @@ SessionEnd Show::run_session() {
     controls.read(session.base_space(), time, controls_state);
     const show::TrackingSample sample = tracking_sample(t_s, head_pose, controls_state);
     calibrate_if_due(t_s, sample, controls_state, controls);
+    watch_mic(t_s);
     feed.advance_to(t_s);
     pose_seats(sample);
     if (body && body->status() != last_status) {
@@ -323,6 +342,22 @@ void run_participant(const ParticipantOptions& options) {
   speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
   const int rate_hz = clip.sample_rate_hz;
   ConversationFeed feed(std::move(clip), conversation_setup(models.set, models.avatars, seated, rate_hz, options.seed));
+  // The performer's own mic live: its hops read as the show's time goes; a mic that is missing
+  // or goes away leaves the seat silent and is tried again (the status line says so).
+  const Clock::time_point started = Clock::now();
+  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  std::unique_ptr<speech::AudioCapture> mic;
+  if (options.mic) {
+    speech::CaptureConfig config;
+    config.seats = {speech::SeatSource{*options.mic, options.mic_channel}};
+    config.rate_hz = rate_hz;
+    try {
+      mic = std::make_unique<speech::AudioCapture>(config, wall_s());
+    } catch (const speech::CaptureError& e) {
+      throw cli::UsageError(fmt::format("--mic {}: {}", options.mic->describe(), e.what()));
+    }
+    feed.set_live_seat(options.seat, [&mic](std::span<float> hop) { return mic->read(0, hop); });
+  }
 
   std::optional<show::Calibration> stored;
   std::filesystem::path calibration_file;
@@ -352,6 +387,10 @@ void run_participant(const ParticipantOptions& options) {
              runtime->has_vive_trackers() ? ", Vive trackers" : ", no tracker extension");
 
   Show show{options, *runtime, binding, models, seated, renderer, scene.avatars, feed, stored, calibration_file};
+  if (mic) {
+    show.mic = mic.get();
+    show.wall_s = wall_s;
+  }
   show.instances[1 + size_t(options.seat)].first_person = true;  // the performer's own, seen from inside
   stop_requested = false;
   const auto previous_int = std::signal(SIGINT, on_stop_signal);

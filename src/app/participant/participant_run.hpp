@@ -12,6 +12,7 @@
 
 #include "mesen/render/quality.hpp"
 #include "mesen/show/body_solver.hpp"
+#include "mesen/speech/capture.hpp"
 #include "mesen/xr/session.hpp"
 
 namespace mesen::app {
@@ -33,6 +34,9 @@ struct ParticipantOptions {
   xr::BaseSpace base = xr::BaseSpace::local;
   double resolution_scale = 1.0;            // of the runtime's recommended eye size
   std::optional<uint64_t> frames;           // ask the runtime to end the session after this many
+  // The performer's own mic live (PortAudio), instead of their channel of the conversation.
+  std::optional<speech::CaptureDevice> mic;
+  int mic_channel = 0;
 };
 
 // Runs until the runtime ends the session (or --frames, or Ctrl-C) and prints what it did.
