@@ -61,6 +61,17 @@ OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc, const E
   make_images(device, false);
 }
 
+OffscreenTarget::OffscreenTarget(Device& device, const TargetDesc& desc, const ExternalImage& output,
+                                 const ExternalDepth& depth_output)
+    : OffscreenTarget(device, desc, output) {
+  if (depth_output.image == VK_NULL_HANDLE)
+    throw std::runtime_error("offscreen target " + size_text(desc) + ": the external depth image is null");
+  depth_output_ = depth_output.image;
+  depth_final_layout_ = depth_output.final_layout;
+  keep_depth_ = true;
+  make_images(device, false);  // again, now keeping the depth (the colour view made above stays)
+}
+
 void OffscreenTarget::make_images(Device& device, bool own_output) {
   const TargetDesc& desc = desc_;
   const bool msaa = desc.samples != VK_SAMPLE_COUNT_1_BIT;
@@ -79,10 +90,19 @@ void OffscreenTarget::make_images(Device& device, bool own_output) {
                           {desc.width_px, desc.height_px, color_format, output_usage, VK_SAMPLE_COUNT_1_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, desc.layers},
                           "resolve target " + size_text(desc));
+  // A kept depth is copied out: from the depth itself, or from its single-sample resolve.
+  const VkImageUsageFlags depth_usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                        (keep_depth_ && !msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u);
   depth_ = make_image(device,
-                      {desc.width_px, desc.height_px, depth_format, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                       desc.samples, VK_IMAGE_ASPECT_DEPTH_BIT, desc.layers},
+                      {desc.width_px, desc.height_px, depth_format, depth_usage, desc.samples, VK_IMAGE_ASPECT_DEPTH_BIT,
+                       desc.layers},
                       "depth target " + size_text(desc));
+  if (keep_depth_ && msaa)
+    depth_resolve_ = make_image(device,
+                                {desc.width_px, desc.height_px, depth_format,
+                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                 VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_DEPTH_BIT, desc.layers},
+                                "depth resolve target " + size_text(desc));
   if (own_output) {
     const Image& out = resolve_ ? *resolve_ : *color_;
     output_image_ = out.get();
@@ -90,8 +110,35 @@ void OffscreenTarget::make_images(Device& device, bool own_output) {
   }
   // Made up front, not on first use while a frame is recorded: a stereo target drawn layer by
   // layer (renderer.hpp, StereoMode) draws each layer here first.
-  if (desc.layers > 1)
+  if (desc.layers > 1) {
     layer_scratch_ = std::make_unique<OffscreenTarget>(device, TargetDesc{desc.width_px, desc.height_px, desc.samples, 1});
+    if (keep_depth_) {
+      layer_scratch_->keep_depth_ = true;
+      layer_scratch_->make_images(device, true);
+    }
+  }
+}
+
+void OffscreenTarget::copy_depth_out(VkCommandBuffer commands, VkImage from, uint32_t from_layer, uint32_t to_layer,
+                                     uint32_t count) const {
+  // The depth writes (and a depth resolve's, which run as the colour output's) before the copy.
+  record_barrier(commands, image_barrier(from, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                         {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                                         {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}, from_layer, count));
+  record_barrier(commands, image_barrier(depth_output_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT},
+                                         {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT}, to_layer, count));
+  VkImageCopy region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, from_layer, count};
+  region.dstSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, to_layer, count};
+  region.extent = {desc_.width_px, desc_.height_px, 1};
+  vkCmdCopyImage(commands, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth_output_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &region);
+  record_barrier(commands, image_barrier(depth_output_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                         depth_final_layout_, {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                                         {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT}, to_layer, count));
 }
 
 void OffscreenTarget::begin_rendering_layer(VkCommandBuffer commands, const glm::vec4& clear_linear,
@@ -102,6 +149,7 @@ void OffscreenTarget::begin_rendering_layer(VkCommandBuffer commands, const glm:
 
 void OffscreenTarget::end_rendering_layer(VkCommandBuffer commands, uint32_t layer) const {
   layer_scratch_->end_rendering(commands);  // its output now TRANSFER_SRC, writes visible to transfers
+  if (depth_output_ != VK_NULL_HANDLE) copy_depth_out(commands, layer_scratch_->kept_depth(), 0, layer, 1);
   // The layer's earlier contents are replaced whole: wait for transfers that read it (readback).
   record_barrier(commands, image_barrier(output_image(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT},
@@ -125,7 +173,7 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   const uint32_t layer_count = desc_.layers;
   // Contents from earlier frames are discarded (UNDEFINED) and cleared; wait for the transfers
   // that read the last frame's output (write after read) and the last depth writes.
-  VkImageMemoryBarrier2 barriers[3];
+  VkImageMemoryBarrier2 barriers[4];
   uint32_t count = 0;
   // The image drawn into (multisampled, or the output itself) and, with MSAA, the output resolved into.
   const VkImage drawn = color_ ? color_->get() : output_image_;
@@ -140,11 +188,17 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   }
   const VkPipelineStageFlags2 depth_tests =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  barriers[count++] = image_barrier(
-      depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-      {depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
-      {depth_tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
-      first_layer, layer_count);
+  // (A kept depth was read by the last frame's copy out: transfers too.)
+  for (const VkImage image : {depth_.get(), depth_resolve_ ? depth_resolve_->get() : VK_NULL_HANDLE}) {
+    if (image == VK_NULL_HANDLE) continue;
+    barriers[count++] = image_barrier(
+        image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+        {depth_tests | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+        {depth_tests | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+        first_layer, layer_count);
+  }
   record_barriers(commands, barriers, count);
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -164,8 +218,14 @@ void OffscreenTarget::begin_rendering(VkCommandBuffer commands, const glm::vec4&
   depth.imageView = depth_.view.get();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  // Kept: stored single-sample, or resolved (sample 0, which every device supports) with MSAA.
+  depth.storeOp = keep_depth_ && !msaa ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
+  if (depth_resolve_) {
+    depth.resolveMode = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+    depth.resolveImageView = depth_resolve_->view.get();
+    depth.resolveImageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  }
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, {desc_.width_px, desc_.height_px}};
   rendering.layerCount = 1;          // used only without multiview
@@ -191,6 +251,7 @@ void OffscreenTarget::end_rendering(VkCommandBuffer commands) const {
                                          {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
                                          after, first_layer, layer_count));
+  if (depth_output_ != VK_NULL_HANDLE) copy_depth_out(commands, kept_depth(), first_layer, first_layer, layer_count);
 }
 
 void record_output_copy(VkCommandBuffer commands, const OffscreenTarget& target, uint32_t layer, VkBuffer buffer,

@@ -137,8 +137,9 @@ XrResult Session::locate_views(XrTime time, EyeViews& out) const {
 }
 
 XrResult Session::end_frame(XrTime time, XrEnvironmentBlendMode blend, const EyeViews* views, XrSwapchain swapchain,
-                            XrExtent2Di eye_size) {
+                            XrExtent2Di eye_size, const DepthRange& depth) {
   std::array<XrCompositionLayerProjectionView, 2> projection_views{};
+  std::array<XrCompositionLayerDepthInfoKHR, 2> depth_infos{};
   XrCompositionLayerProjection layer{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
   const XrCompositionLayerBaseHeader* layers[1] = {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
   XrFrameEndInfo info{XR_TYPE_FRAME_END_INFO};
@@ -153,6 +154,17 @@ XrResult Session::end_frame(XrTime time, XrEnvironmentBlendMode blend, const Eye
       v.subImage.swapchain = swapchain;
       v.subImage.imageRect = {{0, 0}, eye_size};
       v.subImage.imageArrayIndex = i;
+      if (depth.swapchain != XR_NULL_HANDLE) {
+        XrCompositionLayerDepthInfoKHR& d = depth_infos[i];
+        d = {XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR};
+        d.subImage = v.subImage;
+        d.subImage.swapchain = depth.swapchain;
+        d.minDepth = 0.0f;
+        d.maxDepth = 1.0f;
+        d.nearZ = depth.near_m;
+        d.farZ = depth.far_m;
+        v.next = &d;
+      }
     }
     layer.space = base_space_;
     layer.viewCount = 2;

@@ -21,26 +21,33 @@ std::string format_list(std::span<const int64_t> formats) {
                        : f == VK_FORMAT_B8G8R8A8_SRGB ? "B8G8R8A8_SRGB"
                        : f == VK_FORMAT_R8G8B8A8_UNORM ? "R8G8B8A8_UNORM"
                        : f == VK_FORMAT_B8G8R8A8_UNORM ? "B8G8R8A8_UNORM"
+                       : f == VK_FORMAT_D32_SFLOAT   ? "D32_SFLOAT"
+                       : f == VK_FORMAT_D16_UNORM    ? "D16_UNORM"
                                                        : nullptr;
     out += (out.empty() ? "" : ", ") + (name != nullptr ? std::string(name) : std::to_string(f));
   }
   return out.empty() ? "none" : out;
 }
 
-StereoSwapchain::StereoSwapchain(XrSession session, uint32_t eye_width_px, uint32_t eye_height_px)
+StereoSwapchain::StereoSwapchain(XrSession session, uint32_t eye_width_px, uint32_t eye_height_px, SwapchainKind kind)
     : width_px_(eye_width_px), height_px_(eye_height_px) {
   uint32_t count = 0;
   check(xrEnumerateSwapchainFormats(session, 0, &count, nullptr), "xrEnumerateSwapchainFormats");
   std::vector<int64_t> formats(count);
   check(xrEnumerateSwapchainFormats(session, count, &count, formats.data()), "xrEnumerateSwapchainFormats");
-  const int64_t format = choose_color_format(formats);
+  const bool depth = kind == SwapchainKind::depth;
+  const auto d32 = std::find(formats.begin(), formats.end(), int64_t(VK_FORMAT_D32_SFLOAT));
+  const int64_t format = depth ? (d32 == formats.end() ? -1 : *d32) : choose_color_format(formats);
   if (format < 0)
-    throw std::runtime_error("the OpenXR runtime offers no R8G8B8A8_SRGB swapchain, the renderer's colour format (it offers " +
+    throw std::runtime_error(std::string("the OpenXR runtime offers no ") + (depth ? "D32_SFLOAT" : "R8G8B8A8_SRGB") +
+                             " swapchain, the renderer's " + (depth ? "depth" : "colour") + " format (it offers " +
                              format_list(formats) + ")");
   XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-  // Copies both ways: readback, and stereo drawn layer by layer where multiview is not trusted.
-  info.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT |
-                    XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT;
+  // Colour: copies both ways (readback, and stereo drawn layer by layer where multiview is not
+  // trusted); depth: the renderer's depth copied in.
+  info.usageFlags = depth ? XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT
+                          : XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_SRC_BIT |
+                                XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT;
   info.format = format;
   info.sampleCount = 1;
   info.width = eye_width_px;

@@ -280,8 +280,9 @@ set_tests_properties(cli.interrupt_leaves_no_partial_trace PROPERTIES LABELS cli
 
 # `mesen participant` on the simulated headset through the stock loader (label client): the
 # performer's view captured and checked against where the poses put things.
+find_package(PNG REQUIRED)
 add_executable(participant_client_tests participant_view_test.cpp participant_faults_test.cpp participant_run.cpp)
-target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender fmt::fmt mesen_warnings)
+target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender fmt::fmt PNG::PNG mesen_warnings)
 target_compile_definitions(participant_client_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\""
                                                             "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
 add_dependencies(participant_client_tests mesen mesen_simxr)

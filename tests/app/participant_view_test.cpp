@@ -11,6 +11,8 @@
 #include <fstream>
 #include <regex>
 
+#include <png.h>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -67,6 +69,7 @@ keyframes = [
 
 struct Frames {
   ParticipantRun run;
+  std::filesystem::path dir;
   std::array<render::RgbaImage, 4> images;  // frames 20, 40, 60, 80
 };
 
@@ -76,7 +79,10 @@ Frames run_view(const std::string& name, const std::vector<std::string>& extra_a
   std::vector<std::string> args = {"participant", "--solo", "--frames", "80", "--validation"};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   Frames f;
-  f.run = run_mesen(args, simulated_headset(dir / "scenario.toml", dir));
+  auto env = simulated_headset(dir / "scenario.toml", dir);
+  env["MESEN_SIMXR_CAPTURE_DEPTH"] = "1";  // the depth layer the participant submits, beside each frame
+  f.run = run_mesen(args, env);
+  f.dir = dir;
   for (int i = 0; i < 4; ++i) {
     const std::filesystem::path png = dir / ("frame_0000" + std::to_string(20 * (i + 1)) + ".png");
     if (std::filesystem::exists(png)) f.images[size_t(i)] = render::read_png(png.string());
@@ -116,7 +122,9 @@ glm::dvec3 local_from_stage(const glm::dvec3& p) { return p - glm::dvec3(0.0, kH
 
 // The pixel of a world point in one eye (0 left, 1 right) of the side-by-side capture, for a
 // head turned by yaw and pitch (degrees, the simulated stage's: yaw left, pitch up).
-glm::dvec2 pixel_of(const glm::dvec3& world_m, int eye, double yaw_deg, double pitch_deg) {
+// Where a world point lands in an eye: x, y in pixels of the side-by-side capture, and its depth
+// as the renderer writes it (0 at the near plane, 1 at the far one).
+glm::dvec3 project(const glm::dvec3& world_m, int eye, double yaw_deg, double pitch_deg) {
   const glm::dquat head = glm::angleAxis(yaw_deg * kPi / 180.0, glm::dvec3(0, 1, 0)) *
                           glm::angleAxis(pitch_deg * kPi / 180.0, glm::dvec3(1, 0, 0));
   const glm::dvec3 eye_local = head * glm::dvec3(eye == 0 ? -0.0315 : 0.0315, 0.0, 0.0);
@@ -127,8 +135,29 @@ glm::dvec2 pixel_of(const glm::dvec3& world_m, int eye, double yaw_deg, double p
   const float half_h = float(std::atan(double(kEyeWidthPx) / double(kEyeHeightPx)));
   const render::Fov fov{-half_h, half_h, float(kPi / 4), -float(kPi / 4)};
   const glm::vec4 clip = render::clip_from_view(fov, 0.05f, 100.0f) * render::view_from_world(pose) * glm::vec4(glm::vec3(world_m), 1.0f);
-  const glm::dvec2 ndc = glm::dvec2(clip.x, clip.y) / double(clip.w);
-  return {(ndc.x * 0.5 + 0.5) * kEyeWidthPx + eye * kEyeWidthPx, (ndc.y * 0.5 + 0.5) * kEyeHeightPx};
+  const glm::dvec3 ndc = glm::dvec3(clip) / double(clip.w);
+  return {(ndc.x * 0.5 + 0.5) * kEyeWidthPx + eye * kEyeWidthPx, (ndc.y * 0.5 + 0.5) * kEyeHeightPx, ndc.z};
+}
+
+glm::dvec2 pixel_of(const glm::dvec3& world_m, int eye, double yaw_deg, double pitch_deg) {
+  return glm::dvec2(project(world_m, eye, yaw_deg, pitch_deg));
+}
+
+// A 16-bit grey PNG (simxr's depth capture: depth 0…1 as 0…65535), value for value.
+std::vector<uint16_t> read_grey16(const std::filesystem::path& path, uint32_t& width, uint32_t& height) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  std::vector<uint16_t> grey;
+  if (png_image_begin_read_from_file(&image, path.c_str()) == 0) {
+    ADD_FAILURE() << path << ": " << image.message;
+    return grey;
+  }
+  image.format = PNG_FORMAT_LINEAR_Y;
+  width = image.width;
+  height = image.height;
+  grey.resize(size_t{width} * height);
+  if (png_image_finish_read(&image, nullptr, grey.data(), 0, nullptr) == 0) ADD_FAILURE() << image.message;
+  return grey;
 }
 
 glm::dvec3 bone_world(size_t seat, HumanoidBone bone, const avatar::AvatarPose& pose) {
@@ -190,6 +219,27 @@ TEST(ParticipantView, TheOtherAvatarsHeadIsWhereItsHeadBoneProjects) {
       EXPECT_LE(difference(both_avatars().images[0], own_avatar_alone().images[0], int(p.x), int(p.y)), 12)
           << "beside the head, eye " << eye << " at " << p.x << ", " << p.y;
     }
+  }
+}
+
+// XR_KHR_composition_layer_depth: the depth submitted with the frame puts the other avatar's face
+// between its head bone and 15 cm nearer (the face is in front of the bone), in both eyes.
+TEST(ParticipantView, TheSubmittedDepthHoldsTheOtherAvatarsDistance) {
+  uint32_t width = 0, height = 0;
+  const std::vector<uint16_t> depth = read_grey16(both_avatars().dir / "depth_000020.png", width, height);
+  ASSERT_EQ(width, 2 * kEyeWidthPx);
+  ASSERT_EQ(height, kEyeHeightPx);
+  const std::vector<avatar::AvatarPose> seated = seated_poses(world().models, {});
+  const glm::dvec3 head_m = bone_world(1, HumanoidBone::head, seated[1]);
+  for (int eye = 0; eye < 2; ++eye) {
+    const glm::dvec3 bone = project(head_m, eye, 0.0, 0.0);
+    const glm::dvec3 eye_m = glm::dvec3(world().body.world_from_stage() * glm::dvec4(eye == 0 ? -0.0315 : 0.0315, 0, 0, 1));
+    const glm::dvec3 nearer = project(head_m + 0.15 * glm::normalize(eye_m - head_m), eye, 0.0, 0.0);
+    const double measured = depth[size_t(std::lround(bone.y)) * width + size_t(std::lround(bone.x))] / 65535.0;
+    EXPECT_GE(measured, nearer.z - 1e-4) << "eye " << eye;
+    EXPECT_LE(measured, bone.z + 1e-4) << "eye " << eye;
+    // The set behind the head is farther: the depth is the avatar's, not the clear value.
+    EXPECT_LT(measured, 0.9999) << "eye " << eye;
   }
 }
 

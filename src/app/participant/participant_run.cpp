@@ -170,12 +170,35 @@ SessionEnd Show::run_session() {
   xr::Session session(runtime, binding, options.base);
   xr::Controls controls(runtime, session.handle());
   for (const std::string& w : controls.warnings()) fmt::print("warning: {}\n", w);
-  std::optional<xr::StereoSwapchain> swapchain;
-  std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
+  std::optional<xr::StereoSwapchain> swapchain, depth_swapchain;  // depth: XR_KHR_composition_layer_depth
+  // [colour image][depth image]: the colour and depth images are acquired independently.
+  std::vector<std::vector<std::unique_ptr<render::OffscreenTarget>>> targets;
   const auto drop_swapchain = [&] {
     renderer.finish();  // nothing of ours still draws into the runtime's images
     targets.clear();
+    depth_swapchain.reset();
     swapchain.reset();
+  };
+  render::TargetDesc target_desc;
+  const auto make_swapchains = [&](uint32_t width_px, uint32_t height_px, VkSampleCountFlagBits samples) {
+    swapchain.emplace(session.handle(), width_px, height_px);
+    if (runtime.has_depth_layers()) depth_swapchain.emplace(session.handle(), width_px, height_px, xr::SwapchainKind::depth);
+    target_desc = {width_px, height_px, samples, 2};
+    targets.clear();
+    targets.resize(swapchain->images().size());
+    for (auto& row : targets) row.resize(depth_swapchain ? depth_swapchain->images().size() : 1);
+  };
+  // The target for a pair of images, made the first time the pair comes up (runtimes hand the
+  // two swapchains' images out in step, so there are as many as images, not their product).
+  const auto target_for = [&](uint32_t index, uint32_t depth_index) -> const render::OffscreenTarget& {
+    std::unique_ptr<render::OffscreenTarget>& t = targets[index][depth_index];
+    if (!t) {
+      const render::ExternalImage colour{swapchain->images()[index]};
+      t = depth_swapchain ? std::make_unique<render::OffscreenTarget>(binding.device(), target_desc, colour,
+                                                                      render::ExternalDepth{depth_swapchain->images()[depth_index]})
+                          : std::make_unique<render::OffscreenTarget>(binding.device(), target_desc, colour);
+    }
+    return *t;
   };
   const render::QualitySettings quality = render::quality_settings(renderer.quality());
   const xr::EyeView& eye = runtime.eye_views()[0];
@@ -203,12 +226,7 @@ SessionEnd Show::run_session() {
       switch (xr::action_for(state)) {
         case xr::SessionAction::begin:
           xr::check(session.begin(), "xrBeginSession");
-          if (!swapchain) {
-            swapchain.emplace(session.handle(), width_px, height_px);
-            for (const VkImage image : swapchain->images())
-              targets.push_back(std::make_unique<render::OffscreenTarget>(
-                  binding.device(), render::TargetDesc{width_px, height_px, quality.samples, 2}, render::ExternalImage{image}));
-          }
+          if (!swapchain) make_swapchains(width_px, height_px, quality.samples);
           break;
         case xr::SessionAction::end:
           drop_swapchain();
@@ -288,21 +306,29 @@ SessionEnd Show::run_session() {
     }
 
     bool drawn = false;
+    xr::DepthRange depth_range;
     const bool located = XR_SUCCEEDED(session.locate_views(time, views)) && views.orientation_valid;
     if (frame.shouldRender && located && swapchain && body) {
-      uint32_t index = 0;
+      uint32_t index = 0, depth_index = 0;
       {
         const std::lock_guard lock(queue);
         r = swapchain->acquire(index, kImageWaitNs);
+        if (r == XR_SUCCESS && depth_swapchain) {
+          r = depth_swapchain->acquire(depth_index, kImageWaitNs);
+          if (r != XR_SUCCESS) swapchain->release();  // this frame goes without layers
+        }
       }
       if (r == XR_SUCCESS) {
         if (!renderer.set_avatars(instances)) fmt::print("frame: {}\n", renderer.last_error());
         renderer.set_pass_timing(!binding.device().is_software() || stats.frames() % 30 == 0);
-        const VkResult drew = renderer.render_stereo(eye_view(views.views[0], body->world_from_stage(), 0),
-                                                     eye_view(views.views[1], body->world_from_stage(), 1), *targets[index]);
+        const render::View left = eye_view(views.views[0], body->world_from_stage(), 0);
+        const VkResult drew = renderer.render_stereo(left, eye_view(views.views[1], body->world_from_stage(), 1),
+                                                     target_for(index, depth_index));
+        depth_range = {depth_swapchain ? depth_swapchain->handle() : XR_NULL_HANDLE, left.near_m, left.far_m};
         {
           const std::lock_guard lock(queue);
           swapchain->release();
+          if (depth_swapchain) depth_swapchain->release();
         }
         drawn = drew == VK_SUCCESS;
         if (!drawn) fmt::print("t={:.2f} s: frame not drawn: {}\n", t_s, renderer.last_error());
@@ -313,7 +339,7 @@ SessionEnd Show::run_session() {
     {
       const std::lock_guard lock(queue);
       r = session.end_frame(time, runtime.blend_mode(), drawn ? &views : nullptr, drawn ? swapchain->handle() : XR_NULL_HANDLE,
-                            {int32_t(width_px), int32_t(height_px)});
+                            {int32_t(width_px), int32_t(height_px)}, depth_range);
     }
     if (XR_FAILED(r) && r != XR_ERROR_SESSION_LOST) fmt::print("t={:.2f} s: {}\n", t_s, xr::describe("xrEndFrame", r));
     // Timestamps cost a CPU rasteriser a flush per pass: there, every 30th frame is timed.

@@ -37,6 +37,16 @@ struct ExternalImage {
   VkImageLayout final_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
 };
 
+// A depth image the target's depth goes to as well (an OpenXR depth swapchain image for
+// XR_KHR_composition_layer_depth): D32_SFLOAT, TargetDesc::layers layers, made for depth attachment
+// and TRANSFER_DST. After each frame it holds the frame's depth (0 at near_m … 1 at far_m, single
+// sample: with MSAA sample 0), in final_layout. It must outlive the target.
+struct ExternalDepth {
+  VkImage image = VK_NULL_HANDLE;
+  // OpenXR wants Vulkan depth swapchain images released in DEPTH_STENCIL_ATTACHMENT_OPTIMAL.
+  VkImageLayout final_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+};
+
 class OffscreenTarget {
  public:
   static constexpr VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
@@ -47,6 +57,8 @@ class OffscreenTarget {
   // Renders into `output` (and, with MSAA, resolves into it); the same checks, and a null image
   // is refused.
   OffscreenTarget(Device& device, const TargetDesc& desc, const ExternalImage& output);
+  // And the depth copied to depth_output at the end of each frame (a null image is refused).
+  OffscreenTarget(Device& device, const TargetDesc& desc, const ExternalImage& output, const ExternalDepth& depth_output);
 
   const TargetDesc& desc() const { return desc_; }
   // The views a pipeline drawing here must name (VkPipelineRenderingCreateInfo::viewMask): 0
@@ -74,6 +86,9 @@ class OffscreenTarget {
 
  private:
   void make_images(Device& device, bool own_output);
+  VkImage kept_depth() const { return depth_resolve_ ? depth_resolve_->get() : depth_.get(); }
+  // Copies layers of the kept depth (after end_rendering) into depth_output_, left in its final layout.
+  void copy_depth_out(VkCommandBuffer commands, VkImage from, uint32_t from_layer, uint32_t to_layer, uint32_t count) const;
 
   TargetDesc desc_;
   std::optional<Image> color_;    // rendered into: multisampled when desc_.samples > 1; none when
@@ -85,6 +100,12 @@ class OffscreenTarget {
   VkImageView output_view_ = VK_NULL_HANDLE;
   VkImageLayout final_layout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   std::unique_ptr<OffscreenTarget> layer_scratch_;  // one layer, for begin_rendering_layer (stereo only)
+  // The depth is stored (and, with MSAA, resolved into depth_resolve_) for an external depth
+  // output, or for the stereo target whose layer scratch this is.
+  bool keep_depth_ = false;
+  std::optional<Image> depth_resolve_;
+  VkImage depth_output_ = VK_NULL_HANDLE;
+  VkImageLayout depth_final_layout_ = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
 };
 
 // Copies the output to the host (after the frames that drew it have finished), from and back to

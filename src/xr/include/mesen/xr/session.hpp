@@ -37,6 +37,12 @@ struct Events {
   int visibility_mask_changes = 0;
 };
 
+// The depth submitted with a frame (XR_KHR_composition_layer_depth), or none (a null swapchain).
+struct DepthRange {
+  XrSwapchain swapchain = XR_NULL_HANDLE;
+  float near_m = 0.05f, far_m = 100.0f;
+};
+
 struct EyeViews {
   std::array<XrView, 2> views{};
   bool position_valid = false, orientation_valid = false;
@@ -67,9 +73,10 @@ class Session {
   XrResult begin_frame();
   XrResult locate_views(XrTime time, EyeViews& out) const;
   // One projection layer of both eyes from one 2-layer swapchain (sub image i: array index i),
-  // or no layer at all when swapchain is null (shouldRender false, a frame not drawn).
+  // or no layer at all when swapchain is null (shouldRender false, a frame not drawn). With a
+  // depth swapchain, each view's XrCompositionLayerDepthInfoKHR (depth 0 at near_m … 1 at far_m).
   XrResult end_frame(XrTime time, XrEnvironmentBlendMode blend, const EyeViews* views, XrSwapchain swapchain,
-                     XrExtent2Di eye_size);
+                     XrExtent2Di eye_size, const DepthRange& depth = {});
 
  private:
   const Runtime& runtime_;

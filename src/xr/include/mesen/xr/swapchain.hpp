@@ -1,6 +1,8 @@
-// The headset's colour swapchain for both eyes: one image array of two layers (left eye layer 0),
-// R8G8B8A8_SRGB (the renderer's colour format, and sRGB as the compositor expects it first), made
-// for colour attachment and copies; its Vulkan images, and acquire → wait → release per frame.
+// The headset's swapchains for both eyes, each one image array of two layers (left eye layer 0):
+// colour in R8G8B8A8_SRGB (the renderer's colour format, and sRGB as the compositor expects it
+// first), made for colour attachment and copies; depth (XR_KHR_composition_layer_depth) in
+// D32_SFLOAT, the renderer's depth, made for depth attachment and copies in. Their Vulkan images,
+// and acquire → wait → release per frame.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -19,11 +21,13 @@ int64_t choose_color_format(std::span<const int64_t> formats);
 // "R8G8B8A8_SRGB, B8G8R8A8_SRGB, 43": for the message when none will do.
 std::string format_list(std::span<const int64_t> formats);
 
+enum class SwapchainKind { color, depth };
+
 class StereoSwapchain {
  public:
-  // Throws std::runtime_error naming what the runtime offers when it has no R8G8B8A8_SRGB, and
+  // Throws std::runtime_error naming what the runtime offers when it has not the format, and
   // XrCallError for a failing call.
-  StereoSwapchain(XrSession session, uint32_t eye_width_px, uint32_t eye_height_px);
+  StereoSwapchain(XrSession session, uint32_t eye_width_px, uint32_t eye_height_px, SwapchainKind kind = SwapchainKind::color);
   ~StereoSwapchain();
   StereoSwapchain(const StereoSwapchain&) = delete;
   StereoSwapchain& operator=(const StereoSwapchain&) = delete;
