@@ -39,6 +39,7 @@ target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warni
 # The performer's client: OpenXR session, body, the other seats, the stereo view.
 add_library(mesen_participant
   participant/conversation_feed.cpp
+  participant/other_seats.cpp
   participant/calibration_step.cpp
   participant/frame_stats.cpp
   participant/xr_poses.cpp

@@ -15,6 +15,7 @@ add_library(mesen_show
   tracked_pose.cpp
   body_solver.cpp
   calibration.cpp
+  idle_motion.cpp
 )
 target_include_directories(mesen_show PUBLIC include)
 target_link_libraries(mesen_show PUBLIC mesen_avatar mesen_gaze mesen_speech glm::glm PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::TOMLPLUSPLUS mesen_warnings)

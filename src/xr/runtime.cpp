@@ -35,16 +35,18 @@ Runtime::Runtime(const RuntimeOptions& options) {
   const std::vector<std::string> offered = runtime_extensions();
   const auto has = [&](const char* name) { return std::find(offered.begin(), offered.end(), name) != offered.end(); };
   std::vector<const char*> enabled;
-  if (has(XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME)) {
+  const bool want2 = options.vulkan != VulkanExtension::enable1, want1 = options.vulkan != VulkanExtension::enable2;
+  if (want2 && has(XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME)) {
     vulkan_ = VulkanExtension::enable2;
     enabled.push_back(XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME);
-  } else if (has(XR_KHR_VULKAN_ENABLE_EXTENSION_NAME)) {
+  } else if (want1 && has(XR_KHR_VULKAN_ENABLE_EXTENSION_NAME)) {
     vulkan_ = VulkanExtension::enable1;
     enabled.push_back(XR_KHR_VULKAN_ENABLE_EXTENSION_NAME);
   } else {
-    throw MissingRuntime(
-        "the OpenXR runtime offers neither XR_KHR_vulkan_enable2 nor XR_KHR_vulkan_enable, and mesen draws with Vulkan: " +
-        std::string(kWhatToDo));
+    const std::string missing = !options.vulkan ? "neither XR_KHR_vulkan_enable2 nor XR_KHR_vulkan_enable"
+                                : want2         ? "no XR_KHR_vulkan_enable2"
+                                                : "no XR_KHR_vulkan_enable";
+    throw MissingRuntime("the OpenXR runtime offers " + missing + ", and mesen draws with Vulkan: " + std::string(kWhatToDo));
   }
   depth_layers_ = has(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
   vive_trackers_ = has(XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME);

@@ -299,3 +299,10 @@ mesen_cli_test(participant_missing_mic OK ${MESEN} participant --solo --frames 2
                MATCH "mic: seat a silent \\(no device\\): .*no_such_mic.*frames: 19 drawn of 20")
 set_tests_properties(cli.participant_live_mic cli.participant_missing_mic PROPERTIES ENVIRONMENT
   "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST};ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${CMAKE_CURRENT_SOURCE_DIR}/../data/capture.asoundrc;HOME=${CMAKE_CURRENT_BINARY_DIR}")
+mesen_cli_test(participant_vulkan_enable1 OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --xr-vulkan enable1 --validation
+               MATCH "through XR_KHR_vulkan_enable,.*frames: 19 drawn of 20.*Vulkan validation: 0 messages")
+mesen_cli_test(participant_eye_gaze OK ${MESEN} participant --solo --frames 20 --validation
+               MATCH ", eye gaze\n.*frames: 19 drawn of 20.*Vulkan validation: 0 messages")
+set_tests_properties(cli.participant_vulkan_enable1 PROPERTIES ENVIRONMENT "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST}")
+set_tests_properties(cli.participant_eye_gaze PROPERTIES ENVIRONMENT
+  "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST};MESEN_SIMXR_SCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/../data/participant_eye_gaze.toml")

@@ -13,6 +13,7 @@
 
 #include "mesen/avatar/load.hpp"
 #include "mesen/show/body_solver.hpp"
+#include "mesen/show/idle_motion.hpp"
 
 namespace mesen::show {
 namespace {
@@ -292,6 +293,39 @@ TEST(Calibration, BadFilesAndNamesAreRefusedByName) {
   }
   std::filesystem::remove(file);
   EXPECT_THROW(calibrate(TrackingSample{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mesen::show
+
+namespace mesen::show {
+namespace {
+
+TEST(IdleMotion, BreathesAndSwaysWithinItsBounds) {
+  double largest_deg = 0.0;
+  glm::quat first{1, 0, 0, 0};
+  bool moved = false;
+  for (double t = 0.0; t < 30.0; t += 0.05) {
+    avatar::AvatarPose pose;
+    add_idle_motion(pose, t, 0.3);
+    ASSERT_TRUE(pose.bone_rotations[size_t(avatar::HumanoidBone::spine)].has_value());
+    const glm::quat q = *pose.bone_rotations[size_t(avatar::HumanoidBone::spine)] *
+                        *pose.bone_rotations[size_t(avatar::HumanoidBone::chest)];
+    const double deg = 2.0 * std::acos(std::min(1.0f, std::abs(q.w))) * 180.0 / kPi;
+    largest_deg = std::max(largest_deg, deg);
+    if (t == 0.0) first = q;
+    moved = moved || std::abs(glm::dot(q, first)) < 0.99999f;
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_LT(largest_deg, 3.5);  // ±1.2° breath, ±1.5° yaw, ±0.8° roll, combined
+  EXPECT_GT(largest_deg, 1.0);
+  // The same time and phase, the same pose (deterministic); another phase, another pose.
+  avatar::AvatarPose a, b, c;
+  add_idle_motion(a, 7.0, 0.3);
+  add_idle_motion(b, 7.0, 0.3);
+  add_idle_motion(c, 7.0, 1.3);
+  EXPECT_EQ(*a.bone_rotations[size_t(avatar::HumanoidBone::spine)], *b.bone_rotations[size_t(avatar::HumanoidBone::spine)]);
+  EXPECT_NE(*a.bone_rotations[size_t(avatar::HumanoidBone::spine)], *c.bone_rotations[size_t(avatar::HumanoidBone::spine)]);
 }
 
 }  // namespace

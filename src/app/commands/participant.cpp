@@ -34,6 +34,7 @@ struct Args {
   std::optional<uint64_t> frames;
   std::string mic;
   int mic_channel = 0;
+  std::string xr_vulkan;
 };
 
 std::filesystem::path config_home() {
@@ -70,6 +71,9 @@ void run(const Args& a) {
   o.base = a.space == "stage" ? xr::BaseSpace::stage : xr::BaseSpace::local;
   o.resolution_scale = a.resolution_scale;
   o.frames = a.frames;
+  if (a.xr_vulkan == "enable2") o.xr_vulkan = xr::VulkanExtension::enable2;
+  else if (a.xr_vulkan == "enable1") o.xr_vulkan = xr::VulkanExtension::enable1;
+  else if (!a.xr_vulkan.empty()) throw cli::UsageError("--xr-vulkan '" + a.xr_vulkan + "': expected enable2 or enable1");
   if (!a.mic.empty()) {
     const bool index = a.mic.find_first_not_of("0123456789") == std::string::npos;
     o.mic = index ? speech::CaptureDevice::at_index(std::stoi(a.mic)) : speech::CaptureDevice::named(a.mic);
@@ -120,6 +124,8 @@ void add_participant_command(CLI::App& app) {
                   "the performer's own mic, live: a device's name (part of it) or index as `mesen audio-devices` lists it; "
                   "without: their channel of --conversation");
   cmd->add_option("--mic-channel", args->mic_channel, "the mic's input channel, from 0")->check(cli::integer_in(0, 63));
+  cmd->add_option("--xr-vulkan", args->xr_vulkan,
+                  "enable2 (XR_KHR_vulkan_enable2) or enable1 (XR_KHR_vulkan_enable); default: enable2 where offered");
   cmd->add_flag("--validation", args->validation, "Vulkan validation on; any message fails the run (exit 1)");
   cli::examples(cmd, {"XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest) mesen participant --solo --frames 900",
                       "mesen participant --solo --performer alice --calibrate 5"});

@@ -21,6 +21,7 @@
 #include "participant/calibration_step.hpp"
 #include "participant/conversation_feed.hpp"
 #include "participant/frame_stats.hpp"
+#include "participant/other_seats.hpp"
 #include "participant/xr_poses.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
@@ -55,6 +56,8 @@ struct Show {
   render::Renderer& renderer;
   std::vector<render::AvatarInstance> instances;  // 0: the set; 1 + k: seat k
   ConversationFeed& feed;
+  OtherSeats& others;  // the seats but the performer's
+  std::vector<avatar::AvatarPose*> seat_poses;  // instances' poses by seat
   std::optional<show::Calibration> stored;  // the performer's, from their file
   std::filesystem::path calibration_file;
   std::optional<show::BodySolver> body;
@@ -143,25 +146,16 @@ void Show::watch_mic(double t_s) {
 
 void Show::pose_seats(const show::TrackingSample& sample) {
   const auto& driver = feed.driver();
-  const int own = options.seat;
-  for (size_t k = 0; k < models.avatars.size(); ++k) {
-    avatar::AvatarPose& pose = instances[1 + k].pose;
-    const gaze::GazeOutput* gaze = feed.started() ? &driver.gaze()[k] : nullptr;
-    if (int(k) == own && body) {
-      pose.bone_rotations = {};
-      pose.expression_weights.clear();
-      pose.look.reset();
-      body->solve(sample, gaze, pose);
-    } else {
-      // Another seat: seated, its head, eyes and lids from the conversation's gaze.
-      pose.bone_rotations = seated[k].bone_rotations;
-      pose.world_from_model = seated[k].world_from_model;
-      pose.expression_weights.clear();
-      pose.look.reset();
-      if (gaze != nullptr) show::apply_gaze(*gaze, models.avatars[k], pose);
-    }
-    if (feed.started()) show::apply_visemes(driver.voice()[k].visemes, models.avatars[k], pose);
+  const size_t own = size_t(options.seat);
+  if (body) {
+    avatar::AvatarPose& pose = instances[1 + own].pose;
+    pose.bone_rotations = {};
+    pose.expression_weights.clear();
+    pose.look.reset();
+    body->solve(sample, feed.started() ? &driver.gaze()[own] : nullptr, pose);
+    if (feed.started()) show::apply_visemes(driver.voice()[own].visemes, models.avatars[own], pose);
   }
+  others.pose(sample.time_s, options.seat, seat_poses);
 }
 
 SessionEnd Show::run_session() {
@@ -395,7 +389,7 @@ void run_participant(const ParticipantOptions& options) {
 
   std::unique_ptr<xr::Runtime> runtime;
   try {
-    runtime = std::make_unique<xr::Runtime>(xr::RuntimeOptions{"mesen participant", options.api_layers});
+    runtime = std::make_unique<xr::Runtime>(xr::RuntimeOptions{"mesen participant", options.api_layers, options.xr_vulkan});
   } catch (const xr::MissingRuntime& e) {
     throw cli::UsageError(e.what());
   }
@@ -406,13 +400,17 @@ void run_participant(const ParticipantOptions& options) {
   const render::Scene scene = upload_show(renderer, models, seated);
   renderer.set_scene(scene);
   const xr::EyeView& eye = runtime->eye_views()[0];
-  fmt::print("participant: seat {} on '{}' ({}), Vulkan on {}, quality {}, head mode {}, eyes {}x{} px{}\n",
+  fmt::print("participant: seat {} on '{}' ({}), Vulkan on {} through {}, quality {}, head mode {}, eyes {}x{} px{}{}{}\n",
              seat_letter(options.seat), runtime->system_name(), runtime->runtime_name(), binding.device().name(),
+             runtime->vulkan() == xr::VulkanExtension::enable2 ? "XR_KHR_vulkan_enable2" : "XR_KHR_vulkan_enable",
              render::quality_name(quality), show::head_mode_name(options.head_mode),
              uint32_t(eye.width_px * options.resolution_scale), uint32_t(eye.height_px * options.resolution_scale),
-             runtime->has_vive_trackers() ? ", Vive trackers" : ", no tracker extension");
+             runtime->has_vive_trackers() ? ", Vive trackers" : ", no tracker extension",
+             runtime->has_depth_layers() ? ", depth layers" : "", runtime->has_eye_gaze() ? ", eye gaze" : "");
 
-  Show show{options, *runtime, binding, models, seated, renderer, scene.avatars, feed, stored, calibration_file};
+  ConversationSeats others(feed, models.avatars, seated);
+  Show show{options, *runtime, binding, models, seated, renderer, scene.avatars, feed, others, {}, stored, calibration_file};
+  for (size_t k = 0; k < models.avatars.size(); ++k) show.seat_poses.push_back(&show.instances[1 + k].pose);
   if (mic) {
     show.mic = mic.get();
     show.wall_s = wall_s;

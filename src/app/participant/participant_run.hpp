@@ -31,6 +31,7 @@ struct ParticipantOptions {
   std::filesystem::path config_home;        // where performers' calibrations live
   bool validation = false;                  // Vulkan validation, its messages counted
   std::vector<std::string> api_layers;      // OpenXR API layers by name
+  std::optional<xr::VulkanExtension> xr_vulkan;  // none: enable2 where offered
   xr::BaseSpace base = xr::BaseSpace::local;
   double resolution_scale = 1.0;            // of the runtime's recommended eye size
   std::optional<uint64_t> frames;           // ask the runtime to end the session after this many

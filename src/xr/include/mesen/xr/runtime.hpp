@@ -6,6 +6,7 @@
 #include <openxr/openxr.h>
 
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,12 +20,15 @@ class MissingRuntime : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+enum class VulkanExtension { enable2, enable1 };
+
 struct RuntimeOptions {
   std::string app_name = "mesen participant";
   std::vector<std::string> api_layers;  // enabled by name (the core validation layer, say)
+  // The Vulkan extension to use; none: enable2 where offered, else enable (a runtime whose
+  // enable2 misbehaves can be run with enable).
+  std::optional<VulkanExtension> vulkan;
 };
-
-enum class VulkanExtension { enable2, enable1 };
 
 struct EyeView {
   uint32_t width_px = 0, height_px = 0;  // recommended
