@@ -44,6 +44,7 @@ add_subdirectory(src/show)
 add_subdirectory(src/broadcast)
 add_subdirectory(src/simxr)
 add_subdirectory(src/xr)
+add_subdirectory(src/net)
 add_subdirectory(src/app)
 add_subdirectory(tools/asset_generator)
 

@@ -117,12 +117,15 @@ LipSync::LipSync(int sample_rate_hz)
       history_(static_cast<std::size_t>(analysis_rate_hz_ * 3 / 100), 0.0f) {}
 
 std::array<float, kVisemeCount> LipSync::push(std::span<const float> hop, bool speaking, double own_snr_db) {
-  // Decimate by averaging (a boxcar low-pass: crude, but formants sit below 3.6 kHz).
-  const std::size_t fresh = hop.size() / decimation_;
-  std::rotate(history_.begin(), history_.begin() + static_cast<long>(std::min(fresh, history_.size())), history_.end());
-  for (std::size_t i = 0; i < fresh && i < history_.size(); ++i) {
+  // Decimate by averaging (a boxcar low-pass: crude, but formants sit below 3.6 kHz). A hop of
+  // any length is taken: one longer than the history keeps only its newest part.
+  const std::size_t decimated = hop.size() / static_cast<std::size_t>(decimation_);
+  const std::size_t fresh = std::min(decimated, history_.size());
+  const std::size_t skipped = decimated - fresh;  // the oldest decimated samples that do not fit
+  std::rotate(history_.begin(), history_.begin() + static_cast<long>(fresh), history_.end());
+  for (std::size_t i = 0; i < fresh; ++i) {
     float sum = 0.0f;
-    for (int d = 0; d < decimation_; ++d) sum += hop[i * decimation_ + d];
+    for (int d = 0; d < decimation_; ++d) sum += hop[(skipped + i) * static_cast<std::size_t>(decimation_) + static_cast<std::size_t>(d)];
     history_[history_.size() - fresh + i] = sum / static_cast<float>(decimation_);
   }
 

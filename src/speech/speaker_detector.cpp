@@ -1,6 +1,9 @@
 // The detection pipeline, live (push) and over a file (detect).
 #include "mesen/speech/speaker_detector.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -27,6 +30,12 @@ SpeakerDetector::SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig c
 }
 
 std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<const float>> hops) {
+  // Every stage after this takes a hop as one 10 ms frame (lip sync's history among them).
+  for (size_t k = 0; k < hops.size() && k < size_t(seats_); ++k)
+    if (hops[k].size() != size_t(hop_samples()))
+      throw std::invalid_argument("SpeakerDetector::push: seat " + std::to_string(k) + "'s hop has " +
+                                  std::to_string(hops[k].size()) + " samples, not the " + std::to_string(hop_samples()) +
+                                  " of one 10 ms frame");
   const double min_floor = db_to_power(config_.min_floor_dbfs);
   for (int k = 0; k < seats_; ++k) {
     power_now_[k] = k < static_cast<int>(hops.size()) ? power_[k].push(hops[k]) : 0.0;

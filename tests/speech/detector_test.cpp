@@ -181,3 +181,17 @@ TEST(SpeakerDetector, ClippedMicsStillGiveADefinedGoodResult) {
     EXPECT_LT(s.crosstalk_false_alarm, 0.02);
   }
 }
+
+// A hop that is not one 10 ms frame is refused by name, before any stage takes it.
+TEST(SpeakerDetector, AHopOfTheWrongLengthIsRefused) {
+  SpeakerDetector detector(2, 48000);
+  const std::vector<float> right(480, 0.0f), long_hop(4800, 0.0f);
+  const std::vector<std::span<const float>> good = {right, right}, bad = {right, long_hop};
+  EXPECT_NO_THROW(detector.push(good));
+  try {
+    detector.push(bad);
+    ADD_FAILURE() << "took a 4800-sample hop";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("seat 1's hop has 4800 samples, not the 480"), std::string::npos) << e.what();
+  }
+}

@@ -71,3 +71,17 @@ TEST(LipSync, WeightFollowsTheSoundWithinFiftyMilliseconds) {
   ASSERT_GE(first, 0);
   EXPECT_LE((first + 1) * 10, 50);
 }
+
+// A hop of any length is taken safely (the history is 30 ms): one much longer than the history
+// (here 200 ms in one push) keeps its newest part and still names the vowel; an empty one and a
+// one-sample one change nothing harmful.
+TEST(LipSync, HopsOfAnyLengthAreTakenWithinBounds) {
+  LipSync lips(kRate);
+  const auto v = vowel(760, 1150, 0.5);
+  const std::array<float, kVisemeCount> w = lips.push(std::span<const float>(v).subspan(0, size_t(kRate) / 5), true, 25.0);
+  EXPECT_EQ(argmax(w), 0);
+  lips.push(std::span<const float>(), true, 25.0);
+  lips.push(std::span<const float>(v).subspan(0, 1), true, 25.0);
+  const std::array<float, kVisemeCount> again = lips.push(std::span<const float>(v).subspan(0, size_t(kRate) / 5), true, 25.0);
+  EXPECT_EQ(argmax(again), 0);
+}

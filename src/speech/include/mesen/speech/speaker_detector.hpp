@@ -32,7 +32,8 @@ class SpeakerDetector {
   SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig config = {});
 
   int hop_samples() const { return hop_; }
-  // hops[k]: exactly hop_samples() new samples of seat k's mic. Returns one frame per seat.
+  // hops[k]: exactly hop_samples() new samples of seat k's mic (another length throws
+  // std::invalid_argument: a caller's bug). Returns one frame per seat.
   std::span<const VoiceFrame> push(std::span<const std::span<const float>> hops);
 
  private:

@@ -1,0 +1,14 @@
+# mesen_net: the session protocol between the studio and the participants (DESIGN.md net/). So far
+# the messages, their wire codec (no I/O: unit-testable and fuzzable) and the join handshake's
+# cryptography (libsodium: HMAC-SHA-256 proofs, keyed BLAKE2b MACs). Links mesen_gaze for its
+# plain types (poses, speech states) only.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+
+add_library(mesen_net
+  wire.cpp
+  quantize.cpp
+  codec.cpp
+  auth.cpp
+)
+target_include_directories(mesen_net PUBLIC include)
+target_link_libraries(mesen_net PUBLIC mesen_gaze glm::glm PRIVATE PkgConfig::SODIUM mesen_warnings)

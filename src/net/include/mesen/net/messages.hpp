@@ -1,0 +1,95 @@
+// The session protocol's messages (issue 13), as the show's values: what a participant and the
+// studio say to each other. The codec (codec.hpp) puts them on the wire in a fixed layout of
+// explicit sizes, quantised (quantize.hpp), under a MAC once the session has a key.
+//
+// Handshake (reliable channel): participant → Hello (show, performer, seat wanted, nonce);
+// studio → Challenge (its nonce); participant → Proof (HMAC of both nonces and the names under
+// the shared secret, auth.hpp); studio → Welcome (the seat, under the session key) or Refused.
+// Then, at the headset's rate (unreliable sequenced): Tracking up, SeatState down for every other
+// seat; ClockPing/ClockPong for the clock sync.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "mesen/gaze/types.hpp"
+
+namespace mesen::net {
+
+inline constexpr uint8_t kProtocolVersion = 1;
+inline constexpr size_t kNonceBytes = 16;
+inline constexpr size_t kMaxNameBytes = 32;  // a show's or a performer's name
+inline constexpr int kMaxSeats = 8;
+inline constexpr uint8_t kAnySeat = 0xff;
+
+using Nonce = std::array<uint8_t, kNonceBytes>;
+
+enum class MessageType : uint8_t {
+  hello = 1, challenge, proof, welcome, refused, tracking, seat_state, clock_ping, clock_pong,
+};
+inline constexpr uint8_t kLastMessageType = uint8_t(MessageType::clock_pong);
+
+struct Hello {
+  std::string show, performer;  // each at most kMaxNameBytes, printable ASCII
+  uint8_t seat_wanted = kAnySeat;
+  Nonce client_nonce{};
+};
+struct Challenge {
+  Nonce server_nonce{};
+};
+struct Proof {
+  std::array<uint8_t, 32> hmac{};
+};
+struct Welcome {
+  uint8_t seat = 0, seat_count = 2;
+};
+enum class RefusedReason : uint8_t { wrong_secret = 1, seat_taken, show_full, unknown_show, too_many_attempts, version };
+inline constexpr uint8_t kLastRefusedReason = uint8_t(RefusedReason::version);
+struct Refused {
+  RefusedReason reason = RefusedReason::wrong_secret;
+};
+
+// A performer's devices this frame, in their own stage frame (as show::TrackingSample).
+struct Tracking {
+  uint32_t time_ticks = 0;  // the studio clock's 100 µs ticks when the poses were sampled
+  std::optional<gaze::Pose> head;
+  std::optional<glm::dquat> chest;  // its rotation (the body uses no more of it)
+  std::optional<gaze::Pose> left_grip, right_grip;
+  std::array<double, 2> trigger{}, squeeze{};  // left, right: 0…1
+  uint8_t buttons = 0;                          // bit 0 left menu, 1 right menu, 2/3 trackpad clicks
+  std::optional<glm::dvec2> gaze_yaw_pitch_deg;  // measured eyes in the head's frame
+};
+
+// One seat as the others draw it: its body (torso, head, hands) and face, from the studio.
+struct SeatState {
+  uint32_t time_ticks = 0;
+  uint8_t seat = 0;
+  std::optional<glm::dquat> head, chest;  // world rotations
+  std::optional<gaze::Pose> left_wrist, right_wrist;  // world
+  std::array<double, 4> curls{};  // left trigger, left squeeze, right trigger, right squeeze
+  double head_yaw_deg = 0.0, head_pitch_deg = 0.0;  // the gaze model's, relative to the torso
+  double eye_yaw_deg = 0.0, eye_pitch_deg = 0.0;    // relative to the head
+  double eyelids = 0.0;                             // closure 0…1
+  std::array<double, 5> visemes{};                  // aa ih ou ee oh
+  gaze::SpeechState speech_state = gaze::SpeechState::Idle;
+};
+
+struct ClockPing {
+  uint32_t id = 0;
+  int64_t participant_send_us = 0;
+};
+struct ClockPong {
+  uint32_t id = 0;
+  int64_t participant_send_us = 0, studio_receive_us = 0, studio_send_us = 0;
+};
+
+using Message = std::variant<Hello, Challenge, Proof, Welcome, Refused, Tracking, SeatState, ClockPing, ClockPong>;
+MessageType type_of(const Message& m);
+const char* message_name(MessageType type);
+// After the handshake every message carries a MAC under the session key.
+bool needs_mac(MessageType type);
+
+}  // namespace mesen::net
