@@ -9,6 +9,7 @@ add_library(mesen_net
   quantize.cpp
   codec.cpp
   auth.cpp
+  clock_sync.cpp
 )
 target_include_directories(mesen_net PUBLIC include)
 target_link_libraries(mesen_net PUBLIC mesen_gaze glm::glm PRIVATE PkgConfig::SODIUM mesen_warnings)
