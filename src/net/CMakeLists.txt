@@ -10,6 +10,7 @@ add_library(mesen_net
   codec.cpp
   auth.cpp
   clock_sync.cpp
+  session.cpp
 )
 target_include_directories(mesen_net PUBLIC include)
 target_link_libraries(mesen_net PUBLIC mesen_gaze glm::glm PRIVATE PkgConfig::SODIUM mesen_warnings)
