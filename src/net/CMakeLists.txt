@@ -1,8 +1,10 @@
 # mesen_net: the session protocol between the studio and the participants (DESIGN.md net/). So far
 # the messages, their wire codec (no I/O: unit-testable and fuzzable) and the join handshake's
-# cryptography (libsodium: HMAC-SHA-256 proofs, keyed BLAKE2b MACs). Links mesen_gaze for its
+# cryptography (libsodium: HMAC-SHA-256 proofs, keyed BLAKE2b MACs), the two ends' state machines
+# and the UDP transport under them (ENet). Links mesen_gaze for its
 # plain types (poses, speech states) only.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+pkg_check_modules(ENET REQUIRED IMPORTED_TARGET libenet)
 
 add_library(mesen_net
   wire.cpp
@@ -11,6 +13,7 @@ add_library(mesen_net
   auth.cpp
   clock_sync.cpp
   session.cpp
+  enet_transport.cpp
 )
 target_include_directories(mesen_net PUBLIC include)
-target_link_libraries(mesen_net PUBLIC mesen_gaze glm::glm PRIVATE PkgConfig::SODIUM mesen_warnings)
+target_link_libraries(mesen_net PUBLIC mesen_gaze glm::glm PRIVATE PkgConfig::SODIUM PkgConfig::ENET mesen_warnings)
