@@ -29,8 +29,8 @@ SeatState seat_state() {
   s.seat = 1;
   s.head = glm::angleAxis(0.2, glm::dvec3(0, 1, 0));
   s.chest = glm::angleAxis(0.05, glm::dvec3(0, 1, 0));
-  s.left_wrist = mesen::gaze::Pose{{0.1, 0.9, 1.2}, glm::angleAxis(1.0, glm::dvec3(0, 0, 1))};
-  s.right_wrist = s.left_wrist;
+  s.left_grip = mesen::gaze::Pose{{0.1, 0.9, 1.2}, glm::angleAxis(1.0, glm::dvec3(0, 0, 1))};
+  s.right_grip = s.left_grip;
   s.head_yaw_deg = 12.0;
   s.visemes = {0.9, 0, 0.1, 0, 0.2};
   return s;

@@ -1,6 +1,6 @@
 // The wire layout of every message, and its checks. Sizes (payload, without header and MAC):
-// Tracking 48 bytes, SeatState 53: with the 3-byte header and the 8-byte MAC, 59 and 64 bytes,
-// 42.5 and 46.1 kbit/s at 90 Hz (issue 13's budget: 48 kbit/s each way per seat).
+// Tracking 48 bytes, SeatState 54: with the 3-byte header and the 8-byte MAC, 59 and 65 bytes,
+// 42.5 and 46.8 kbit/s at 90 Hz (issue 13's budget: 48 kbit/s each way per seat).
 #include "mesen/net/codec.hpp"
 
 #include <sodium.h>
@@ -61,7 +61,7 @@ size_t fixed_payload(MessageType t) {
     case MessageType::welcome: return 2;
     case MessageType::refused: return 1;
     case MessageType::tracking: return 4 + 1 + 10 + 4 + 10 + 10 + 4 + 1 + 4;
-    case MessageType::seat_state: return 4 + 1 + 1 + 4 + 4 + 10 + 10 + 4 + 8 + 1 + 5 + 1;
+    case MessageType::seat_state: return 4 + 1 + 1 + 4 + 4 + 10 + 10 + 1 + 4 + 8 + 1 + 5 + 1;
     case MessageType::clock_ping: return 4 + 8;
     case MessageType::clock_pong: return 4 + 8 + 8 + 8;
     case MessageType::hello: return 0;
@@ -102,11 +102,12 @@ void write_payload(Writer& w, const Tracking& m) {
 void write_payload(Writer& w, const SeatState& m) {
   w.u32(m.time_ticks);
   w.u8(m.seat);
-  w.u8(uint8_t((m.head ? kHead : 0) | (m.chest ? kChest : 0) | (m.left_wrist ? kLeft : 0) | (m.right_wrist ? kRight : 0)));
+  w.u8(uint8_t((m.head ? kHead : 0) | (m.chest ? kChest : 0) | (m.left_grip ? kLeft : 0) | (m.right_grip ? kRight : 0)));
   write_rotation(w, m.head);
   write_rotation(w, m.chest);
-  write_pose(w, m.left_wrist);
-  write_pose(w, m.right_wrist);
+  write_pose(w, m.left_grip);
+  write_pose(w, m.right_grip);
+  w.u8(to_unit8(m.avatar_scale - 0.5));
   for (const double c : m.curls) w.u8(to_unit8(c));
   for (const double a : {m.head_yaw_deg, m.head_pitch_deg, m.eye_yaw_deg, m.eye_pitch_deg}) w.i16(to_centideg(a));
   w.u8(to_unit8(m.eyelids));
@@ -193,8 +194,9 @@ DecodeError read_payload(Reader& r, MessageType type, Message& out) {
       if (m.seat >= kMaxSeats || (valid & ~uint8_t(kHead | kChest | kLeft | kRight)) != 0) return DecodeError::out_of_range;
       m.head = read_rotation(r, valid & kHead, bad);
       m.chest = read_rotation(r, valid & kChest, bad);
-      m.left_wrist = read_pose(r, valid & kLeft, bad);
-      m.right_wrist = read_pose(r, valid & kRight, bad);
+      m.left_grip = read_pose(r, valid & kLeft, bad);
+      m.right_grip = read_pose(r, valid & kRight, bad);
+      m.avatar_scale = 0.5 + from_unit8(r.u8());
       for (double& c : m.curls) c = from_unit8(r.u8());
       m.head_yaw_deg = from_centideg(r.i16());
       m.head_pitch_deg = from_centideg(r.i16());

@@ -183,14 +183,31 @@ std::string BodySolver::status() const {
   return fmt::format("tracked: {}/{}{}", tracked_count(), kBodyDeviceCount, lost.empty() ? "" : " (" + lost + " lost)");
 }
 
+TrackingSample BodySolver::to_world(const TrackingSample& stage) const {
+  TrackingSample w = stage;
+  const auto pose_to_world = [&](const gaze::Pose& p) {
+    return gaze::Pose{transform_point(world_from_stage_, p.position_m), world_from_stage_rotation_ * p.orientation};
+  };
+  if (stage.head) w.head = pose_to_world(*stage.head);
+  if (stage.chest)  // the torso's, the tracker's strap taken out
+    w.chest = gaze::Pose{transform_point(world_from_stage_, stage.chest->position_m),
+                         world_from_stage_rotation_ * stage.chest->orientation *
+                             glm::inverse(setup_.calibration.tracker_in_torso.orientation)};
+  if (stage.left_grip) w.left_grip = pose_to_world(*stage.left_grip);
+  if (stage.right_grip) w.right_grip = pose_to_world(*stage.right_grip);
+  return w;
+}
+
 void BodySolver::solve(const TrackingSample& sample, const gaze::GazeOutput* gaze, avatar::AvatarPose& pose) {
+  solve_world(to_world(sample), gaze, pose);
+}
+
+void BodySolver::solve_world(const TrackingSample& sample, const gaze::GazeOutput* gaze, avatar::AvatarPose& pose) {
   now_s_ = sample.time_s;
   pose.world_from_model = world_from_model_;
   add_seated_pose(pose);  // legs, and the arms' start for the IK
   tracked_[size_t(BodyDevice::head)] = sample.head.has_value();
-  if (sample.head)
-    last_head_world_ = gaze::Pose{transform_point(world_from_stage_, sample.head->position_m),
-                                  world_from_stage_rotation_ * sample.head->orientation};
+  if (sample.head) last_head_world_ = *sample.head;
   solve_torso(sample, pose);
   solve_arm(0, sample.left_grip, sample.left, pose);
   solve_arm(1, sample.right_grip, sample.right, pose);
@@ -206,11 +223,7 @@ void BodySolver::solve_torso(const TrackingSample& sample, avatar::AvatarPose& p
   }
   const gaze::Pose fallback{glm::dvec3(world_from_model_[3]), seat_rotation_ * yaw_rotation(std::clamp(head_yaw_deg, -45.0, 45.0))};
   std::optional<gaze::Pose> measured;
-  if (sample.chest) {
-    const glm::dquat torso_world = world_from_stage_rotation_ * sample.chest->orientation *
-                                   glm::inverse(setup_.calibration.tracker_in_torso.orientation);
-    measured = gaze::Pose{transform_point(world_from_stage_, sample.chest->position_m), torso_world};
-  }
+  if (sample.chest) measured = *sample.chest;  // the torso in the world
   const gaze::Pose torso = torso_.update(now_s_, measured, fallback);
   tracked_[size_t(BodyDevice::chest)] = measured.has_value() && torso_.tracked();
   const glm::dquat bend = limit_angle(glm::inverse(seat_rotation_) * torso.orientation, kMaxTorsoBendDeg);
@@ -223,7 +236,7 @@ void BodySolver::solve_torso(const TrackingSample& sample, avatar::AvatarPose& p
   pose.set_rotation(HumanoidBone::hips, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
 }
 
-void BodySolver::solve_arm(int side, const std::optional<gaze::Pose>& grip_stage, const HandControls& controls,
+void BodySolver::solve_arm(int side, const std::optional<gaze::Pose>& grip_world, const HandControls& controls,
                            avatar::AvatarPose& pose) {
   const ArmBones& arm = kArms[size_t(side)];
   const glm::dmat4 world_from_model(world_from_model_);
@@ -232,10 +245,7 @@ void BodySolver::solve_arm(int side, const std::optional<gaze::Pose>& grip_stage
 
   const gaze::Pose fallback{transform_point(world_from_model, rest_grip_model_[size_t(side)]),
                             seat_rotation_ * rest_grip_rotation_[size_t(side)]};
-  std::optional<gaze::Pose> measured;
-  if (grip_stage)
-    measured = gaze::Pose{transform_point(world_from_stage_, grip_stage->position_m),
-                          world_from_stage_rotation_ * grip_stage->orientation};
+  const std::optional<gaze::Pose>& measured = grip_world;
   TrackedPose& tracked_grip = side == 0 ? left_grip_ : right_grip_;
   const gaze::Pose grip = tracked_grip.update(now_s_, measured, fallback);
   tracked_[size_t(side == 0 ? BodyDevice::left_hand : BodyDevice::right_hand)] = measured.has_value() && tracked_grip.tracked();

@@ -53,7 +53,8 @@ SeatState sample_seat_state() {
   s.seat = 1;
   s.head = glm::angleAxis(0.2, glm::dvec3(0, 1, 0));
   s.chest = glm::angleAxis(0.05, glm::dvec3(0, 1, 0));
-  s.left_wrist = gaze::Pose{{0.1, 0.9, 1.2}, glm::angleAxis(1.0, glm::dvec3(0, 0, 1))};
+  s.left_grip = gaze::Pose{{0.1, 0.9, 1.2}, glm::angleAxis(1.0, glm::dvec3(0, 0, 1))};
+  s.avatar_scale = 1.12;
   s.curls = {0.0, 0.5, 1.0, 0.25};
   s.head_yaw_deg = -12.34;
   s.head_pitch_deg = 3.21;
@@ -115,13 +116,15 @@ TEST(NetCodec, EveryMessageRoundTrips) {
   EXPECT_NEAR(t.trigger[1], 0.75, 1.0 / 255);
   EXPECT_EQ(t.buttons, 0b0101);
   EXPECT_NEAR(t.gaze_yaw_pitch_deg->x, 12.5, 0.01);
+  ASSERT_EQ(decode(packet_of(sample_seat_state(), key), &key, back), DecodeError::none);
+  EXPECT_NEAR(std::get<SeatState>(back).avatar_scale, 1.12, 0.5 / 255);
 }
 
 TEST(NetCodec, ThePerFrameMessagesFitTheBudget) {
   const SessionKey key = test_key();
   const size_t up = packet_of(sample_tracking(), key).size(), down = packet_of(sample_seat_state(), key).size();
   EXPECT_EQ(up, 59u);
-  EXPECT_EQ(down, 64u);
+  EXPECT_EQ(down, 65u);
   // 48 kbit/s at 90 Hz is 66 bytes a message (before ENet's and UDP's headers).
   EXPECT_LE(up * 8 * 90, 48000u);
   EXPECT_LE(down * 8 * 90, 48000u);
@@ -189,10 +192,10 @@ TEST(NetCodec, WrongVersionsTypesAndValuesAreRejectedByReason) {
     return decode(q, &key, out);
   };
   EXPECT_EQ(patched(4, {uint8_t(kMaxSeats)}), DecodeError::out_of_range);         // seat
-  EXPECT_EQ(patched(52, {uint8_t(gaze::kSpeechStateCount)}), DecodeError::out_of_range);  // speech state
+  EXPECT_EQ(patched(53, {uint8_t(gaze::kSpeechStateCount)}), DecodeError::out_of_range);  // speech state
   EXPECT_EQ(patched(6, {0xff, 0xff, 0xff, 0x3f}), DecodeError::out_of_range);    // head rotation
   const int16_t turned = to_centideg(200.0);
-  EXPECT_EQ(patched(38, {uint8_t(turned), uint8_t(uint16_t(turned) >> 8)}), DecodeError::out_of_range);  // head yaw
+  EXPECT_EQ(patched(39, {uint8_t(turned), uint8_t(uint16_t(turned) >> 8)}), DecodeError::out_of_range);  // head yaw
   EXPECT_EQ(patched(4, {1}), DecodeError::none);  // the control: a patch that stays in range
   // A Hello with a control character in its name, or a seat past the last.
   Hello hello{"show", "bob", 1, {}};

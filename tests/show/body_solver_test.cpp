@@ -237,6 +237,35 @@ TEST(BodySolver, FingersCurlWithTheTriggerAndTheSqueeze) {
   (void)knuckle;
 }
 
+// Another seat's body as the studio forwards it: the world sample one solver makes, solved by a
+// solver elsewhere that knows nothing of the performer's calibration, gives the same bones.
+TEST(BodySolver, AWorldSampleSolvedElsewhereGivesTheSameBody) {
+  TrackingSample s = upright();
+  s.head->position_m = {0.05, 1.0, 0.3};  // a performer calibrated somewhere else on their stage
+  s.chest->position_m = {0.05, 0.75, 0.2};
+  BodySetup placed = seat_at_origin();
+  placed.calibration = calibrate(s);
+  placed.calibration.arm_span_m = 0.0;  // the same avatar size at both ends (SeatState says it)
+  s.chest->orientation = yaw(15.0);
+  s.right_grip = gaze::Pose{{0.17, 0.95, -0.08}, pitch(30.0)};
+  BodySolver own(host(), placed), remote(host(), seat_at_origin());
+  avatar::AvatarPose here, there;
+  for (double t = 0.0; t < 1.0; t += kFrameS) {
+    s.time_s = t;
+    here = {};
+    there = {};
+    own.solve(s, nullptr, here);
+    remote.solve_world(own.to_world(s), nullptr, there);
+  }
+  for (size_t b = 0; b < here.bone_rotations.size(); ++b) {
+    ASSERT_EQ(here.bone_rotations[b].has_value(), there.bone_rotations[b].has_value()) << b;
+    if (here.bone_rotations[b]) {  // float rotations: a few hundredths of a degree apart at most
+      EXPECT_LT(angle_deg(glm::dquat(*here.bone_rotations[b]), glm::dquat(*there.bone_rotations[b])), 0.1)
+          << avatar::bone_name(avatar::HumanoidBone(b));
+    }
+  }
+}
+
 TEST(Calibration, RoundTripsThroughItsFile) {
   TrackingSample s = upright();
   s.head->orientation = yaw(10.0);

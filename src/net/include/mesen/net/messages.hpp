@@ -63,12 +63,15 @@ struct Tracking {
   std::optional<glm::dvec2> gaze_yaw_pitch_deg;  // measured eyes in the head's frame
 };
 
-// One seat as the others draw it: its body (torso, head, hands) and face, from the studio.
+// One seat as the others draw it: its body and face, from the studio. The body as the seat's own
+// participant has it in the world (show::BodySolver::to_world): head and torso rotations, grips,
+// and the avatar's scale, which the receiver's solver needs to reach the same hands.
 struct SeatState {
   uint32_t time_ticks = 0;
   uint8_t seat = 0;
-  std::optional<glm::dquat> head, chest;  // world rotations
-  std::optional<gaze::Pose> left_wrist, right_wrist;  // world
+  std::optional<glm::dquat> head, chest;  // world rotations (chest: the torso's)
+  std::optional<gaze::Pose> left_grip, right_grip;  // world
+  double avatar_scale = 1.0;                        // 0.5 … 1.5
   std::array<double, 4> curls{};  // left trigger, left squeeze, right trigger, right squeeze
   double head_yaw_deg = 0.0, head_pitch_deg = 0.0;  // the gaze model's, relative to the torso
   double eye_yaw_deg = 0.0, eye_pitch_deg = 0.0;    // relative to the head

@@ -58,6 +58,12 @@ class BodySolver {
   // and anything else in pose are kept). gaze: the gaze controller's output for this seat, used
   // by the head modes (nullptr: none yet, the eyes look ahead). Samples' times must not go back.
   void solve(const TrackingSample& sample, const gaze::GazeOutput* gaze, avatar::AvatarPose& pose);
+  // The same from a sample already in the world (to_world's): another seat's body as the studio
+  // forwards it, drawn by whoever receives it.
+  void solve_world(const TrackingSample& world_sample, const gaze::GazeOutput* gaze, avatar::AvatarPose& pose);
+  // A stage sample in the show's world: poses through world_from_stage, the chest as the torso's
+  // rotation (the tracker's strap taken out); controls and measured eyes as they are.
+  TrackingSample to_world(const TrackingSample& stage) const;
 
   // After solve: which devices drive the body now (a lost one being held counts as lost).
   bool tracked(BodyDevice device) const { return tracked_[static_cast<size_t>(device)]; }
@@ -69,8 +75,8 @@ class BodySolver {
 
  private:
   void place();  // everything that follows from the seat and the calibration
-  void solve_torso(const TrackingSample& sample, avatar::AvatarPose& pose);
-  void solve_arm(int side, const std::optional<gaze::Pose>& grip_stage, const HandControls& controls,
+  void solve_torso(const TrackingSample& world_sample, avatar::AvatarPose& pose);
+  void solve_arm(int side, const std::optional<gaze::Pose>& grip_world, const HandControls& controls,
                  avatar::AvatarPose& pose);
   void solve_head(const TrackingSample& sample, const gaze::GazeOutput* gaze, avatar::AvatarPose& pose);
 
