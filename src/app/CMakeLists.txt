@@ -39,19 +39,30 @@ target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warni
 # The performer's client: OpenXR session, body, the other seats, the stereo view.
 add_library(mesen_participant
   participant/conversation_feed.cpp
-  participant/other_seats.cpp
+  participant/conversation_seats.cpp
+  participant/studio_seats.cpp
   participant/calibration_step.cpp
   participant/frame_stats.cpp
   participant/xr_poses.cpp
   participant/participant_run.cpp
 )
 target_include_directories(mesen_participant PUBLIC .)
-target_link_libraries(mesen_participant PUBLIC mesen_xr mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
+target_link_libraries(mesen_participant PUBLIC mesen_xr mesen_net mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
+
+# The show's authority: the session with the participants, the audio, the gaze, the seats' states.
+add_library(mesen_studio
+  studio/studio_run.cpp
+  studio/seat_state_of.cpp
+  studio/address.cpp
+)
+target_include_directories(mesen_studio PUBLIC .)
+target_link_libraries(mesen_studio PUBLIC mesen_participant mesen_net mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen
   main.cpp
   commands/participant.cpp
+  commands/studio.cpp
   commands/gaze_split.cpp
   commands/gaze_sim.cpp
   commands/vad.cpp
@@ -62,7 +73,7 @@ add_executable(mesen
   commands/render.cpp
   commands/render_bench.cpp
 )
-target_link_libraries(mesen PRIVATE mesen_cli mesen_participant mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
+target_link_libraries(mesen PRIVATE mesen_cli mesen_studio mesen_participant mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
 target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")

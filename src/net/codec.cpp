@@ -1,6 +1,6 @@
 // The wire layout of every message, and its checks. Sizes (payload, without header and MAC):
-// Tracking 48 bytes, SeatState 54: with the 3-byte header and the 8-byte MAC, 59 and 65 bytes,
-// 42.5 and 46.8 kbit/s at 90 Hz (issue 13's budget: 48 kbit/s each way per seat).
+// Tracking 49 bytes, SeatState 54: with the 3-byte header and the 8-byte MAC, 60 and 65 bytes,
+// 43.2 and 46.8 kbit/s at 90 Hz (issue 13's budget: 48 kbit/s each way per seat).
 #include "mesen/net/codec.hpp"
 
 #include <sodium.h>
@@ -60,7 +60,7 @@ size_t fixed_payload(MessageType t) {
     case MessageType::proof: return 32;
     case MessageType::welcome: return 2;
     case MessageType::refused: return 1;
-    case MessageType::tracking: return 4 + 1 + 10 + 4 + 10 + 10 + 4 + 1 + 4;
+    case MessageType::tracking: return 4 + 1 + 10 + 4 + 10 + 10 + 1 + 4 + 1 + 4;
     case MessageType::seat_state: return 4 + 1 + 1 + 4 + 4 + 10 + 10 + 1 + 4 + 8 + 1 + 5 + 1;
     case MessageType::clock_ping: return 4 + 8;
     case MessageType::clock_pong: return 4 + 8 + 8 + 8;
@@ -90,6 +90,7 @@ void write_payload(Writer& w, const Tracking& m) {
   write_rotation(w, m.chest);
   write_pose(w, m.left_grip);
   write_pose(w, m.right_grip);
+  w.u8(to_unit8(m.avatar_scale - 0.5));
   for (int h = 0; h < 2; ++h) {
     w.u8(to_unit8(m.trigger[size_t(h)]));
     w.u8(to_unit8(m.squeeze[size_t(h)]));
@@ -175,6 +176,7 @@ DecodeError read_payload(Reader& r, MessageType type, Message& out) {
       m.chest = read_rotation(r, valid & kChest, bad);
       m.left_grip = read_pose(r, valid & kLeft, bad);
       m.right_grip = read_pose(r, valid & kRight, bad);
+      m.avatar_scale = 0.5 + from_unit8(r.u8());
       for (size_t h = 0; h < 2; ++h) {
         m.trigger[h] = from_unit8(r.u8());
         m.squeeze[h] = from_unit8(r.u8());

@@ -139,7 +139,7 @@ void BodySolver::set_calibration(const Calibration& calibration) {
 void BodySolver::place() {
   const avatar::AvatarModel& model = model_;
   const BodySetup& setup = setup_;
-  scale_ = show::avatar_scale(setup.calibration, model);
+  scale_ = setup.avatar_scale.value_or(show::avatar_scale(setup.calibration, model));
   const glm::mat4 unscaled = world_from_model_at_seat(model, setup.world_from_seat_hips);
   const glm::vec3 hips_model = glm::vec3(avatar::rest_model_from_node(model)[size_t(model.humanoid.node(HumanoidBone::hips))][3]);
   // Scaled about the hips, which stay on the seat.

@@ -123,7 +123,7 @@ TEST(NetCodec, EveryMessageRoundTrips) {
 TEST(NetCodec, ThePerFrameMessagesFitTheBudget) {
   const SessionKey key = test_key();
   const size_t up = packet_of(sample_tracking(), key).size(), down = packet_of(sample_seat_state(), key).size();
-  EXPECT_EQ(up, 59u);
+  EXPECT_EQ(up, 60u);
   EXPECT_EQ(down, 65u);
   // 48 kbit/s at 90 Hz is 66 bytes a message (before ENet's and UDP's headers).
   EXPECT_LE(up * 8 * 90, 48000u);

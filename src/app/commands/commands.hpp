@@ -15,5 +15,6 @@ void add_avatar_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_render_bench_command(CLI::App& app);
 void add_participant_command(CLI::App& app);
+void add_studio_command(CLI::App& app);
 
 }  // namespace mesen::app

@@ -12,6 +12,7 @@
 #include "participant/participant_run.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
+#include "studio/address.hpp"
 
 namespace mesen::app {
 namespace {
@@ -35,6 +36,9 @@ struct Args {
   std::string mic;
   int mic_channel = 0;
   std::string xr_vulkan;
+  std::string studio;
+  std::string show = "mesen";
+  std::string secret_file;
 };
 
 std::filesystem::path config_home() {
@@ -44,12 +48,24 @@ std::filesystem::path config_home() {
 }
 
 void run(const Args& a) {
-  if (!a.solo)
-    throw cli::UsageError("joining a studio's show is not built yet (the studio issue): run --solo, one performer with the "
-                          "other seat from the bundled conversation");
-  ParticipantOptions o;
   if (a.seat.size() != 1 || a.seat[0] < 'a' || a.seat[0] > 'b')
     throw cli::UsageError("--seat '" + a.seat + "': expected a or b");
+  if (a.solo == !a.studio.empty())
+    throw cli::UsageError(a.solo ? "--solo and --studio: one or the other (alone, or joined to a studio's show)"
+                                 : "give --studio HOST:PORT to join a studio's show, or --solo to run alone with the other "
+                                   "seat from the bundled conversation");
+  ParticipantOptions o;
+  if (!a.studio.empty()) {
+    StudioLink link;
+    const HostPort hp = parse_host_port("--studio", a.studio);
+    link.host = hp.host;
+    link.port = hp.port;
+    link.show = check_show_name("--show", a.show);
+    link.performer = a.performer.empty() ? "performer-" + a.seat : a.performer;
+    link.seat_wanted = uint8_t(a.seat[0] - 'a');
+    if (!a.secret_file.empty()) link.secret = read_secret_file(a.secret_file);
+    o.studio = link;
+  }
   o.seat = a.seat[0] - 'a';
   o.conversation = a.conversation;
   o.seed = a.seed;
@@ -99,7 +115,10 @@ void add_participant_command(CLI::App& app) {
       "$XDG_CONFIG_HOME/mesen/performers/NAME.toml. Without a headset: the simulated one,\n"
       "XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest). Runs until the runtime ends the session,\n"
       "--frames, or Ctrl-C; then prints frames drawn and missed, CPU and GPU ms per frame.");
-  cmd->add_flag("--solo", args->solo, "one performer; the other seat from --conversation (required until the studio exists)");
+  cmd->add_flag("--solo", args->solo, "one performer alone; the other seat from --conversation");
+  cmd->add_option("--studio", args->studio, "HOST:PORT of a `mesen studio` to join (instead of --solo)");
+  cmd->add_option("--show", args->show, "with --studio: the show's name")->capture_default_str();
+  cmd->add_option("--secret-file", args->secret_file, "with --studio: the file holding the show's passphrase");
   cmd->add_option("--seat", args->seat, "which seat this performer takes: a or b")->capture_default_str();
   cmd->add_option("--conversation", args->conversation, "audio with channel k = seat k's mic")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();

@@ -21,7 +21,8 @@
 #include "participant/calibration_step.hpp"
 #include "participant/conversation_feed.hpp"
 #include "participant/frame_stats.hpp"
-#include "participant/other_seats.hpp"
+#include "participant/conversation_seats.hpp"
+#include "participant/studio_seats.hpp"
 #include "participant/xr_poses.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
@@ -55,8 +56,7 @@ struct Show {
   std::vector<avatar::AvatarPose> seated;  // every seat at rest
   render::Renderer& renderer;
   std::vector<render::AvatarInstance> instances;  // 0: the set; 1 + k: seat k
-  ConversationFeed& feed;
-  OtherSeats& others;  // the seats but the performer's
+  SeatSource& source;  // the other seats, and the performer's own gaze and mouth
   std::vector<avatar::AvatarPose*> seat_poses;  // instances' poses by seat
   std::optional<show::Calibration> stored;  // the performer's, from their file
   std::filesystem::path calibration_file;
@@ -145,17 +145,17 @@ void Show::watch_mic(double t_s) {
 }
 
 void Show::pose_seats(const show::TrackingSample& sample) {
-  const auto& driver = feed.driver();
   const size_t own = size_t(options.seat);
   if (body) {
     avatar::AvatarPose& pose = instances[1 + own].pose;
     pose.bone_rotations = {};
     pose.expression_weights.clear();
     pose.look.reset();
-    body->solve(sample, feed.started() ? &driver.gaze()[own] : nullptr, pose);
-    if (feed.started()) show::apply_visemes(driver.voice()[own].visemes, models.avatars[own], pose);
+    body->solve(sample, source.gaze(options.seat), pose);
+    if (const auto* v = source.visemes(options.seat)) show::apply_visemes(*v, models.avatars[own], pose);
+    source.send_own(body->to_world(sample), body->avatar_scale());
   }
-  others.pose(sample.time_s, options.seat, seat_poses);
+  source.pose(sample.time_s, options.seat, seat_poses);
 }
 
 SessionEnd Show::run_session() {
@@ -292,8 +292,9 @@ SessionEnd Show::run_session() {
     const show::TrackingSample sample = tracking_sample(t_s, head_pose, controls_state);
     calibrate_if_due(t_s, sample, controls_state, controls);
     watch_mic(t_s);
-    feed.advance_to(t_s);
+    source.advance(t_s);
     pose_seats(sample);
+    if (const std::string news = source.take_news(); !news.empty()) fmt::print("{}", news);
     if (body && body->status() != last_status) {
       last_status = body->status();
       fmt::print("t={:.2f} s: seat {} {}\n", t_s, seat_letter(options.seat), last_status);
@@ -359,24 +360,37 @@ void run_participant(const ParticipantOptions& options) {
     throw cli::UsageError(fmt::format("--seat {}: the show seats {} avatar{}", seat_letter(options.seat), models.avatars.size(),
                                       models.avatars.size() == 1 ? "" : "s"));
   const std::vector<avatar::AvatarPose> seated = seated_poses(models, {});
-  speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
-  const int rate_hz = clip.sample_rate_hz;
-  ConversationFeed feed(std::move(clip), conversation_setup(models.set, models.avatars, seated, rate_hz, options.seed));
-  // The performer's own mic live: its hops read as the show's time goes; a mic that is missing
-  // or goes away leaves the seat silent and is tried again (the status line says so).
+  // The show around the performer: solo, the conversation file (every seat's mic); joined, the
+  // studio (which has the audio and the gaze).
+  std::unique_ptr<ConversationFeed> feed;
+  std::unique_ptr<SeatSource> source;
   const Clock::time_point started = Clock::now();
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   std::unique_ptr<speech::AudioCapture> mic;
-  if (options.mic) {
-    speech::CaptureConfig config;
-    config.seats = {speech::SeatSource{*options.mic, options.mic_channel}};
-    config.rate_hz = rate_hz;
-    try {
-      mic = std::make_unique<speech::AudioCapture>(config, wall_s());
-    } catch (const speech::CaptureError& e) {
-      throw cli::UsageError(fmt::format("--mic {}: {}", options.mic->describe(), e.what()));
+  if (options.studio) {
+    if (options.mic) throw cli::UsageError("--mic: joined to a studio, the studio takes the mics (see mesen studio --help)");
+    source = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
+      return int64_t(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
+    });
+  } else {
+    speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
+    const int rate_hz = clip.sample_rate_hz;
+    feed = std::make_unique<ConversationFeed>(std::move(clip),
+                                              conversation_setup(models.set, models.avatars, seated, rate_hz, options.seed));
+    // The performer's own mic live: its hops read as the show's time goes; a mic that is missing
+    // or goes away leaves the seat silent and is tried again (the status line says so).
+    if (options.mic) {
+      speech::CaptureConfig config;
+      config.seats = {speech::SeatSource{*options.mic, options.mic_channel}};
+      config.rate_hz = rate_hz;
+      try {
+        mic = std::make_unique<speech::AudioCapture>(config, wall_s());
+      } catch (const speech::CaptureError& e) {
+        throw cli::UsageError(fmt::format("--mic {}: {}", options.mic->describe(), e.what()));
+      }
+      feed->set_live_seat(options.seat, [&mic](std::span<float> hop) { return mic->read(0, hop); });
     }
-    feed.set_live_seat(options.seat, [&mic](std::span<float> hop) { return mic->read(0, hop); });
+    source = std::make_unique<ConversationSeats>(*feed, models.avatars, seated);
   }
 
   std::optional<show::Calibration> stored;
@@ -408,8 +422,7 @@ void run_participant(const ParticipantOptions& options) {
              runtime->has_vive_trackers() ? ", Vive trackers" : ", no tracker extension",
              runtime->has_depth_layers() ? ", depth layers" : "", runtime->has_eye_gaze() ? ", eye gaze" : "");
 
-  ConversationSeats others(feed, models.avatars, seated);
-  Show show{options, *runtime, binding, models, seated, renderer, scene.avatars, feed, others, {}, stored, calibration_file};
+  Show show{options, *runtime, binding, models, seated, renderer, scene.avatars, *source, {}, stored, calibration_file};
   for (size_t k = 0; k < models.avatars.size(); ++k) show.seat_poses.push_back(&show.instances[1 + k].pose);
   if (mic) {
     show.mic = mic.get();

@@ -13,6 +13,7 @@
 #include "mesen/render/quality.hpp"
 #include "mesen/show/body_solver.hpp"
 #include "mesen/speech/capture.hpp"
+#include "participant/studio_seats.hpp"
 #include "mesen/xr/session.hpp"
 
 namespace mesen::app {
@@ -38,6 +39,9 @@ struct ParticipantOptions {
   // The performer's own mic live (PortAudio), instead of their channel of the conversation.
   std::optional<speech::CaptureDevice> mic;
   int mic_channel = 0;
+  // Joined to a studio's show instead of solo (the studio then plays the other seats, owns the
+  // audio and the gaze).
+  std::optional<StudioLink> studio;
 };
 
 // Runs until the runtime ends the session (or --frames, or Ctrl-C) and prints what it did.

@@ -52,12 +52,15 @@ struct Refused {
   RefusedReason reason = RefusedReason::wrong_secret;
 };
 
-// A performer's devices this frame, in their own stage frame (as show::TrackingSample).
+// A performer's devices this frame, in the show's world (their placement applied:
+// show::BodySolver::to_world), so that the studio and the other participants need nothing of
+// their calibration but their avatar's scale.
 struct Tracking {
   uint32_t time_ticks = 0;  // the studio clock's 100 µs ticks when the poses were sampled
   std::optional<gaze::Pose> head;
-  std::optional<glm::dquat> chest;  // its rotation (the body uses no more of it)
+  std::optional<glm::dquat> chest;  // the torso's rotation (the body uses no more of it)
   std::optional<gaze::Pose> left_grip, right_grip;
+  double avatar_scale = 1.0;  // 0.5 … 1.5
   std::array<double, 2> trigger{}, squeeze{};  // left, right: 0…1
   uint8_t buttons = 0;                          // bit 0 left menu, 1 right menu, 2/3 trackpad clicks
   std::optional<glm::dvec2> gaze_yaw_pitch_deg;  // measured eyes in the head's frame

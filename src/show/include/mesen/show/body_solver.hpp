@@ -34,6 +34,9 @@ struct BodySetup {
   HeadMode head_mode = HeadMode::hmd;
   double blend_weight = 0.5;
   LossEasing easing;
+  // Another seat's avatar, drawn from what its own participant sends: the scale it has there
+  // (over the calibration's).
+  std::optional<double> avatar_scale;
 };
 
 // The devices a body is driven by, in TrackingSample's order.

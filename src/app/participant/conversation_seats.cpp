@@ -1,4 +1,4 @@
-#include "participant/other_seats.hpp"
+#include "participant/conversation_seats.hpp"
 
 #include "mesen/show/face_from_show.hpp"
 #include "mesen/show/idle_motion.hpp"
@@ -6,7 +6,6 @@
 namespace mesen::app {
 
 void ConversationSeats::pose(double time_s, int own_seat, std::vector<avatar::AvatarPose*>& poses) {
-  const auto& driver = feed_.driver();
   for (size_t k = 0; k < avatars_.size() && k < poses.size(); ++k) {
     if (int(k) == own_seat) continue;
     avatar::AvatarPose& pose = *poses[k];
@@ -15,9 +14,8 @@ void ConversationSeats::pose(double time_s, int own_seat, std::vector<avatar::Av
     pose.expression_weights.clear();
     pose.look.reset();
     show::add_idle_motion(pose, time_s, 2.1 * double(k));  // each seat breathes on its own phase
-    if (!feed_.started()) continue;
-    show::apply_gaze(driver.gaze()[k], avatars_[k], pose);
-    show::apply_visemes(driver.voice()[k].visemes, avatars_[k], pose);
+    if (const gaze::GazeOutput* g = gaze(int(k))) show::apply_gaze(*g, avatars_[k], pose);
+    if (const auto* v = visemes(int(k))) show::apply_visemes(*v, avatars_[k], pose);
   }
 }
 

@@ -1,0 +1,79 @@
+// A participant joined to a studio: the other seats as the studio sends them (each seat's state
+// through a jitter buffer, its body solved from the world sample its own participant made, its
+// face from the studio's gaze and voice), the performer's own gaze and mouth from the studio too,
+// and the performer's tracking sent up every frame. A lost studio leaves the others held where
+// they were and is connected to again every 2 s; the performer's own body never waits for it.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesen/avatar/model.hpp"
+#include "mesen/net/enet_transport.hpp"
+#include "mesen/net/jitter_buffer.hpp"
+#include "mesen/show/body_solver.hpp"
+#include "participant/seat_source.hpp"
+
+namespace mesen::app {
+
+struct StudioLink {
+  std::string host = "127.0.0.1";
+  uint16_t port = 7480;
+  std::string show = "mesen";
+  std::string performer;
+  uint8_t seat_wanted = net::kAnySeat;
+  std::string secret;
+};
+
+class StudioSeats : public SeatSource {
+ public:
+  // now_us: the participant's steady clock (microseconds), for the network's timing.
+  StudioSeats(StudioLink link, const std::vector<avatar::AvatarModel>& avatars, const std::array<glm::mat4, 2>& seats,
+              std::function<int64_t()> now_us);
+  void advance(double time_s) override;
+  const gaze::GazeOutput* gaze(int seat) const override;
+  const std::array<float, speech::kVisemeCount>* visemes(int seat) const override;
+  void pose(double time_s, int own_seat, std::vector<avatar::AvatarPose*>& poses) override;
+  void send_own(const show::TrackingSample& world_sample, double avatar_scale) override;
+  std::string take_news() override;
+
+  bool joined() const { return session_.state() == net::ParticipantSession::State::joined; }
+  int seat() const { return session_.seat(); }
+  // True once a refusal says joining cannot work (wrong secret, show full…).
+  bool refused() const { return session_.state() == net::ParticipantSession::State::refused; }
+
+ private:
+  struct Remote {
+    net::JitterBuffer<net::SeatState> buffer;
+    std::optional<net::SeatState> shown;  // what was drawn last
+    std::optional<show::BodySolver> body;
+    double body_scale = 0.0;
+    gaze::GazeOutput gaze;
+    std::array<float, speech::kVisemeCount> visemes{};
+    bool has_face = false;
+    uint32_t last_ticks = 0;  // the newest state taken into the buffer
+  };
+  void connect();
+  void pump();
+  void flush(std::vector<net::Outgoing>& out);
+  int64_t studio_now_us() const { return session_.clock().studio_from_local_us(now_us_()); }
+
+  StudioLink link_;
+  const std::vector<avatar::AvatarModel>& avatars_;
+  std::array<glm::mat4, 2> seats_;
+  std::function<int64_t()> now_us_;
+  std::unique_ptr<net::Transport> transport_;
+  net::ParticipantSession session_;
+  std::vector<Remote> remotes_;
+  bool connected_ = false;
+  int64_t last_ping_us_ = 0, retry_at_us_ = 0;
+  net::ParticipantSession::State reported_ = net::ParticipantSession::State::starting;
+  std::string news_;
+  double show_time_s_ = 0.0;
+};
+
+}  // namespace mesen::app

@@ -1,0 +1,21 @@
+// What the studio and the participant are told on their command lines about the network: a
+// HOST:PORT, a show's name, a secret kept in a file. Each refused by name when it cannot work.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace mesen::app {
+
+struct HostPort {
+  std::string host;
+  uint16_t port = 0;
+};
+// "127.0.0.1:7480", "studio.local:7480", "*:7480"; throws cli::UsageError naming the option.
+HostPort parse_host_port(const std::string& option, const std::string& text);
+// 1 to 32 printable characters; throws cli::UsageError.
+std::string check_show_name(const std::string& option, const std::string& name);
+// The first line of the file, at least 16 characters; throws cli::UsageError naming the file.
+std::string read_secret_file(const std::string& path);
+
+}  // namespace mesen::app
