@@ -253,6 +253,18 @@ const char* message_name(MessageType type) {
   return uint8_t(type) <= kLastMessageType ? names[uint8_t(type)] : "?";
 }
 
+const char* refused_reason_name(RefusedReason reason) {
+  switch (reason) {
+    case RefusedReason::wrong_secret: return "wrong secret";
+    case RefusedReason::seat_taken: return "seat taken";
+    case RefusedReason::show_full: return "show full";
+    case RefusedReason::unknown_show: return "unknown show";
+    case RefusedReason::too_many_attempts: return "too many attempts";
+    case RefusedReason::version: return "protocol version";
+  }
+  return "?";
+}
+
 bool needs_mac(MessageType type) {
   return type != MessageType::hello && type != MessageType::challenge && type != MessageType::proof &&
          type != MessageType::refused;

@@ -281,7 +281,7 @@ set_tests_properties(cli.interrupt_leaves_no_partial_trace PROPERTIES LABELS cli
 # `mesen participant` on the simulated headset through the stock loader (label client): the
 # performer's view captured and checked against where the poses put things.
 find_package(PNG REQUIRED)
-add_executable(participant_client_tests participant_view_test.cpp participant_faults_test.cpp participant_run.cpp)
+add_executable(participant_client_tests participant_view_test.cpp participant_faults_test.cpp studio_test.cpp participant_run.cpp)
 target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender fmt::fmt PNG::PNG mesen_warnings)
 target_compile_definitions(participant_client_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\""
                                                             "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
@@ -306,3 +306,12 @@ mesen_cli_test(participant_eye_gaze OK ${MESEN} participant --solo --frames 20 -
 set_tests_properties(cli.participant_vulkan_enable1 PROPERTIES ENVIRONMENT "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST}")
 set_tests_properties(cli.participant_eye_gaze PROPERTIES ENVIRONMENT
   "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST};MESEN_SIMXR_SCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/../data/participant_eye_gaze.toml")
+
+# The studio's arguments: a secretless studio beyond loopback, bad addresses and secrets.
+mesen_cli_test(studio_no_secret_beyond_loopback EXIT2 ${MESEN} studio --listen 0.0.0.0:7480 --seconds 1
+               MATCH "a studio without a secret listens on this machine only")
+mesen_cli_test(studio_bad_listen EXIT2 ${MESEN} studio --listen 7480 MATCH "--listen '7480': expected HOST:PORT")
+mesen_cli_test(studio_bad_port EXIT2 ${MESEN} studio --listen 127.0.0.1:99999 MATCH "the port '99999' is not a number from 0 to 65535")
+mesen_cli_test(studio_short_secret EXIT2 ${MESEN} studio --secret-file ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm
+               MATCH "use 16 or more")
+mesen_cli_test(participant_solo_and_studio EXIT2 ${MESEN} participant --solo --studio 127.0.0.1:7480 MATCH "one or the other")

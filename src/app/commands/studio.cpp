@@ -27,7 +27,7 @@ struct Args {
 
 void run(const Args& a) {
   StudioOptions o;
-  const HostPort hp = parse_host_port("--listen", a.listen);
+  const HostPort hp = parse_host_port("--listen", a.listen, true);
   o.listen_host = hp.host;
   o.port = hp.port;
   o.show = check_show_name("--show", a.show);
@@ -52,7 +52,7 @@ void add_studio_command(CLI::App& app) {
       "(a file holding a long random passphrase, the same on every participant's PC), a participant proves\n"
       "it knows the secret without sending it, and every packet after is authenticated. Runs until Ctrl-C\n"
       "or --seconds, then prints what it sent, received and refused.");
-  cmd->add_option("--listen", args->listen, "HOST:PORT to listen on (127.0.0.1 without a secret; * for every address)")
+  cmd->add_option("--listen", args->listen, "HOST:PORT to listen on (127.0.0.1 without a secret; * for every address; port 0: any free one)")
       ->capture_default_str();
   cmd->add_option("--show", args->show, "the show's name, which participants join by")->capture_default_str();
   cmd->add_option("--secret-file", args->secret_file, "a file whose first line is the show's passphrase (16 characters or more)");

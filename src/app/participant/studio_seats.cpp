@@ -132,7 +132,7 @@ void StudioSeats::pump() {
       news_ += fmt::format("studio: joined show '{}' at {}:{} in seat {}\n", link_.show, link_.host, link_.port,
                            char('a' + session_.seat()));
     else if (reported_ == net::ParticipantSession::State::refused)
-      news_ += fmt::format("studio: refused ({})\n", int(session_.refused_because().value_or(net::RefusedReason::wrong_secret)));
+      news_ += fmt::format("studio: refused ({})\n", net::refused_reason_name(session_.refused_because().value_or(net::RefusedReason::wrong_secret)));
   }
 }
 

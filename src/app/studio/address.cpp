@@ -9,14 +9,15 @@
 
 namespace mesen::app {
 
-HostPort parse_host_port(const std::string& option, const std::string& text) {
+HostPort parse_host_port(const std::string& option, const std::string& text, bool any_port) {
   const size_t colon = text.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == text.size())
     throw cli::UsageError(fmt::format("{} '{}': expected HOST:PORT, as 127.0.0.1:7480", option, text));
   const std::string port = text.substr(colon + 1);
   if (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5 || std::stoi(port) > 65535 ||
-      std::stoi(port) == 0)
-    throw cli::UsageError(fmt::format("{} '{}': the port '{}' is not a number from 1 to 65535", option, text, port));
+      (std::stoi(port) == 0 && !any_port))
+    throw cli::UsageError(fmt::format("{} '{}': the port '{}' is not a number from {} to 65535", option, text, port,
+                                      any_port ? 0 : 1));
   return {text.substr(0, colon), uint16_t(std::stoi(port))};
 }
 

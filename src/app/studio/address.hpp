@@ -11,8 +11,9 @@ struct HostPort {
   std::string host;
   uint16_t port = 0;
 };
-// "127.0.0.1:7480", "studio.local:7480", "*:7480"; throws cli::UsageError naming the option.
-HostPort parse_host_port(const std::string& option, const std::string& text);
+// "127.0.0.1:7480", "studio.local:7480", "*:7480"; port 0 (the system picks one) only where
+// any_port. Throws cli::UsageError naming the option.
+HostPort parse_host_port(const std::string& option, const std::string& text, bool any_port = false);
 // 1 to 32 printable characters; throws cli::UsageError.
 std::string check_show_name(const std::string& option, const std::string& name);
 // The first line of the file, at least 16 characters; throws cli::UsageError naming the file.

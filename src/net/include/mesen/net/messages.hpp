@@ -48,6 +48,7 @@ struct Welcome {
 };
 enum class RefusedReason : uint8_t { wrong_secret = 1, seat_taken, show_full, unknown_show, too_many_attempts, version };
 inline constexpr uint8_t kLastRefusedReason = uint8_t(RefusedReason::version);
+const char* refused_reason_name(RefusedReason reason);  // "wrong secret", "seat taken", …
 struct Refused {
   RefusedReason reason = RefusedReason::wrong_secret;
 };
