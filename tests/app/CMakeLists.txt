@@ -289,7 +289,7 @@ add_dependencies(participant_client_tests mesen mesen_simxr)
 gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 # mesen participant's arguments and its live mic, on the simulated headset (tiny eyes, 20 frames).
-mesen_cli_test(participant_needs_solo EXIT2 ${MESEN} participant MATCH "run --solo")
+mesen_cli_test(participant_needs_solo EXIT2 ${MESEN} participant MATCH "or --solo to run alone")
 mesen_cli_test(participant_bad_head EXIT2 ${MESEN} participant --solo --head sideways MATCH "--head 'sideways': expected model, hmd or blend")
 mesen_cli_test(participant_bad_seat EXIT2 ${MESEN} participant --solo --seat c MATCH "--seat 'c': expected a or b")
 mesen_cli_test(participant_mic_channel_alone EXIT2 ${MESEN} participant --solo --mic-channel 1 MATCH "--mic-channel cannot take effect without --mic")
@@ -310,8 +310,8 @@ set_tests_properties(cli.participant_eye_gaze PROPERTIES ENVIRONMENT
 # The studio's arguments: a secretless studio beyond loopback, bad addresses and secrets.
 mesen_cli_test(studio_no_secret_beyond_loopback EXIT2 ${MESEN} studio --listen 0.0.0.0:7480 --seconds 1
                MATCH "a studio without a secret listens on this machine only")
-mesen_cli_test(studio_bad_listen EXIT2 ${MESEN} studio --listen 7480 MATCH "--listen '7480': expected HOST:PORT")
-mesen_cli_test(studio_bad_port EXIT2 ${MESEN} studio --listen 127.0.0.1:99999 MATCH "the port '99999' is not a number from 0 to 65535")
-mesen_cli_test(studio_short_secret EXIT2 ${MESEN} studio --secret-file ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm
-               MATCH "use 16 or more")
+mesen_cli_test(studio_bad_listen EXIT2 ${MESEN} studio --seconds 1 --listen 7480 MATCH "--listen '7480': expected HOST:PORT")
+mesen_cli_test(studio_bad_port EXIT2 ${MESEN} studio --seconds 1 --listen 127.0.0.1:99999 MATCH "the port '99999' is not a number from 0 to 65535")
+mesen_cli_test(studio_short_secret EXIT2 ${MESEN} studio --seconds 1 --secret-file ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.secret
+               MATCH "is 9 characters. use 16 or more")
 mesen_cli_test(participant_solo_and_studio EXIT2 ${MESEN} participant --solo --studio 127.0.0.1:7480 MATCH "one or the other")
