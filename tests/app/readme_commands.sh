@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every command line of the README's fenced blocks that starts with `build/mesen` or `./dev`
 # (a `$ ` prompt allowed), so the README cannot drift from the program:
-#   - long work is shortened (--minutes 0.1, --size 64x36, render-bench --frames 1) and outputs go to
+#   - long work is shortened (--minutes 0.1, --size 64x36, render-bench --frames 1, --seconds 1) and outputs go to
 #     a scratch folder, never over the repository's files (a later command reads them there);
 #   - a command shown as a transcript (`$ command` then its output) must print every line shown
 #     (but "..."), and must fail if what it shows is a `mesen:` error; any other must succeed;
@@ -37,6 +37,7 @@ shorten() {  # the command's words, shortened and with outputs moved to the scra
       --minutes) out+=(--minutes 0.1); i=$((i + 2)); continue ;;
       --size) out+=(--size 64x36); i=$((i + 2)); continue ;;
       --frames) out+=(--frames 1); i=$((i + 2)); continue ;;
+      --seconds) out+=(--seconds 1); i=$((i + 2)); continue ;;
       --out|--out-audio|--out-labels|--dry-dir) out+=("$w" "$scratch/$(basename "${words[i + 1]}")"); i=$((i + 2)); continue ;;
       build/mesen) out+=("$build/mesen") ;;
       # A file an earlier command wrote (to the scratch folder) and this one reads.
