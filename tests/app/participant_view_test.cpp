@@ -243,6 +243,41 @@ TEST(ParticipantView, TheSubmittedDepthHoldsTheOtherAvatarsDistance) {
   }
 }
 
+// Joined to a studio instead of solo, the other seat is drawn from the studio's states (its body
+// solved from them, as nobody has joined it: seated), where its head bone projects, in both eyes.
+// A real-clock headset (the studio runs on real time), the head still, 40 frames.
+TEST(ParticipantView, JoinedToAStudioTheOtherSeatIsDrawnFromItsStates) {
+  Studio studio({});
+  ASSERT_GT(studio.port, 0) << studio.output;
+  const std::filesystem::path dir = fresh_dir("view_studio");
+  std::ofstream(dir / "scenario.toml") << R"(seat = "a"
+clock = "real"
+[display]
+rate_hz = 20
+eye_width_px = 320
+eye_height_px = 356
+[capture]
+every_frames = 40
+[session]
+stop_after_frames = 41
+[devices.hmd]
+motion = "still"
+position = [0.0, 1.2, 0.0]
+)";
+  const ParticipantRun run = run_mesen({"participant", "--studio", "127.0.0.1:" + std::to_string(studio.port), "--performer",
+                                        "alice", "--validation"},
+                                       simulated_headset(dir / "scenario.toml", dir));
+  studio.stop();
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_NE(run.output.find("studio: joined"), std::string::npos) << run.output;
+  const render::RgbaImage joined = render::read_png((dir / "frame_000040.png").string());
+  const std::vector<avatar::AvatarPose> seated = seated_poses(world().models, {});
+  const glm::dvec3 head_m = bone_world(1, HumanoidBone::head, seated[1]);
+  for (int eye = 0; eye < 2; ++eye)
+    expect_covered(joined, own_avatar_alone().images[0], pixel_of(head_m, eye, 0.0, 0.0), 2,
+                   "the studio's seat b, eye " + std::to_string(eye));
+}
+
 TEST(ParticipantView, TheOwnRightHandIsWhereTheControllerIsWhenRaised) {
   const glm::dvec3 grip_world = glm::dvec3(world().body.world_from_stage() *
                                            glm::dvec4(local_from_stage({0.08, 1.12, -0.32}), 1.0));

@@ -5,11 +5,6 @@
 // refused. The studio's first line is waited for (its port), never slept on.
 #include <gtest/gtest.h>
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <fstream>
 #include <regex>
@@ -18,60 +13,6 @@
 
 namespace mesen::app::test {
 namespace {
-
-struct Studio {
-  pid_t pid = -1;
-  int out_fd = -1;
-  std::string output;
-  int port = 0;
-
-  explicit Studio(const std::vector<std::string>& extra) {
-    int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error("pipe");
-    pid = fork();
-    if (pid == 0) {
-      dup2(fds[1], STDOUT_FILENO);
-      dup2(fds[1], STDERR_FILENO);
-      close(fds[0]);
-      close(fds[1]);
-      std::vector<std::string> args = {MESEN_EXE, "studio", "--listen", "127.0.0.1:0", "--seconds", "120"};
-      args.insert(args.end(), extra.begin(), extra.end());
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    close(fds[1]);
-    out_fd = fds[0];
-    // Its first line says the port; 30 s at most (a loaded CI machine loads the show slowly).
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    const std::regex listening("on 127\\.0\\.0\\.1:([0-9]+)");
-    std::smatch m;
-    while (std::chrono::steady_clock::now() < deadline && !std::regex_search(output, m, listening)) {
-      pollfd p{out_fd, POLLIN, 0};
-      if (::poll(&p, 1, 100) > 0 && !read_some()) break;
-    }
-    if (std::regex_search(output, m, listening)) port = std::stoi(m[1]);
-  }
-  bool read_some() {
-    char buffer[4096];
-    const ssize_t n = read(out_fd, buffer, sizeof buffer);
-    if (n <= 0) return false;
-    output.append(buffer, size_t(n));
-    return true;
-  }
-  // SIGTERM, then everything it prints until it exits; its exit code.
-  int stop() {
-    kill(pid, SIGTERM);
-    while (read_some()) {
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    close(out_fd);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-};
 
 // A small real-clock headset (frames as fast as lavapipe draws them), 60 frames.
 std::map<std::string, std::string> headset(const std::string& name) {
