@@ -369,9 +369,13 @@ void run_participant(const ParticipantOptions& options) {
   std::unique_ptr<speech::AudioCapture> mic;
   if (options.studio) {
     if (options.mic) throw cli::UsageError("--mic: joined to a studio, the studio takes the mics (see mesen studio --help)");
-    source = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
-      return int64_t(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
-    });
+    try {
+      source = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
+        return int64_t(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
+      });
+    } catch (const std::runtime_error& e) {  // an address that does not resolve
+      throw cli::UsageError(fmt::format("--studio {}:{}: {}", options.studio->host, options.studio->port, e.what()));
+    }
   } else {
     speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
     const int rate_hz = clip.sample_rate_hz;

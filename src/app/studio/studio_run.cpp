@@ -63,23 +63,22 @@ void run_studio(const StudioOptions& options) {
   for (;;) {
     const double now_s = std::chrono::duration<double>(Clock::now() - start).count();
     if (studio_stop || (options.seconds && now_s >= *options.seconds)) break;
-    // Wait for packets until the next tick, never longer.
-    const uint32_t wait_ms = uint32_t(std::max(0.0, (next_tick_s - now_s) * 1000.0));
-    out.clear();
-    if (transport->poll(event, wait_ms)) {
+    if (now_s < next_tick_s) {
+      // Packets until the next tick, one poll at a time, never waiting past the tick.
+      out.clear();
+      if (!transport->poll(event, uint32_t(std::max(0.0, (next_tick_s - now_s) * 1000.0)))) continue;
       const double at_s = std::chrono::duration<double>(Clock::now() - start).count();
       if (event.kind == net::Transport::Event::Kind::received) {
         session.receive(event.peer, event.packet, at_s, out);
-        if (!event.packet.empty() && event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking))
-          ++tracking_received;
+        if (event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking)) ++tracking_received;
       } else if (event.kind == net::Transport::Event::Kind::disconnected) {
         session.disconnected(event.peer);
       }
       for (const net::Outgoing& o : out) transport->send(o);
       continue;
     }
-    if (now_s < next_tick_s) continue;
-    next_tick_s += period_s;
+    // A tick is due: it comes before any more packets, so a busy network cannot hold the show up.
+    next_tick_s = std::max(next_tick_s + period_s, now_s - period_s);  // after a stall, no burst of ticks
     ++ticks;
     feed.advance_to(now_s);
     for (size_t k = 0; k < seen.size(); ++k) {
