@@ -41,6 +41,7 @@ add_library(mesen_participant
   participant/conversation_feed.cpp
   participant/conversation_seats.cpp
   participant/studio_seats.cpp
+  participant/remote_seat.cpp
   participant/calibration_step.cpp
   participant/frame_stats.cpp
   participant/xr_poses.cpp
@@ -54,9 +55,10 @@ add_library(mesen_studio
   studio/studio_run.cpp
   studio/seat_state_of.cpp
   studio/address.cpp
+  studio/program_frames.cpp
 )
 target_include_directories(mesen_studio PUBLIC .)
-target_link_libraries(mesen_studio PUBLIC mesen_participant mesen_net mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
+target_link_libraries(mesen_studio PUBLIC mesen_participant mesen_net mesen_showrender mesen_cli PRIVATE mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen

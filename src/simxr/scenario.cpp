@@ -35,6 +35,18 @@ bool parse_positive_count(const char* name, const char* text, int64_t& count, st
 
 bool set(const char* text) { return text != nullptr && text[0] != '\0'; }
 
+// MESEN_SIMXR_DISPLAY_RATE_HZ: a rate the scenario file could have (10 to 500 Hz).
+bool parse_rate(const char* name, const char* text, double& rate_hz, std::string& error) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(value >= 10.0 && value <= 500.0)) {
+    error = std::string(name) + "='" + text + "' is not a display rate from 10 to 500 Hz";
+    return false;
+  }
+  rate_hz = value;
+  return true;
+}
+
 }  // namespace
 
 std::map<std::string, Motion, std::less<>> default_motions() {
@@ -60,6 +72,8 @@ std::optional<Scenario> Scenario::from_environment(std::string& error) {
   env.scenario_path = std::getenv("MESEN_SIMXR_SCENARIO");
   env.exit_after_frames = std::getenv("MESEN_SIMXR_EXIT_AFTER_FRAMES");
   env.capture_dir = std::getenv("MESEN_SIMXR_CAPTURE_DIR");
+  env.capture_every = std::getenv("MESEN_SIMXR_CAPTURE_EVERY_FRAMES");
+  env.display_rate = std::getenv("MESEN_SIMXR_DISPLAY_RATE_HZ");
   return from_environment(env, error);
 }
 
@@ -70,6 +84,11 @@ std::optional<Scenario> Scenario::from_environment(const Environment& env, std::
       !parse_positive_count("MESEN_SIMXR_EXIT_AFTER_FRAMES", env.exit_after_frames, s->stop_after_frames, error))
     return std::nullopt;
   if (set(env.capture_dir)) s->capture_dir = env.capture_dir;
+  if (set(env.capture_every) &&
+      !parse_positive_count("MESEN_SIMXR_CAPTURE_EVERY_FRAMES", env.capture_every, s->capture_every_frames, error))
+    return std::nullopt;
+  if (set(env.display_rate) && !parse_rate("MESEN_SIMXR_DISPLAY_RATE_HZ", env.display_rate, s->display_rate_hz, error))
+    return std::nullopt;
   // A directory with no frame count captures one frame a second; no directory, nothing.
   if (!s->capture_dir.empty() && s->capture_every_frames <= 0)
     s->capture_every_frames = std::max<int64_t>(1, std::llround(s->display_rate_hz));

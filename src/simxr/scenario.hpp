@@ -43,6 +43,8 @@ class Scenario {
     const char* scenario_path = nullptr;      // MESEN_SIMXR_SCENARIO
     const char* exit_after_frames = nullptr;  // MESEN_SIMXR_EXIT_AFTER_FRAMES: replaces stop_after_frames
     const char* capture_dir = nullptr;        // MESEN_SIMXR_CAPTURE_DIR: replaces capture_dir
+    const char* capture_every = nullptr;      // MESEN_SIMXR_CAPTURE_EVERY_FRAMES: replaces capture.every_frames
+    const char* display_rate = nullptr;       // MESEN_SIMXR_DISPLAY_RATE_HZ: replaces display.rate_hz (10…500)
   };
   static std::optional<Scenario> from_environment(const Environment& env, std::string& error);
   static std::optional<Scenario> load(const std::string& path, std::string& error);

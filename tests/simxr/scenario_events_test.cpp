@@ -190,6 +190,30 @@ TEST(ScenarioEnvironment, CaptureDirectoryAloneCapturesOneFrameASecond) {
   EXPECT_EQ(s->capture_every_frames, 60);
 }
 
+TEST(ScenarioEnvironment, RateAndCaptureCountFromVariables) {
+  std::string error;
+  Scenario::Environment env;
+  env.display_rate = "30";
+  env.capture_dir = "frames";
+  auto s = Scenario::from_environment(env, error);
+  ASSERT_TRUE(s) << error;
+  EXPECT_DOUBLE_EQ(s->display_rate_hz, 30.0);
+  EXPECT_EQ(s->capture_every_frames, 30);  // one a second at the new rate
+  env.capture_every = "5";
+  s = Scenario::from_environment(env, error);
+  ASSERT_TRUE(s) << error;
+  EXPECT_EQ(s->capture_every_frames, 5);
+  env.display_rate = "600";
+  EXPECT_FALSE(Scenario::from_environment(env, error));
+  EXPECT_EQ(error, "MESEN_SIMXR_DISPLAY_RATE_HZ='600' is not a display rate from 10 to 500 Hz");
+  env.display_rate = "30Hz";
+  EXPECT_FALSE(Scenario::from_environment(env, error));
+  env.display_rate = nullptr;
+  env.capture_every = "-1";
+  EXPECT_FALSE(Scenario::from_environment(env, error));
+  EXPECT_EQ(error, "MESEN_SIMXR_CAPTURE_EVERY_FRAMES='-1' is not a positive frame count");
+}
+
 TEST(ScenarioEnvironment, BadVariablesAreErrors) {
   std::string error;
   Scenario::Environment env;

@@ -39,6 +39,7 @@ struct Args {
   std::string studio;
   std::string show = "mesen";
   std::string secret_file;
+  bool virtual_clock = false;
 };
 
 std::filesystem::path config_home() {
@@ -64,7 +65,10 @@ void run(const Args& a) {
     link.performer = a.performer.empty() ? "performer-" + a.seat : a.performer;
     link.seat_wanted = uint8_t(a.seat[0] - 'a');
     if (!a.secret_file.empty()) link.secret = read_secret_file(a.secret_file);
+    link.virtual_clock = a.virtual_clock;
     o.studio = link;
+  } else if (a.virtual_clock) {
+    throw cli::UsageError("--virtual-clock: only joined to a studio (--studio) that runs on one too");
   }
   o.seat = a.seat[0] - 'a';
   o.conversation = a.conversation;
@@ -119,6 +123,9 @@ void add_participant_command(CLI::App& app) {
   cmd->add_option("--studio", args->studio, "HOST:PORT of a `mesen studio` to join (instead of --solo)");
   cmd->add_option("--show", args->show, "with --studio: the show's name")->capture_default_str();
   cmd->add_option("--secret-file", args->secret_file, "with --studio: the file holding the show's passphrase");
+  cmd->add_flag("--virtual-clock", args->virtual_clock,
+                "with --studio: the show on the runtime's virtual clock, in step with a studio on --virtual-clock (join "
+                "first, then each frame waits for the studio's answer to the one before): deterministic, as in mesen demo");
   cmd->add_option("--seat", args->seat, "which seat this performer takes: a or b")->capture_default_str();
   cmd->add_option("--conversation", args->conversation, "audio with channel k = seat k's mic")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();

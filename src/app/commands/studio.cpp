@@ -9,6 +9,8 @@
 #include "cli/usage_error.hpp"
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
+#include "mesen/render/quality.hpp"
+#include "showrender/render_args.hpp"
 #include "showrender/show_moment.hpp"
 #include "studio/address.hpp"
 #include "studio/studio_run.hpp"
@@ -23,6 +25,15 @@ struct Args {
   std::string conversation = bundled_conversation_path();
   std::uint64_t seed = 1;
   std::optional<double> seconds;
+  double rate_hz = 90.0;
+  bool virtual_clock = false;
+  std::string program_dir;
+  std::string program_camera = "twoshot";
+  std::string program_size = "640x360";
+  double program_every_s = 1.0;
+  std::string quality;
+  std::string states_csv;
+  double progress_every_s = 0.0;
 };
 
 void run(const Args& a) {
@@ -35,6 +46,24 @@ void run(const Args& a) {
   o.conversation = a.conversation;
   o.seed = a.seed;
   o.seconds = a.seconds;
+  o.rate_hz = a.rate_hz;
+  o.virtual_clock = a.virtual_clock;
+  if (!a.program_dir.empty()) {
+    ProgramOptions p;
+    p.dir = a.program_dir;
+    p.camera = a.program_camera;
+    const PictureSize size = parse_picture_size(a.program_size, "--program-size");
+    p.width_px = size.width_px;
+    p.height_px = size.height_px;
+    if (!a.quality.empty()) {
+      p.quality = render::parse_quality(a.quality);
+      if (!p.quality) throw cli::UsageError("--quality '" + a.quality + "': expected full or fast");
+    }
+    o.program = p;
+    o.program_every_s = a.program_every_s;
+  }
+  o.states_csv = a.states_csv;
+  o.progress_every_s = a.progress_every_s;
   run_studio(o);
 }
 
@@ -58,7 +87,25 @@ void add_studio_command(CLI::App& app) {
   cmd->add_option("--secret-file", args->secret_file, "a file whose first line is the show's passphrase (16 characters or more)");
   cmd->add_option("--conversation", args->conversation, "the studio's audio: channel k = seat k's mic")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
-  cmd->add_option("--seconds", args->seconds, "end after this long")->check(cli::finite_in(0.1, 1e7));
+  cmd->add_option("--seconds", args->seconds, "end after this much show time")->check(cli::finite_in(0.1, 1e7));
+  cmd->add_option("--rate", args->rate_hz, "seat states sent a second (the headsets' rate) [Hz]")
+      ->check(cli::finite_in(10.0, 500.0))
+      ->capture_default_str();
+  cmd->add_flag("--virtual-clock", args->virtual_clock,
+                "the show on a virtual clock: it starts when every seat has joined, and tick k (k / rate s) comes when "
+                "every participant (on --virtual-clock too) has sent its frame for it: deterministic, as fast as they draw");
+  cmd->add_option("--program-dir", args->program_dir, "write the program camera's frames there as program_<n>.png");
+  cmd->add_option("--program-camera", args->program_camera, "the set's camera for the program: wide, twoshot, closeup-a, closeup-b")
+      ->capture_default_str();
+  cmd->add_option("--program-size", args->program_size, "the program frames' size WIDTHxHEIGHT [px]")->capture_default_str();
+  cmd->add_option("--program-every", args->program_every_s, "a program frame every this much show time [s]")
+      ->check(cli::finite_in(0.001, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--quality", args->quality, "the program frames' quality: full or fast (default: fast on a software device)");
+  cmd->add_option("--states-csv", args->states_csv,
+                  "write every tick's speech state, speaking flag and gaze target per seat to this CSV file");
+  cmd->add_option("--progress-every", args->progress_every_s, "a progress line on stderr every this much show time [s] (0: none)")
+      ->check(cli::finite_in(0.0, 3600.0));
   cli::examples(cmd, {"mesen studio --seconds 60",
                       "mesen studio --listen '*:7480' --secret-file ~/.config/mesen/show.secret"});
   cmd->callback([args] { run(*args); });

@@ -40,6 +40,8 @@ constexpr double kIdleLimitS = 30.0;
 // A lost session is made again after this pause, at most this many times.
 constexpr auto kRecreatePause = std::chrono::milliseconds(200);
 constexpr int kMaxRecreations = 10;
+// On the virtual clock, how long the participant waits to join before its first frame.
+constexpr double kJoinLimitS = 30.0;
 // The swapchain image is waited on for at most this long a frame (the runtime still holds it).
 constexpr XrDuration kImageWaitNs = 100'000'000;
 
@@ -370,9 +372,13 @@ void run_participant(const ParticipantOptions& options) {
   if (options.studio) {
     if (options.mic) throw cli::UsageError("--mic: joined to a studio, the studio takes the mics (see mesen studio --help)");
     try {
-      source = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
+      auto studio = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
         return int64_t(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
       });
+      // On the virtual clock the show starts with everyone in it: joined before the first frame.
+      if (options.studio->virtual_clock && !studio->join_before_start(kJoinLimitS))
+        throw std::runtime_error(fmt::format("--virtual-clock: {}", studio->take_news()));
+      source = std::move(studio);
     } catch (const std::runtime_error& e) {  // an address that does not resolve
       throw cli::UsageError(fmt::format("--studio {}:{}: {}", options.studio->host, options.studio->port, e.what()));
     }
@@ -452,6 +458,7 @@ void run_participant(const ParticipantOptions& options) {
   std::signal(SIGTERM, previous_term);
   renderer.finish();
   fmt::print("{}\n", show.stats.report());
+  if (const std::string network = source->report(); !network.empty()) fmt::print("{}\n", network);
   if (options.validation) {
     const std::vector<std::string> messages = binding.device().validation_messages();
     fmt::print("Vulkan validation: {} message{}\n", messages.size(), messages.size() == 1 ? "" : "s");

@@ -32,6 +32,8 @@ class SeatSource {
   }
   // A line for the status output when something changed ("studio: joined seat a"), else empty.
   virtual std::string take_news() { return {}; }
+  // What it did, for the run's last lines ("network: …"), or empty.
+  virtual std::string report() const { return {}; }
 };
 
 }  // namespace mesen::app

@@ -4,9 +4,6 @@
 #include <utility>
 
 #include <fmt/format.h>
-#include <glm/gtc/quaternion.hpp>
-
-#include "mesen/show/face_from_show.hpp"
 
 namespace mesen::app {
 namespace {
@@ -14,54 +11,8 @@ namespace {
 constexpr int64_t kPingEveryUs = 500'000;
 constexpr int64_t kRetryEveryUs = 2'000'000;
 
-glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double u) {
-  if (glm::dot(a, b) < 0.0) b = -b;
-  return glm::normalize(glm::slerp(a, b, u));
-}
-
-template <typename T>
-std::optional<T> blend_optional(const std::optional<T>& a, const std::optional<T>& b, double u,
-                                const std::function<T(const T&, const T&, double)>& f) {
-  if (a && b) return f(*a, *b, u);
-  return u < 0.5 ? a : b;
-}
-
-// Between two states of a seat: rotations along the shorter arc, the rest straight; past the
-// second (u > 1) carried on the same way for the short extrapolation.
-net::SeatState blend_states(const net::SeatState& a, const net::SeatState& b, double u) {
-  const double clamped = std::clamp(u, 0.0, 1.0);
-  net::SeatState s = b;
-  const std::function<glm::dquat(const glm::dquat&, const glm::dquat&, double)> rot = slerp_short;
-  const std::function<gaze::Pose(const gaze::Pose&, const gaze::Pose&, double)> pose = [](const gaze::Pose& p,
-                                                                                         const gaze::Pose& q, double t) {
-    return gaze::Pose{p.position_m + (q.position_m - p.position_m) * t, slerp_short(p.orientation, q.orientation, std::clamp(t, 0.0, 1.0))};
-  };
-  s.head = blend_optional(a.head, b.head, clamped, rot);
-  s.chest = blend_optional(a.chest, b.chest, clamped, rot);
-  s.left_grip = blend_optional(a.left_grip, b.left_grip, u, pose);
-  s.right_grip = blend_optional(a.right_grip, b.right_grip, u, pose);
-  const auto mix = [&](double x, double y) { return x + (y - x) * clamped; };
-  for (size_t i = 0; i < s.curls.size(); ++i) s.curls[i] = mix(a.curls[i], b.curls[i]);
-  s.head_yaw_deg = mix(a.head_yaw_deg, b.head_yaw_deg);
-  s.head_pitch_deg = mix(a.head_pitch_deg, b.head_pitch_deg);
-  s.eye_yaw_deg = mix(a.eye_yaw_deg, b.eye_yaw_deg);
-  s.eye_pitch_deg = mix(a.eye_pitch_deg, b.eye_pitch_deg);
-  s.eyelids = mix(a.eyelids, b.eyelids);
-  for (size_t i = 0; i < s.visemes.size(); ++i) s.visemes[i] = mix(a.visemes[i], b.visemes[i]);
-  return s;
-}
-
-gaze::GazeOutput gaze_of(const net::SeatState& s) {
-  gaze::GazeOutput g;
-  g.head_yaw_deg = s.head_yaw_deg;
-  g.head_pitch_deg = s.head_pitch_deg;
-  g.left_eye = g.right_eye = {s.eye_yaw_deg, s.eye_pitch_deg};
-  g.eyelid_closure = s.eyelids;
-  // The target from the eyes: the head's turn and the eyes' on it (the paper's split adds up).
-  g.target_yaw_deg = s.head_yaw_deg + s.eye_yaw_deg;
-  g.target_pitch_deg = s.head_pitch_deg + s.eye_pitch_deg;
-  return g;
-}
+// Virtual clock: how long a frame waits for the studio's answer before it goes on without.
+constexpr int64_t kLockstepWaitUs = 2'000'000;
 
 }  // namespace
 
@@ -72,8 +23,27 @@ StudioSeats::StudioSeats(StudioLink link, const std::vector<avatar::AvatarModel>
       seats_(seats),
       now_us_(std::move(now_us)),
       session_(link_.show, link_.performer, link_.seat_wanted, net::SharedSecret::from_passphrase(link_.secret)) {
-  for (size_t k = 0; k < avatars_.size(); ++k) remotes_.push_back({net::JitterBuffer<net::SeatState>(blend_states), {}, {}, 0.0, {}, {}, false, 0});
+  for (size_t k = 0; k < avatars_.size(); ++k)
+    remotes_.push_back({net::JitterBuffer<net::SeatState>(blend_states), RemoteSeat(avatars_[k], seats_[k]), {}, 0});
   connect();
+}
+
+bool StudioSeats::join_before_start(double timeout_s) {
+  const int64_t until_us = now_us_() + int64_t(timeout_s * 1e6);
+  while (!joined() && !refused() && now_us_() < until_us) pump(10);
+  if (joined()) return true;
+  if (!refused())
+    news_ += fmt::format("studio: no answer from {}:{} in {:.0f} s\n", link_.host, link_.port, timeout_s);
+  return false;
+}
+
+bool StudioSeats::answered(uint32_t ticks) const {
+  for (size_t k = 0; k < remotes_.size(); ++k) {
+    if (int(k) == seat()) continue;
+    const auto& last = remotes_[k].last_ticks;
+    if (!last || *last + 1 < ticks) return false;  // 1 tick (100 µs) for the two clocks' rounding
+  }
+  return true;
 }
 
 void StudioSeats::connect() {
@@ -88,10 +58,10 @@ void StudioSeats::flush(std::vector<net::Outgoing>& out) {
   out.clear();
 }
 
-void StudioSeats::pump() {
+void StudioSeats::pump(uint32_t wait_ms) {
   std::vector<net::Outgoing> out;
   net::Transport::Event e;
-  while (transport_->poll(e, 0)) {
+  while (transport_->poll(e, std::exchange(wait_ms, 0))) {
     switch (e.kind) {
       case net::Transport::Event::Kind::connected:
         connected_ = true;
@@ -104,8 +74,9 @@ void StudioSeats::pump() {
           for (size_t k = 0; k < remotes_.size(); ++k) {
             const auto& s = session_.seat_state(int(k));
             Remote& r = remotes_[k];
-            if (!s || s->time_ticks <= r.last_ticks) continue;
+            if (!s || (r.last_ticks && s->time_ticks <= *r.last_ticks)) continue;
             r.last_ticks = s->time_ticks;
+            ++r.received;
             r.buffer.push(double(s->time_ticks) * 1e-4, double(studio_now_us()) * 1e-6, *s);
           }
         }
@@ -139,64 +110,53 @@ void StudioSeats::pump() {
 void StudioSeats::advance(double time_s) {
   show_time_s_ = time_s;
   pump();
+  if (!link_.virtual_clock || !joined() || !sent_ticks_ || answered(*sent_ticks_)) return;
+  // Virtual clock: the studio's tick for the last frame sent comes before this frame.
+  const int64_t start_us = now_us_();
+  while (connected_ && joined() && !answered(*sent_ticks_) && now_us_() - start_us < kLockstepWaitUs) pump(5);
+  lockstep_wait_s_ += double(now_us_() - start_us) * 1e-6;
+  if (connected_ && joined() && !answered(*sent_ticks_) && lockstep_timeouts_++ == 0)
+    news_ += fmt::format("studio: no answer for t={:.2f} s within 2 s: going on without it (the show is no longer "
+                         "deterministic)\n", double(*sent_ticks_) * 1e-4);
 }
 
 const gaze::GazeOutput* StudioSeats::gaze(int seat) const {
-  const Remote& r = remotes_[size_t(seat)];
-  return r.has_face ? &r.gaze : nullptr;
+  const RemoteSeat& r = remotes_[size_t(seat)].seat;
+  return r.has_face() ? &r.gaze() : nullptr;
 }
 
 const std::array<float, speech::kVisemeCount>* StudioSeats::visemes(int seat) const {
-  const Remote& r = remotes_[size_t(seat)];
-  return r.has_face ? &r.visemes : nullptr;
+  const RemoteSeat& r = remotes_[size_t(seat)].seat;
+  return r.has_face() ? &r.visemes() : nullptr;
 }
 
 void StudioSeats::pose(double time_s, int own_seat, std::vector<avatar::AvatarPose*>& poses) {
   const double now_s = double(studio_now_us()) * 1e-6;
   for (size_t k = 0; k < remotes_.size() && k < poses.size(); ++k) {
     Remote& r = remotes_[k];
-    net::SeatState state;
+    const std::optional<net::SeatState>& newest = session_.seat_state(int(k));
     if (int(k) == own_seat) {
       // The performer's own face: the newest the studio sent (its body is the performer's own).
-      if (const auto& newest = session_.seat_state(int(k))) {
-        r.gaze = gaze_of(*newest);
-        for (size_t v = 0; v < r.visemes.size(); ++v) r.visemes[v] = float(newest->visemes[v]);
-        r.has_face = true;
-      }
+      if (newest) r.seat.take_face(*newest);
       continue;
     }
-    if (r.buffer.sample(now_s, state) == net::Playout::empty) continue;
-    r.gaze = gaze_of(state);
-    for (size_t v = 0; v < r.visemes.size(); ++v) r.visemes[v] = float(state.visemes[v]);
-    r.has_face = true;
-    if (!r.body || std::abs(r.body_scale - state.avatar_scale) > 0.005) {
-      show::BodySetup setup;
-      setup.world_from_seat_hips = seats_[k];
-      setup.avatar_scale = state.avatar_scale;
-      r.body.emplace(avatars_[k], setup);
-      r.body_scale = state.avatar_scale;
+    if (link_.virtual_clock) {
+      // In step with the studio: its newest state is the one for the frame before this one.
+      if (newest) r.seat.pose(*newest, time_s, *poses[k]);
+      continue;
     }
-    show::TrackingSample world;
-    world.time_s = time_s;
-    if (state.head) world.head = gaze::Pose{{0.0, 0.0, 0.0}, *state.head};
-    if (state.chest) world.chest = gaze::Pose{{0.0, 0.0, 0.0}, *state.chest};
-    world.left_grip = state.left_grip;
-    world.right_grip = state.right_grip;
-    world.left = {state.curls[0], state.curls[1]};
-    world.right = {state.curls[2], state.curls[3]};
-    avatar::AvatarPose& pose = *poses[k];
-    pose.bone_rotations = {};
-    pose.expression_weights.clear();
-    pose.look.reset();
-    r.body->solve_world(world, &r.gaze, pose);
-    show::apply_visemes(r.visemes, avatars_[k], pose);
+    net::SeatState state;
+    if (r.buffer.sample(now_s, state) == net::Playout::empty) continue;
+    r.seat.pose(state, time_s, *poses[k]);
   }
 }
 
 void StudioSeats::send_own(const show::TrackingSample& w, double avatar_scale) {
   if (!joined()) return;
   net::Tracking t;
-  t.time_ticks = uint32_t(std::max<int64_t>(0, studio_now_us() / 100));
+  // On the virtual clock the frame's show time is the studio's; live, the synced clock says.
+  t.time_ticks = link_.virtual_clock ? uint32_t(std::llround(std::max(0.0, w.time_s) * 1e4))
+                                     : uint32_t(std::max<int64_t>(0, studio_now_us() / 100));
   t.head = w.head;
   if (w.chest) t.chest = w.chest->orientation;
   t.left_grip = w.left_grip;
@@ -205,10 +165,27 @@ void StudioSeats::send_own(const show::TrackingSample& w, double avatar_scale) {
   t.trigger = {w.left.trigger, w.right.trigger};
   t.squeeze = {w.left.squeeze, w.right.squeeze};
   std::vector<net::Outgoing> out;
-  session_.send(t, net::Channel::unreliable, out);
+  // On the virtual clock every frame's tracking must arrive: the studio's step waits for it.
+  if (session_.send(t, link_.virtual_clock ? net::Channel::reliable : net::Channel::unreliable, out)) {
+    ++tracking_sent_;
+    sent_ticks_ = t.time_ticks;
+  }
   flush(out);
 }
 
 std::string StudioSeats::take_news() { return std::exchange(news_, {}); }
+
+std::string StudioSeats::report() const {
+  uint64_t received = 0, late = 0;
+  for (const Remote& r : remotes_) {
+    received += r.received;
+    late += r.buffer.late();
+  }
+  std::string line = fmt::format("network: {} tracking messages sent, {} seat states received ({} late), {} packets sent",
+                                 tracking_sent_, received, late, transport_->packets_sent());
+  if (link_.virtual_clock)
+    line += fmt::format("; in step with the studio: waited {:.1f} s in all, {} timeouts", lockstep_wait_s_, lockstep_timeouts_);
+  return line;
+}
 
 }  // namespace mesen::app

@@ -16,6 +16,7 @@
 #include "mesen/net/enet_transport.hpp"
 #include "mesen/net/jitter_buffer.hpp"
 #include "mesen/show/body_solver.hpp"
+#include "participant/remote_seat.hpp"
 #include "participant/seat_source.hpp"
 
 namespace mesen::app {
@@ -27,6 +28,10 @@ struct StudioLink {
   std::string performer;
   uint8_t seat_wanted = net::kAnySeat;
   std::string secret;
+  // The show on a virtual clock (mesen demo): the participant joins before its first frame, its
+  // tracking carries its frame's show time, and each frame waits (at most 2 s) until the studio
+  // has answered the frame before it, so the same show gives the same pictures.
+  bool virtual_clock = false;
 };
 
 class StudioSeats : public SeatSource {
@@ -40,6 +45,11 @@ class StudioSeats : public SeatSource {
   void pose(double time_s, int own_seat, std::vector<avatar::AvatarPose*>& poses) override;
   void send_own(const show::TrackingSample& world_sample, double avatar_scale) override;
   std::string take_news() override;
+  std::string report() const override;
+
+  // Virtual clock: connects and joins before the show starts; false (and news saying why) when
+  // the studio refused or did not answer within timeout_s.
+  bool join_before_start(double timeout_s);
 
   bool joined() const { return session_.state() == net::ParticipantSession::State::joined; }
   int seat() const { return session_.seat(); }
@@ -49,16 +59,14 @@ class StudioSeats : public SeatSource {
  private:
   struct Remote {
     net::JitterBuffer<net::SeatState> buffer;
-    std::optional<net::SeatState> shown;  // what was drawn last
-    std::optional<show::BodySolver> body;
-    double body_scale = 0.0;
-    gaze::GazeOutput gaze;
-    std::array<float, speech::kVisemeCount> visemes{};
-    bool has_face = false;
-    uint32_t last_ticks = 0;  // the newest state taken into the buffer
+    RemoteSeat seat;
+    std::optional<uint32_t> last_ticks;  // the newest state taken into the buffer
+    uint64_t received = 0;
   };
   void connect();
-  void pump();
+  void pump(uint32_t wait_ms = 0);
+  // Virtual clock: whether every other seat's newest state is at least at ticks.
+  bool answered(uint32_t ticks) const;
   void flush(std::vector<net::Outgoing>& out);
   int64_t studio_now_us() const { return session_.clock().studio_from_local_us(now_us_()); }
 
@@ -74,6 +82,9 @@ class StudioSeats : public SeatSource {
   net::ParticipantSession::State reported_ = net::ParticipantSession::State::starting;
   std::string news_;
   double show_time_s_ = 0.0;
+  std::optional<uint32_t> sent_ticks_;  // the newest tracking sent (virtual clock: the frame's time)
+  uint64_t tracking_sent_ = 0, lockstep_timeouts_ = 0;
+  double lockstep_wait_s_ = 0.0;
 };
 
 }  // namespace mesen::app

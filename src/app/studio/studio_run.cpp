@@ -2,11 +2,15 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <fstream>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "cli/usage_error.hpp"
+#include "gazesim/statistics.hpp"
 #include "mesen/net/enet_transport.hpp"
 #include "participant/conversation_feed.hpp"
 #include "showrender/show_moment.hpp"
@@ -20,7 +24,152 @@ using Clock = std::chrono::steady_clock;
 std::atomic<bool> studio_stop{false};
 extern "C" void on_studio_stop(int) { studio_stop = true; }
 
+// Virtual clock: how long a tick waits for a participant's frame before leaving it out of the step.
+constexpr double kStepWaitS = 2.0;
+
 char seat_letter(int seat) { return static_cast<char>('a' + seat); }
+uint32_t ticks_of(double t_s) { return uint32_t(std::llround(std::max(0.0, t_s) * 1e4)); }
+
+// The running show: the session with the participants, the audio's speech and gaze, what is
+// recorded of it. The loops below decide when a tick comes; tick() does it.
+struct StudioShow {
+  const StudioOptions& options;
+  ShowModels models;
+  gaze::GazePreset preset;
+  std::unique_ptr<ConversationFeed> feed;
+  net::StudioSession session;
+  std::unique_ptr<net::Transport> transport;
+  std::vector<net::Outgoing> out;
+  std::vector<std::optional<uint32_t>> seen;  // the peer in each seat at the last tick
+  std::vector<bool> in_step;                  // virtual clock: the seats a tick waits for
+  std::vector<SeatRecorder> recorders;
+  std::vector<net::SeatState> states;
+  std::unique_ptr<ProgramFrames> program;
+  std::ofstream states_csv;
+  uint64_t ticks = 0, states_sent = 0, tracking_received = 0, program_failures = 0;
+  double next_program_s = 0.0, next_progress_s = 0.0;
+  Clock::time_point started_at = Clock::now();
+
+  StudioShow(const StudioOptions& o, net::StudioConfig config, ShowModels m)
+      : options(o), models(std::move(m)), session(std::move(config)) {}
+
+  int seat_count() const { return int(models.avatars.size()); }
+  void handle(const net::Transport::Event& event, double at_s);
+  bool step_ready(uint32_t tick_ticks) const;
+  void leave_laggards_out(uint32_t tick_ticks, double t_s);
+  void tick(double t_s);
+  void summary() const;
+};
+
+void StudioShow::handle(const net::Transport::Event& event, double at_s) {
+  out.clear();
+  if (event.kind == net::Transport::Event::Kind::received) {
+    session.receive(event.peer, event.packet, at_s, out);
+    if (event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking)) ++tracking_received;
+  } else if (event.kind == net::Transport::Event::Kind::disconnected) {
+    session.disconnected(event.peer);
+  }
+  for (const net::Outgoing& o : out) transport->send(o);
+}
+
+bool StudioShow::step_ready(uint32_t tick_ticks) const {
+  for (int k = 0; k < seat_count(); ++k) {
+    if (!in_step[size_t(k)] || !session.peer_in_seat(k)) continue;
+    const std::optional<net::Tracking>& t = session.tracking(k);
+    if (!t || t->time_ticks + 1 < tick_ticks) return false;  // 1 tick (100 µs) for the clocks' rounding
+  }
+  return true;
+}
+
+void StudioShow::leave_laggards_out(uint32_t tick_ticks, double t_s) {
+  for (int k = 0; k < seat_count(); ++k) {
+    const std::optional<net::Tracking>& t = session.tracking(k);
+    if (!in_step[size_t(k)] || !session.peer_in_seat(k) || (t && t->time_ticks + 1 >= tick_ticks)) continue;
+    in_step[size_t(k)] = false;
+    fmt::print("t={:.2f} s: seat {} sent nothing for this time in {:.0f} s: the show goes on without waiting for it "
+               "(no longer deterministic)\n", t_s, seat_letter(k), kStepWaitS);
+  }
+}
+
+const char* target_name(const gaze::GazeTarget& target) {
+  switch (target.kind) {
+    case gaze::TargetKind::Face: return "face";
+    case gaze::TargetKind::UpperBody: return "upper_body";
+    default: return "averted";
+  }
+}
+
+void StudioShow::tick(double t_s) {
+  ++ticks;
+  feed->advance_to(t_s);
+  for (size_t k = 0; k < seen.size(); ++k) {
+    const std::optional<uint32_t> peer = session.peer_in_seat(int(k));
+    if (peer != seen[k]) {
+      fmt::print("t={:.2f} s: seat {} {}\n", t_s, seat_letter(int(k)),
+                 peer ? "joined by '" + session.performer_in_seat(int(k)) + "'" : std::string("left (kept for its performer)"));
+      std::fflush(stdout);
+      seen[k] = peer;
+    }
+  }
+  out.clear();
+  // On the virtual clock every state arrives (reliable channel): the step needs each one.
+  const net::Channel channel = options.virtual_clock ? net::Channel::reliable : net::Channel::unreliable;
+  for (int k = 0; k < seat_count(); ++k) {
+    states[size_t(k)] = seat_state_of(k, ticks_of(t_s), session.tracking(k), *feed);
+    for (size_t to = 0; to < seen.size(); ++to)
+      if (seen[to] && session.send(*seen[to], states[size_t(k)], channel, out)) ++states_sent;
+  }
+  for (const net::Outgoing& o : out) transport->send(o);
+  transport->flush();
+
+  if (feed->started()) {
+    const show::ConversationDriver& driver = feed->driver();
+    for (int k = 0; k < seat_count(); ++k) {
+      const gaze::GazeOutput& g = driver.gaze()[size_t(k)];
+      recorders[size_t(k)].add(driver.state(k), g);
+      if (states_csv.is_open())
+        states_csv << fmt::format("{:.4f},{},{},{},{},{:.2f},{:.2f}\n", t_s, seat_letter(k), gaze::speech_state_name(driver.state(k)),
+                                  driver.voice()[size_t(k)].speaking ? 1 : 0, target_name(g.target), g.head_yaw_deg,
+                                  g.left_eye.yaw_deg);
+    }
+  }
+  if (program && t_s + 1e-9 >= next_program_s) {
+    if (!program->write(t_s, states, uint64_t(std::llround(next_program_s / options.program_every_s))) && program_failures++ == 0)
+      fmt::print("t={:.2f} s: program frame not written: {}\n", t_s, program->last_error());
+    next_program_s += options.program_every_s;
+  }
+  if (options.progress_every_s > 0.0 && t_s + 1e-9 >= next_progress_s) {
+    const double wall_s = std::chrono::duration<double>(Clock::now() - started_at).count();
+    fmt::print(stderr, "show: {:.1f} s{} ({:.1f} ticks/s)\n", t_s,
+               options.seconds ? fmt::format(" of {:.0f}", *options.seconds) : std::string(),
+               wall_s > 0.0 ? double(ticks) / wall_s : 0.0);
+    next_progress_s += options.progress_every_s;
+  }
+}
+
+// Per seat: time in each speech state, and the share of time it looked at its partner against
+// what the model gives for that mix of states (GAZE_MODEL.md's R, with 4 standard deviations).
+void StudioShow::summary() const {
+  for (int k = 0; k < seat_count(); ++k) {
+    const auto& stats = recorders[size_t(k)].stats();
+    double total_s = 0.0, at_s = 0.0, expected_s = 0.0, variance_s2 = 0.0;
+    std::string states_text;
+    for (int s = 0; s < gaze::kSpeechStateCount; ++s) {
+      const StateStats& st = stats[size_t(s)];
+      if (st.time_s <= 0.0) continue;
+      total_s += st.time_s;
+      at_s += st.at_partner_s;
+      expected_s += st.time_s * preset.gaze_for(gaze::SpeechState(s)).share_R;
+      variance_s2 += st.share_variance_s2;
+      states_text += fmt::format("{}{} {:.1f} s", states_text.empty() ? "" : ", ", gaze::speech_state_name(gaze::SpeechState(s)),
+                                 st.time_s);
+    }
+    if (total_s <= 0.0) continue;
+    fmt::print("seat {}: {}; looked at its partner {:.0f}% of the time (the model: {:.0f}% ± {:.0f}% for these states)\n",
+               seat_letter(k), states_text, 100.0 * at_s / total_s, 100.0 * expected_s / total_s,
+               400.0 * std::sqrt(variance_s2) / total_s);
+  }
+}
 
 }  // namespace
 
@@ -29,81 +178,106 @@ void run_studio(const StudioOptions& options) {
     throw cli::UsageError(fmt::format("--listen {}: a studio without a secret listens on this machine only (127.0.0.1); give "
                                       "--secret-file to take participants from the network",
                                       options.listen_host));
-  const ShowModels models = load_show_models(bundled_set_path(), bundled_avatar_paths());
-  const std::vector<avatar::AvatarPose> seated = seated_poses(models, {});
-  speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
-  const int rate_hz = clip.sample_rate_hz;
-  ConversationFeed feed(std::move(clip), conversation_setup(models.set, models.avatars, seated, rate_hz, options.seed));
-
   net::StudioConfig config;
   config.show = options.show;
   config.secret = net::SharedSecret::from_passphrase(options.secret);
+  ShowModels models = load_show_models(bundled_set_path(), bundled_avatar_paths());
   config.seats = int(models.avatars.size());
-  net::StudioSession session(config);
-  std::unique_ptr<net::Transport> transport;
+  StudioShow show(options, config, std::move(models));
+  const int seats = show.seat_count();
+  const std::vector<avatar::AvatarPose> seated = seated_poses(show.models, {});
+  speech::AudioClip clip = read_conversation(options.conversation, size_t(seats));
+  const int rate_hz = clip.sample_rate_hz;
+  show::ConversationSetup setup = conversation_setup(show.models.set, show.models.avatars, seated, rate_hz, options.seed);
+  show.preset = setup.preset;
+  show.feed = std::make_unique<ConversationFeed>(std::move(clip), std::move(setup));
+  show.seen.resize(size_t(seats));
+  show.in_step.assign(size_t(seats), true);
+  show.states.resize(size_t(seats));
+  for (int k = 0; k < seats; ++k) show.recorders.emplace_back(show.preset, 1.0 / options.rate_hz);
+  if (options.program) show.program = std::make_unique<ProgramFrames>(show.models, *options.program);
+  if (!options.states_csv.empty()) {
+    show.states_csv.open(options.states_csv);
+    if (!show.states_csv) throw cli::UsageError(fmt::format("{}: cannot write the states file", options.states_csv.string()));
+    show.states_csv << "t_s,seat,state,speaking,target,head_yaw_deg,eye_yaw_deg\n";
+  }
   try {
-    transport = net::Transport::listen(options.listen_host, options.port, size_t(net::kMaxSeats) * 2);
+    show.transport = net::Transport::listen(options.listen_host, options.port, size_t(net::kMaxSeats) * 2);
   } catch (const std::runtime_error& e) {
     throw cli::UsageError(fmt::format("--listen: {}", e.what()));
   }
-  fmt::print("studio: show '{}' with {} seats on {}:{}{}\n", options.show, config.seats, options.listen_host, transport->port(),
-             options.secret.empty() ? " (no secret: this machine only)" : "");
+  fmt::print("studio: show '{}' with {} seats on {}:{}{}{}\n", options.show, seats, options.listen_host, show.transport->port(),
+             options.secret.empty() ? " (no secret: this machine only)" : "",
+             options.virtual_clock ? fmt::format(", virtual clock at {:g} Hz", options.rate_hz) : std::string());
+  if (show.program)
+    fmt::print("studio: program camera {} at {}x{} on {}, a frame every {:g} s into {}\n", options.program->camera,
+               options.program->width_px, options.program->height_px, show.program->device_name(), options.program_every_s,
+               options.program->dir.string());
   std::fflush(stdout);
 
   studio_stop = false;
   const auto previous_int = std::signal(SIGINT, on_studio_stop);
   const auto previous_term = std::signal(SIGTERM, on_studio_stop);
   const Clock::time_point start = Clock::now();
+  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const double period_s = 1.0 / options.rate_hz;
-  double next_tick_s = 0.0;
-  uint64_t ticks = 0, states_sent = 0, tracking_received = 0;
-  std::vector<net::Outgoing> out;
-  std::vector<std::optional<uint32_t>> seen(models.avatars.size());
   net::Transport::Event event;
-  for (;;) {
-    const double now_s = std::chrono::duration<double>(Clock::now() - start).count();
-    if (studio_stop || (options.seconds && now_s >= *options.seconds)) break;
-    if (now_s < next_tick_s) {
-      // Packets until the next tick, one poll at a time, never waiting past the tick.
-      out.clear();
-      if (!transport->poll(event, uint32_t(std::max(0.0, (next_tick_s - now_s) * 1000.0)))) continue;
-      const double at_s = std::chrono::duration<double>(Clock::now() - start).count();
-      if (event.kind == net::Transport::Event::Kind::received) {
-        session.receive(event.peer, event.packet, at_s, out);
-        if (event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking)) ++tracking_received;
-      } else if (event.kind == net::Transport::Event::Kind::disconnected) {
-        session.disconnected(event.peer);
+  if (options.virtual_clock) {
+    // Tick k at k / rate of show time, once every seat in step has sent its frame for it.
+    bool started = false;
+    Clock::time_point waiting_since = Clock::now();
+    for (uint64_t k = 0;;) {
+      const double t_s = double(k) * period_s;
+      if (studio_stop || (options.seconds && t_s >= *options.seconds - 1e-9)) break;
+      if (!started) {
+        int joined = 0;
+        for (int s = 0; s < seats; ++s) joined += show.session.peer_in_seat(s) ? 1 : 0;
+        if (joined == seats) {
+          started = true;
+          fmt::print("studio: all {} seats joined: the show starts\n", seats);
+          std::fflush(stdout);
+          show.started_at = Clock::now();
+        } else if (wall_s() > options.join_limit_s) {
+          std::signal(SIGINT, previous_int);
+          std::signal(SIGTERM, previous_term);
+          throw std::runtime_error(fmt::format("virtual clock: {} of {} seats joined in {:.0f} s; the show needs them all",
+                                               joined, seats, options.join_limit_s));
+        }
       }
-      for (const net::Outgoing& o : out) transport->send(o);
-      continue;
-    }
-    // A tick is due: it comes before any more packets, so a busy network cannot hold the show up.
-    next_tick_s = std::max(next_tick_s + period_s, now_s - period_s);  // after a stall, no burst of ticks
-    ++ticks;
-    feed.advance_to(now_s);
-    for (size_t k = 0; k < seen.size(); ++k) {
-      const std::optional<uint32_t> peer = session.peer_in_seat(int(k));
-      if (peer != seen[k]) {
-        fmt::print("t={:.2f} s: seat {} {}\n", now_s, seat_letter(int(k)),
-                   peer ? "joined by '" + session.performer_in_seat(int(k)) + "'" : std::string("left (kept for its performer)"));
-        std::fflush(stdout);
-        seen[k] = peer;
+      const double waited_s = std::chrono::duration<double>(Clock::now() - waiting_since).count();
+      if (!started || !show.step_ready(ticks_of(t_s))) {
+        if (started && waited_s > kStepWaitS) {
+          show.leave_laggards_out(ticks_of(t_s), t_s);
+        } else {
+          if (show.transport->poll(event, 5)) show.handle(event, t_s);
+          continue;
+        }
       }
+      show.tick(t_s);
+      ++k;
+      waiting_since = Clock::now();
     }
-    const uint32_t ticks_100us = uint32_t(std::llround(now_s * 1e4));
-    out.clear();
-    for (size_t k = 0; k < models.avatars.size(); ++k) {
-      const net::SeatState state = seat_state_of(int(k), ticks_100us, session.tracking(int(k)), feed);
-      for (size_t to = 0; to < seen.size(); ++to)
-        if (seen[to] && session.send(*seen[to], state, net::Channel::unreliable, out)) ++states_sent;
+  } else {
+    double next_tick_s = 0.0;
+    for (;;) {
+      const double now_s = wall_s();
+      if (studio_stop || (options.seconds && now_s >= *options.seconds)) break;
+      if (now_s < next_tick_s) {
+        // Packets until the next tick, one poll at a time, never waiting past the tick.
+        if (show.transport->poll(event, uint32_t(std::max(0.0, (next_tick_s - now_s) * 1000.0)))) show.handle(event, wall_s());
+        continue;
+      }
+      // A tick is due: it comes before any more packets, so a busy network cannot hold the show up.
+      next_tick_s = std::max(next_tick_s + period_s, now_s - period_s);  // after a stall, no burst of ticks
+      show.tick(now_s);
     }
-    for (const net::Outgoing& o : out) transport->send(o);
-    transport->flush();
   }
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
   fmt::print("studio: {} ticks, {} seat states sent, {} tracking messages received, {} packets rejected, {} joins refused\n",
-             ticks, states_sent, tracking_received, session.rejects().total(), session.refused_joins());
+             show.ticks, show.states_sent, show.tracking_received, show.session.rejects().total(), show.session.refused_joins());
+  if (show.program) fmt::print("studio: {} program frames in {}\n", show.program->written(), options.program->dir.string());
+  show.summary();
 }
 
 }  // namespace mesen::app

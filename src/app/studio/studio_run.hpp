@@ -1,13 +1,21 @@
 // `mesen studio`: the show's authority. It listens for the participants (src/net over ENet), owns
 // the clock and the speech pipeline (the studio's audio: for now a conversation file, channel k
-// seat k's mic), runs one gaze controller per seat, and 90 times a second sends every joined
+// seat k's mic), runs one gaze controller per seat, and at the show's rate sends every joined
 // participant every seat's state: the body its own participant sent (in the world), and the face
 // from the gaze and the voice. A seat nobody has joined is seated, its face from the audio.
+//
+// Its clock is real time, or virtual (mesen demo): tick k is at k / rate seconds of show, and it
+// comes once every seat's participant has sent its frame for that time (after all have joined),
+// so the show runs as fast as the slowest participant draws and the same show gives the same
+// pictures. A participant that does not answer in 2 s is left out of the step, not waited for.
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
+
+#include "studio/program_frames.hpp"
 
 namespace mesen::app {
 
@@ -18,8 +26,15 @@ struct StudioOptions {
   std::string secret;  // the passphrase; empty: loopback only
   std::string conversation;
   std::uint64_t seed = 1;
-  std::optional<double> seconds;  // run this long, then end; none: until Ctrl-C
+  std::optional<double> seconds;  // run this long (of show time), then end; none: until Ctrl-C
   double rate_hz = 90.0;
+  bool virtual_clock = false;
+  double join_limit_s = 60.0;  // virtual clock: how long every seat has to join before the show
+  // The program camera's frames, one every program_every_s of show time.
+  std::optional<ProgramOptions> program;
+  double program_every_s = 1.0;
+  std::filesystem::path states_csv;  // every tick's speech states and gaze targets, if named
+  double progress_every_s = 0.0;     // a progress line every this much show time (0: none)
 };
 
 // Throws cli::UsageError for options that cannot work (a secretless studio beyond loopback, an
