@@ -57,6 +57,14 @@ add_library(mesen_studio
   studio/address.cpp
   studio/program_frames.cpp
 )
+
+# mesen demo: the studio and the participants as processes of their own, on one machine.
+add_library(mesen_demo
+  demo/child_process.cpp
+  demo/demo_run.cpp
+)
+target_include_directories(mesen_demo PUBLIC .)
+target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
 target_link_libraries(mesen_studio PUBLIC mesen_participant mesen_net mesen_showrender mesen_cli PRIVATE mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
@@ -65,6 +73,7 @@ add_executable(mesen
   main.cpp
   commands/participant.cpp
   commands/studio.cpp
+  commands/demo.cpp
   commands/gaze_split.cpp
   commands/gaze_sim.cpp
   commands/vad.cpp
@@ -75,7 +84,7 @@ add_executable(mesen
   commands/render.cpp
   commands/render_bench.cpp
 )
-target_link_libraries(mesen PRIVATE mesen_cli mesen_studio mesen_participant mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
+target_link_libraries(mesen PRIVATE mesen_cli mesen_demo mesen_studio mesen_participant mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
 target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   mesen::app::add_render_bench_command(app);
   mesen::app::add_participant_command(app);
   mesen::app::add_studio_command(app);
+  mesen::app::add_demo_command(app);
   // After the commands: CLI11 hands a parent's footer down to the subcommands made after it.
   app.footer(
       "mesen help COMMAND (or mesen COMMAND --help) for a command's options and examples.\n"

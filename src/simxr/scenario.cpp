@@ -74,6 +74,7 @@ std::optional<Scenario> Scenario::from_environment(std::string& error) {
   env.capture_dir = std::getenv("MESEN_SIMXR_CAPTURE_DIR");
   env.capture_every = std::getenv("MESEN_SIMXR_CAPTURE_EVERY_FRAMES");
   env.display_rate = std::getenv("MESEN_SIMXR_DISPLAY_RATE_HZ");
+  env.clock = std::getenv("MESEN_SIMXR_CLOCK");
   return from_environment(env, error);
 }
 
@@ -89,6 +90,14 @@ std::optional<Scenario> Scenario::from_environment(const Environment& env, std::
     return std::nullopt;
   if (set(env.display_rate) && !parse_rate("MESEN_SIMXR_DISPLAY_RATE_HZ", env.display_rate, s->display_rate_hz, error))
     return std::nullopt;
+  if (set(env.clock)) {
+    const std::string_view clock(env.clock);
+    if (clock != "virtual" && clock != "real") {
+      error = std::string("MESEN_SIMXR_CLOCK='") + env.clock + "' is not a clock: expected virtual or real";
+      return std::nullopt;
+    }
+    s->clock = clock == "real" ? Clock::real_time : Clock::virtual_frames;
+  }
   // A directory with no frame count captures one frame a second; no directory, nothing.
   if (!s->capture_dir.empty() && s->capture_every_frames <= 0)
     s->capture_every_frames = std::max<int64_t>(1, std::llround(s->display_rate_hz));

@@ -45,6 +45,7 @@ class Scenario {
     const char* capture_dir = nullptr;        // MESEN_SIMXR_CAPTURE_DIR: replaces capture_dir
     const char* capture_every = nullptr;      // MESEN_SIMXR_CAPTURE_EVERY_FRAMES: replaces capture.every_frames
     const char* display_rate = nullptr;       // MESEN_SIMXR_DISPLAY_RATE_HZ: replaces display.rate_hz (10…500)
+    const char* clock = nullptr;              // MESEN_SIMXR_CLOCK: "virtual" or "real", replaces clock
   };
   static std::optional<Scenario> from_environment(const Environment& env, std::string& error);
   static std::optional<Scenario> load(const std::string& path, std::string& error);

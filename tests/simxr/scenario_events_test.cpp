@@ -209,6 +209,14 @@ TEST(ScenarioEnvironment, RateAndCaptureCountFromVariables) {
   env.display_rate = "30Hz";
   EXPECT_FALSE(Scenario::from_environment(env, error));
   env.display_rate = nullptr;
+  env.clock = "real";
+  s = Scenario::from_environment(env, error);
+  ASSERT_TRUE(s) << error;
+  EXPECT_EQ(s->clock, Clock::real_time);
+  env.clock = "wall";
+  EXPECT_FALSE(Scenario::from_environment(env, error));
+  EXPECT_EQ(error, "MESEN_SIMXR_CLOCK='wall' is not a clock: expected virtual or real");
+  env.clock = nullptr;
   env.capture_every = "-1";
   EXPECT_FALSE(Scenario::from_environment(env, error));
   EXPECT_EQ(error, "MESEN_SIMXR_CAPTURE_EVERY_FRAMES='-1' is not a positive frame count");

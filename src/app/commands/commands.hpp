@@ -16,5 +16,6 @@ void add_render_command(CLI::App& app);
 void add_render_bench_command(CLI::App& app);
 void add_participant_command(CLI::App& app);
 void add_studio_command(CLI::App& app);
+void add_demo_command(CLI::App& app);
 
 }  // namespace mesen::app

@@ -11,6 +11,10 @@
 namespace mesen::app {
 
 std::string bundled_set_path() { return std::string(MESEN_ASSET_DIR) + "/set/studio.glb"; }
+std::string bundled_scenario_path(int seat) {
+  return std::string(MESEN_ASSET_DIR) + "/simxr/seat_" + char('a' + seat) + ".toml";
+}
+
 std::vector<std::string> bundled_avatar_paths() {
   return {std::string(MESEN_ASSET_DIR) + "/avatars/host.vrm", std::string(MESEN_ASSET_DIR) + "/avatars/guest.vrm"};
 }

@@ -20,6 +20,8 @@ namespace mesen::app {
 // The bundled set and avatars (absolute paths into the source tree's assets/).
 std::string bundled_set_path();
 std::vector<std::string> bundled_avatar_paths();  // host, guest
+// The simulated runtime's scenario for a seat of the bundled show (assets/simxr/seat_<x>.toml).
+std::string bundled_scenario_path(int seat);
 
 struct ShowModels {
   show::StudioSet set;

@@ -1,0 +1,56 @@
+// `mesen demo`: the whole show on one machine, with no hardware (README's main job).
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/examples.hpp"
+#include "cli/usage_error.hpp"
+#include "cli/validators.hpp"
+#include "commands/commands.hpp"
+#include "demo/demo_run.hpp"
+#include "showrender/render_args.hpp"
+
+namespace mesen::app {
+
+void add_demo_command(CLI::App& app) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand("demo", "The whole show on one machine: a studio and two performers on simulated headsets");
+  cmd->footer(
+      "Runs `mesen studio` and one `mesen participant --studio` per seat as processes of their own, as on a\n"
+      "LAN, each participant on the simulated OpenXR runtime with its seat's scenario (assets/simxr/), the\n"
+      "bundled two-mic conversation as the studio's audio. On the virtual clock (the default) the studio's\n"
+      "tick and each participant's frame go in step, as fast as the machine draws, and the same show gives\n"
+      "the same pictures; --real-time runs it on the wall clock instead. Every --frames-every seconds of show\n"
+      "it writes each participant's eyes (OUT/seat_a/frame_<n>.png, both eyes side by side) and the program\n"
+      "camera (OUT/program/program_<n>.png), shows the show's progress, and at the end lists what it wrote and\n"
+      "sums up: per seat the time in each speech state and the share of time it looked at its partner against\n"
+      "the model's, the frames each participant drew, and what the network carried. Frames of an earlier run\n"
+      "in OUT's folders are replaced; nothing else there is touched.");
+  cmd->add_option("--seconds", o->seconds, "show time to run [s]")->check(cli::finite_in(0.1, 3600.0))->capture_default_str();
+  cmd->add_option("--out", o->out, "the folder for frames, the states CSV and the logs")->capture_default_str();
+  cmd->add_flag("--real-time", o->real_time, "run on the wall clock (the headsets and the studio at their rate) instead of a virtual one");
+  cmd->add_option("--seats", o->seats, "seats in the show (2 for now)")->capture_default_str();
+  cmd->add_option("--headset-rate", o->headset_rate_hz, "the simulated headsets' display rate, and the studio's [Hz]")
+      ->check(cli::finite_in(10.0, 500.0))
+      ->capture_default_str();
+  cmd->add_option("--frames-every", o->frames_every_s, "write every view's PNG this often [s of show]")
+      ->check(cli::finite_in(0.01, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--resolution-scale", o->resolution_scale, "the eyes' size, of the simulated headset's 1512x1680")
+      ->check(cli::finite_in(0.05, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--program-camera", o->program_camera, "the program's camera: wide, twoshot, closeup-a, closeup-b")->capture_default_str();
+  cmd->add_option("--program-size", o->program_size, "the program frames' size WIDTHxHEIGHT [px]")->capture_default_str();
+  cmd->add_option("--quality", o->quality, "full or fast for every view (default: fast on a software device)");
+  cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
+  cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10"});
+  cmd->callback([o] {
+    parse_picture_size(o->program_size, "--program-size");  // refused here, before any process starts
+    if (!o->quality.empty() && o->quality != "full" && o->quality != "fast")
+      throw cli::UsageError("--quality '" + o->quality + "': expected full or fast");
+    o->manifest = MESEN_SIMXR_MANIFEST;
+    run_demo(*o);
+  });
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,34 @@
+// `mesen demo`: a whole show on one machine with no hardware. The studio and one participant
+// per seat run as processes of their own (as on a LAN), each participant on the simulated OpenXR
+// runtime with its seat's scenario, the bundled two-mic conversation as the studio's audio, on a
+// virtual clock by default: the same show gives the same pictures. It writes each participant's
+// eye view and the program camera's frames as PNG, shows its progress, and at the end says what
+// it wrote and sums the show up.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace mesen::app {
+
+struct DemoOptions {
+  double seconds = 20.0;
+  std::filesystem::path out = "out/demo";
+  bool real_time = false;
+  int seats = 2;
+  double headset_rate_hz = 30.0;  // the simulated headsets' display rate (and the studio's)
+  double frames_every_s = 1.0;    // a PNG of every view this often
+  double resolution_scale = 0.2;  // of the simulated headset's 1512×1680 per eye
+  std::string program_camera = "twoshot";
+  std::string program_size = "640x360";
+  std::string quality;  // full | fast; empty: each process's default
+  std::uint64_t seed = 1;
+  std::filesystem::path manifest;  // the simulated runtime's OpenXR manifest
+};
+
+// Exit code: 0 when every process ended well; throws cli::UsageError for options that cannot work,
+// std::runtime_error when a process failed (naming it and its log).
+void run_demo(const DemoOptions& options);
+
+}  // namespace mesen::app
