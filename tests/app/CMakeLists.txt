@@ -54,13 +54,11 @@ mesen_cli_test(gaze_split_not_a_number EXIT2 ${MESEN} gaze-split --yaw 20deg MAT
 mesen_cli_test(gaze_split_out_of_range EXIT2 ${MESEN} gaze-split --yaw 200 MATCH "--yaw: 200 is not in -180 … 180")
 mesen_cli_test(gaze_sim_negative_seed EXIT2 ${MESEN} gaze-sim --seed -1 MATCH "--seed: '-1' is not a seed")
 mesen_cli_test(gaze_sim_fractional_seats EXIT2 ${MESEN} gaze-sim --seats 2.5 MATCH "--seats: '2.5' is not a whole number")
-# ./dev demo: the options a user gives win over dev's defaults (tools/demo-command is what dev runs).
+# ./dev demo runs mesen demo with the user's options (tools/demo-command is what dev runs).
 set(DEMO_COMMAND ${PROJECT_SOURCE_DIR}/tools/demo-command)
-mesen_cli_test(dev_demo_user_options_win OK ${DEMO_COMMAND} --minutes 120 --seed 7
-               MATCH "^build/mesen\ngaze-sim\n--out\nout/gaze-sim\n--minutes\n120\n--seed\n7\n$")
-mesen_cli_test(dev_demo_defaults OK ${DEMO_COMMAND} MATCH "^build/mesen\ngaze-sim\n--minutes\n20\n--out\nout/gaze-sim\n$")
-mesen_cli_test(dev_demo_rttm_takes_no_minutes OK ${DEMO_COMMAND} --rttm x.rttm --out /tmp/o
-               MATCH "^build/mesen\ngaze-sim\n--rttm\nx.rttm\n--out\n/tmp/o\n$")
+mesen_cli_test(dev_demo_user_options OK ${DEMO_COMMAND} --seconds 60 --out /tmp/o
+               MATCH "^build/mesen\ndemo\n--seconds\n60\n--out\n/tmp/o\n$")
+mesen_cli_test(dev_demo_defaults OK ${DEMO_COMMAND} MATCH "^build/mesen\ndemo\n$")
 mesen_cli_test(gaze_sim_seats_with_rttm EXIT2 ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm --seats 4
                MATCH "--seats cannot take effect with --rttm: the labels decide the seats")
 mesen_cli_test(gaze_sim_minutes_with_rttm EXIT2 ${MESEN} gaze-sim --rttm ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.rttm
@@ -315,3 +313,11 @@ mesen_cli_test(studio_bad_port EXIT2 ${MESEN} studio --seconds 1 --listen 127.0.
 mesen_cli_test(studio_short_secret EXIT2 ${MESEN} studio --seconds 1 --secret-file ${CMAKE_CURRENT_SOURCE_DIR}/../data/short.secret
                MATCH "is 9 characters. use 16 or more")
 mesen_cli_test(participant_solo_and_studio EXIT2 ${MESEN} participant --solo --studio 127.0.0.1:7480 MATCH "one or the other")
+
+# mesen demo end to end (label e2e): studio and two participants, 20 s of show on the virtual clock.
+add_executable(demo_e2e_tests demo_test.cpp participant_run.cpp)
+target_link_libraries(demo_e2e_tests PRIVATE GTest::gmock GTest::gtest_main mesen_render mesen_speech fmt::fmt mesen_warnings)
+target_compile_definitions(demo_e2e_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\"" "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\""
+                                                  "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+add_dependencies(demo_e2e_tests mesen mesen_simxr)
+gtest_discover_tests(demo_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every command line of the README's fenced blocks that starts with `build/mesen` or `./dev`
 # (a `$ ` prompt allowed), so the README cannot drift from the program:
-#   - long work is shortened (--minutes 0.1, --size 64x36, render-bench --frames 1, --seconds 1) and outputs go to
+#   - long work is shortened (--minutes 0.1, --size 64x36, render-bench --frames 1, --seconds 1, demo always) and outputs go to
 #     a scratch folder, never over the repository's files (a later command reads them there);
 #   - a command shown as a transcript (`$ command` then its output) must print every line shown
 #     (but "..."), and must fail if what it shows is a `mesen:` error; any other must succeed;
@@ -29,8 +29,11 @@ mapfile -t records < <(awk '
 shorten() {  # the command's words, shortened and with outputs moved to the scratch folder
   local -a words out=()
   read -r -a words <<<"$1"
-  local i=0 bench=0 frames=0
-  for w in "${words[@]}"; do [[ $w == render-bench ]] && bench=1; [[ $w == --frames ]] && frames=1; done
+  local i=0 bench=0 frames=0 demo=0 seconds=0 out_given=0
+  for w in "${words[@]}"; do
+    [[ $w == render-bench ]] && bench=1; [[ $w == --frames ]] && frames=1
+    [[ $w == demo ]] && demo=1; [[ $w == --seconds ]] && seconds=1; [[ $w == --out ]] && out_given=1
+  done
   while ((i < ${#words[@]})); do
     local w=${words[i]}
     case $w in
@@ -46,6 +49,8 @@ shorten() {  # the command's words, shortened and with outputs moved to the scra
     i=$((i + 1))
   done
   ((bench && !frames)) && out+=(--frames 1)
+  ((demo && !seconds)) && out+=(--seconds 1)
+  ((demo && !out_given)) && out+=(--out "$scratch/demo")
   printf '%s\n' "${out[@]}"
 }
 

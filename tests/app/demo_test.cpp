@@ -1,0 +1,190 @@
+// mesen demo end to end (label e2e): the studio and two participant processes on the simulated
+// runtime, on the virtual clock, the bundled conversation. What the show did is read back from
+// what it wrote: the states CSV against the conversation's labels, the eyes' frames for the other
+// avatar, the summary against the states, and a second run for the same bytes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mesen/render/png_file.hpp"
+#include "mesen/speech/rttm.hpp"
+#include "participant_run.hpp"
+
+namespace mesen::app::test {
+namespace {
+
+struct Tick {
+  double t_s = 0.0;
+  std::string state, target;
+  bool speaking = false;
+};
+
+// states.csv: t_s,seat,state,speaking,target,head_yaw_deg,eye_yaw_deg → per seat, in time order.
+std::array<std::vector<Tick>, 2> read_states(const std::filesystem::path& path) {
+  std::array<std::vector<Tick>, 2> seats;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,seat,state,speaking,target,head_yaw_deg,eye_yaw_deg");
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string t, seat, state, speaking, target;
+    std::getline(fields, t, ',');
+    std::getline(fields, seat, ',');
+    std::getline(fields, state, ',');
+    std::getline(fields, speaking, ',');
+    std::getline(fields, target, ',');
+    if (seat != "a" && seat != "b") {
+      ADD_FAILURE() << "a row for seat '" << seat << "': " << line;
+      continue;
+    }
+    seats[size_t(seat[0] - 'a')].push_back({std::stod(t), state, target, speaking == "1"});
+  }
+  return seats;
+}
+
+bool labelled(const std::vector<speech::Interval>& intervals, double t_s) {
+  for (const speech::Interval& i : intervals)
+    if (t_s >= i.start_s && t_s < i.end_s) return true;
+  return false;
+}
+
+bool speaking_state(const std::string& state) { return state == "speech-start" || state.rfind("speaking", 0) == 0; }
+
+// Share of a view's pixels, per eye (left half, right half), of one avatar's clothes: the guest's
+// yellow hoodie, the host's navy suit (the sky and the guest's jeans are other blues).
+std::array<double, 2> share_per_eye(const render::RgbaImage& image, bool (*is_it)(const uint8_t*)) {
+  std::array<double, 2> share{};
+  const uint32_t half = image.width_px / 2;
+  for (uint32_t y = 0; y < image.height_px; ++y)
+    for (uint32_t x = 0; x < 2 * half; ++x) share[x / half] += is_it(image.pixel(x, y)) ? 1.0 : 0.0;
+  for (double& s : share) s /= double(half) * image.height_px;
+  return share;
+}
+bool guest_hoodie(const uint8_t* p) { return p[0] > 180 && p[1] > 100 && p[1] < 200 && p[2] < 90 && p[0] - p[1] > 30; }
+bool host_suit(const uint8_t* p) { return p[0] < 64 && p[1] >= 32 && p[1] < 72 && p[2] >= 80 && p[2] < 130; }
+
+std::vector<std::filesystem::path> frames_in(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> frames;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) frames.push_back(e.path());
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+std::string bytes_of(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(DemoEndToEnd, TwentySecondsOfShow) {
+  const std::filesystem::path out = fresh_dir("demo20");
+  const ParticipantRun run = run_mesen({"demo", "--seconds", "20", "--out", out.string()}, {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, testing::HasSubstr("demo: done"));
+
+  // Every process drew and wrote: 20 s of show at 30 Hz, a frame of each view a second.
+  EXPECT_EQ(frames_in(out / "program").size(), 20u);
+  for (const char* seat : {"seat_a", "seat_b"}) EXPECT_EQ(frames_in(out / seat).size(), 20u) << seat;
+  EXPECT_THAT(run.output, testing::ContainsRegex("seat a frames: 599 drawn of 600, 0 missed"));
+  EXPECT_THAT(run.output, testing::ContainsRegex("seat b frames: 599 drawn of 600, 0 missed"));
+  EXPECT_THAT(run.output, testing::ContainsRegex("tracking up [0-9]+ sent, 0 not received"));
+
+  // Each seat's speech follows the conversation's labels: the live detector's speaking flag
+  // (with its 250 ms hangover) agrees on most ticks, and where one seat holds the floor the
+  // states say who speaks and who listens.
+  const speech::VoiceActivity labels = speech::read_rttm(std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.rttm");
+  ASSERT_EQ(labels.seats(), 2);
+  const auto ticks = read_states(out / "states.csv");
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_GT(ticks[size_t(k)].size(), 590u);
+    int agree = 0, floor_ticks = 0, floor_right = 0;
+    for (size_t i = 0; i < ticks[size_t(k)].size(); ++i) {
+      const Tick& me = ticks[size_t(k)][i];
+      const Tick& other = ticks[size_t(1 - k)][std::min(i, ticks[size_t(1 - k)].size() - 1)];
+      agree += me.speaking == labelled(labels.per_seat[size_t(k)], me.t_s) ? 1 : 0;
+      // Held floor: this seat labelled for the last 0.5 s, the other not since 0.5 s.
+      bool holds = true;
+      for (double back = 0.0; back <= 0.5 && holds; back += 0.05)
+        holds = labelled(labels.per_seat[size_t(k)], me.t_s - back) && !labelled(labels.per_seat[size_t(1 - k)], me.t_s - back);
+      if (!holds) continue;
+      ++floor_ticks;
+      // The other listens, or is still yielding the turn it just ended (GAZE_MODEL.md §4).
+      floor_right += speaking_state(me.state) && (other.state == "listening" || other.state == "yielding") ? 1 : 0;
+    }
+    const double agreement = double(agree) / double(ticks[size_t(k)].size());
+    std::printf("seat %c: speaking flag agrees with the labels on %.1f%% of %zu ticks; holding the floor, states right on "
+                "%d of %d ticks\n", 'a' + k, 100.0 * agreement, ticks[size_t(k)].size(), floor_right, floor_ticks);
+    EXPECT_GE(agreement, 0.90) << "seat " << char('a' + k);
+    ASSERT_GT(floor_ticks, 60) << "the conversation gives seat " << char('a' + k) << " the floor in its first 20 s";
+    EXPECT_GE(double(floor_right) / floor_ticks, 0.90) << "seat " << char('a' + k);
+  }
+
+  // The summary's gaze share is the states file's, and within the model's for that much time.
+  for (int k = 0; k < 2; ++k) {
+    int at_partner = 0;
+    for (const Tick& t : ticks[size_t(k)]) at_partner += t.target == "face" || t.target == "upper_body" ? 1 : 0;
+    const double share_pct = 100.0 * at_partner / double(ticks[size_t(k)].size());
+    std::smatch m;
+    const std::regex line(std::string("seat ") + char('a' + k) +
+                          ":[^\\n]*looked at its partner ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
+    ASSERT_TRUE(std::regex_search(run.output, m, line)) << run.output;
+    EXPECT_NEAR(std::stod(m[1]), share_pct, 1.0) << "seat " << char('a' + k);
+    EXPECT_LE(std::abs(std::stod(m[1]) - std::stod(m[2])), std::stod(m[3])) << "seat " << char('a' + k);
+  }
+
+  // Each performer sees the other avatar: seat a the guest's hoodie, seat b the host's suit, in
+  // both eyes, in most frames (seat b's scenario looks down and away at times).
+  const auto frames_showing = [&](const char* seat, bool (*is_it)(const uint8_t*)) {
+    int showing = 0;
+    for (const auto& frame : frames_in(out / seat)) {
+      const std::array<double, 2> share = share_per_eye(render::read_png(frame.string()), is_it);
+      showing += share[0] > 0.005 && share[1] > 0.005 ? 1 : 0;
+    }
+    return showing;
+  };
+  const int a_sees_guest = frames_showing("seat_a", guest_hoodie), b_sees_host = frames_showing("seat_b", host_suit);
+  std::printf("the other avatar in both eyes: seat a in %d of 20 frames, seat b in %d of 20\n", a_sees_guest, b_sees_host);
+  EXPECT_GE(a_sees_guest, 15);
+  EXPECT_GE(b_sees_host, 12);
+  // ... and the program shows both.
+  const render::RgbaImage program = render::read_png(frames_in(out / "program").back().string());
+  EXPECT_GT(share_per_eye(program, guest_hoodie)[1], 0.005);
+  EXPECT_GT(share_per_eye(program, host_suit)[0], 0.005);
+}
+
+TEST(DemoEndToEnd, TheSameShowGivesTheSameBytes) {
+  std::array<std::filesystem::path, 2> outs = {fresh_dir("demo_once"), fresh_dir("demo_twice")};
+  for (const auto& out : outs) {
+    const ParticipantRun run = run_mesen({"demo", "--seconds", "2", "--frames-every", "0.5", "--out", out.string()}, {});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  int compared = 0;
+  for (const char* dir : {"program", "seat_a", "seat_b"}) {
+    const auto first = frames_in(outs[0] / dir), second = frames_in(outs[1] / dir);
+    ASSERT_EQ(first.size(), 4u) << dir;
+    ASSERT_EQ(second.size(), first.size()) << dir;
+    for (size_t i = 0; i < first.size(); ++i, ++compared)
+      EXPECT_TRUE(bytes_of(first[i]) == bytes_of(second[i])) << first[i] << " and " << second[i] << " differ";
+  }
+  EXPECT_EQ(bytes_of(outs[0] / "states.csv"), bytes_of(outs[1] / "states.csv"));
+  EXPECT_EQ(compared, 12);
+}
+
+TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {
+  const ParticipantRun run = run_mesen({"demo", "--seats", "3", "--out", fresh_dir("demo3").string()}, {});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, testing::HasSubstr("--seats 3: the demo seats 2 for now"));
+}
+
+}  // namespace
+}  // namespace mesen::app::test
