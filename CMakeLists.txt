@@ -36,6 +36,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+add_subdirectory(src/random)
 add_subdirectory(src/gaze)
 add_subdirectory(src/speech)
 add_subdirectory(src/avatar)

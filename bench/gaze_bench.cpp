@@ -47,7 +47,7 @@ void BM_TenThousandAvatarsTick(benchmark::State& state, GazePreset preset) {
   Scene scene;
   std::vector<GazeController> controllers;
   controllers.reserve(kAvatars);
-  for (int i = 0; i < kAvatars; ++i) controllers.emplace_back(preset, Personality{1.0, 1.0, 0.05, 0.05, false}, derive_seed(1, i));
+  for (int i = 0; i < kAvatars; ++i) controllers.emplace_back(preset, Personality{1.0, 1.0, 0.05, 0.05, false}, mesen::random::derive_seed(1, i));
   for (auto _ : state) {
     for (GazeController& c : controllers) {
       GazeOutput out = c.update(1.0 / 90.0, scene.inputs);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/speech/speaker_detector.hpp"
 
 namespace {
@@ -13,7 +13,7 @@ using namespace mesen::speech;
 
 // 60 s of two mics: noise with speech-like bursts in turns, 12 dB crosstalk.
 AudioClip two_mics_minute() {
-  mesen::gaze::Rng rng(5);
+  mesen::random::Rng rng(5);
   AudioClip clip;
   clip.sample_rate_hz = 48000;
   clip.channels = 2;

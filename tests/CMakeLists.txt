@@ -6,6 +6,7 @@ function(mesen_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(random)
 add_subdirectory(gaze)
 add_subdirectory(speech)
 add_subdirectory(avatar)

@@ -1,8 +1,7 @@
-# mesen_gaze: the gaze model (GAZE_MODEL.md). GLM only: no I/O, no clock, no other layer.
+# mesen_gaze: the gaze model (GAZE_MODEL.md). GLM and the seeded random source only: no I/O, no clock.
 add_library(mesen_gaze
   types.cpp
   head_eye_split.cpp
-  random.cpp
   episodes.cpp
   preset.cpp
   speech_states.cpp
@@ -12,4 +11,4 @@ add_library(mesen_gaze
   gaze_controller.cpp
 )
 target_include_directories(mesen_gaze PUBLIC include)
-target_link_libraries(mesen_gaze PUBLIC glm::glm PRIVATE mesen_warnings)
+target_link_libraries(mesen_gaze PUBLIC glm::glm mesen_random PRIVATE mesen_warnings)

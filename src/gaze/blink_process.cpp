@@ -7,7 +7,7 @@
 
 namespace mesen::gaze {
 
-void BlinkProcess::schedule_next(double now_s, double rate_per_min, Rng& rng) {
+void BlinkProcess::schedule_next(double now_s, double rate_per_min, random::Rng& rng) {
   if (rate_per_min <= 0.0) {
     next_blink_s_ = 1e300;
     return;
@@ -16,7 +16,7 @@ void BlinkProcess::schedule_next(double now_s, double rate_per_min, Rng& rng) {
   next_blink_s_ = now_s + draw_episode_ms(60000.0 / rate_per_min, interval, rng) / 1000.0;
 }
 
-bool BlinkProcess::update(double now_s, double rate_per_min, double shift_amplitude_deg, Rng& rng) {
+bool BlinkProcess::update(double now_s, double rate_per_min, double shift_amplitude_deg, random::Rng& rng) {
   if (!started_) {
     started_ = true;
     // The first blink comes a residual interval from now, as if the process had always run.

@@ -15,7 +15,7 @@ double mean_averted_ms(double share_R, double mean_look_ms) {
   return mean_look_ms * (1.0 - share_R) / share_R;
 }
 
-double draw_episode_ms(double mean_ms, const EpisodeLaw& law, Rng& rng) {
+double draw_episode_ms(double mean_ms, const EpisodeLaw& law, random::Rng& rng) {
   if (mean_ms <= 0.0) return 0.0;
   const double floor = effective_floor_ms(mean_ms, law);
   const double rest = mean_ms - floor;
@@ -23,7 +23,7 @@ double draw_episode_ms(double mean_ms, const EpisodeLaw& law, Rng& rng) {
   return floor + rng.gamma(law.gamma_shape, rest / law.gamma_shape);
 }
 
-double draw_residual_ms(double mean_ms, const EpisodeLaw& law, Rng& rng) {
+double draw_residual_ms(double mean_ms, const EpisodeLaw& law, random::Rng& rng) {
   if (mean_ms <= 0.0) return 0.0;
   const double floor = effective_floor_ms(mean_ms, law);
   const double rest = mean_ms - floor;

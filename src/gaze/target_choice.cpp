@@ -35,7 +35,7 @@ bool is_eligible_partner(std::span<const SeatPoints> seats, int self, SpeechStat
 }
 
 int choose_partner(std::span<const SeatPoints> seats, int self, SpeechState self_state,
-                   std::span<const double> last_looked_s, double now_s, Rng& rng) {
+                   std::span<const double> last_looked_s, double now_s, random::Rng& rng) {
   const bool favour_least_recent = holds_floor(self_state);
   double total = 0.0;
   const int n = static_cast<int>(seats.size());
@@ -60,7 +60,7 @@ int choose_partner(std::span<const SeatPoints> seats, int self, SpeechState self
   return last_eligible;  // rounding at the very top of the range
 }
 
-GazeTarget choose_look(int partner, const GazePreset& preset, Rng& rng) {
+GazeTarget choose_look(int partner, const GazePreset& preset, random::Rng& rng) {
   GazeTarget target;
   target.seat = partner;
   target.kind = rng.chance(preset.face_probability) ? TargetKind::Face : TargetKind::UpperBody;
@@ -68,7 +68,7 @@ GazeTarget choose_look(int partner, const GazePreset& preset, Rng& rng) {
 }
 
 GazeTarget choose_averted(int partner, const GazePreset& preset, const Personality& who,
-                          bool camera_present, Rng& rng) {
+                          bool camera_present, random::Rng& rng) {
   GazeTarget target;
   target.seat = partner;
   if (preset.camera_awareness && who.is_host && camera_present &&

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
 namespace mesen::show {
 namespace {
@@ -38,7 +38,7 @@ ConversationDriver::ConversationDriver(ConversationSetup setup)
   for (size_t k = 0; k < setup_.seats.size(); ++k) {
     const gaze::Personality who = k < setup_.personalities.size() ? setup_.personalities[k] : gaze::Personality{};
     // The same per-seat streams as gaze-sim's (derive_seed(seed, 100 + seat)).
-    controllers_.emplace_back(setup_.preset, who, gaze::derive_seed(setup_.seed, 100 + static_cast<int>(k)));
+    controllers_.emplace_back(setup_.preset, who, random::derive_seed(setup_.seed, 100 + static_cast<int>(k)));
   }
 }
 

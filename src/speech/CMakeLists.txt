@@ -20,7 +20,7 @@ add_library(mesen_speech
   baseline_vads.cpp
 )
 target_include_directories(mesen_speech PUBLIC include)
-target_link_libraries(mesen_speech PUBLIC mesen_gaze
+target_link_libraries(mesen_speech PUBLIC mesen_random
                       PRIVATE fmt::fmt PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::WEBRTC_APM mesen_warnings)
 
 # Live capture (PortAudio; ALSA and JACK only to quiet their stderr chatter while PortAudio probes).

@@ -12,13 +12,13 @@
 #include <fmt/format.h>
 
 #include "conversation_lines.hpp"
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/speech/audio_file.hpp"
 
 namespace mesen::speech {
 namespace {
 
-// Parts of the seed (gaze::derive_seed) for each random stream, so that adding a draw to one
+// Parts of the seed (random::derive_seed) for each random stream, so that adding a draw to one
 // stream leaves the others alone.
 constexpr std::uint64_t kLinesPart = 0x11e5;   // + seat
 constexpr std::uint64_t kPausePart = 0x9a05e;  // + seat
@@ -136,7 +136,7 @@ class Deck {
     at_ = 0;
   }
   std::vector<std::size_t> order_;
-  gaze::Rng rng_;
+  random::Rng rng_;
   std::size_t at_ = 0;
 };
 
@@ -165,8 +165,8 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
   SeatRender out;
   out.track.assign(static_cast<std::size_t>(std::ceil(plan.length_s * rate)), 0.0f);
   const std::size_t n_sentences = lines::sentences().size();
-  Deck deck(n_sentences, gaze::derive_seed(p.shape.seed, kLinesPart + static_cast<std::uint64_t>(seat)));
-  gaze::Rng rng(gaze::derive_seed(p.shape.seed, kPausePart + static_cast<std::uint64_t>(seat)));
+  Deck deck(n_sentences, random::derive_seed(p.shape.seed, kLinesPart + static_cast<std::uint64_t>(seat)));
+  random::Rng rng(random::derive_seed(p.shape.seed, kPausePart + static_cast<std::uint64_t>(seat)));
   const auto fade = static_cast<std::size_t>(kFade_s * rate);
   auto sample_at = [rate](double t_s) { return static_cast<std::size_t>(std::lround(t_s * rate)); };
 
@@ -245,7 +245,7 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
 // three-pole filter (music-dsp mailing list, 1999; about −3 dB/octave over the speech band).
 std::vector<float> make_noise(std::size_t frames, int band_rate_hz, int rate_hz, NoiseColour colour, double rms,
                               std::uint64_t seed) {
-  gaze::Rng rng(seed);
+  random::Rng rng(seed);
   AudioClip band{band_rate_hz, 1, {}};
   band.samples.resize(static_cast<std::size_t>(
       std::ceil(static_cast<double>(frames) * band_rate_hz / rate_hz)) + 64);
@@ -360,7 +360,7 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
   std::sort(out.turns.begin(), out.turns.end(),
             [](const RenderedTurn& a, const RenderedTurn& b) { return a.start_s < b.start_s; });
 
-  gaze::Rng mic_rng(gaze::derive_seed(p.shape.seed, kMicPart));
+  random::Rng mic_rng(random::derive_seed(p.shape.seed, kMicPart));
   std::array<std::size_t, 2> delay{};
   for (int k = 0; k < 2; ++k) {
     out.mic_gain_db[k] = mic_rng.uniform(-0.5, 0.5) * p.mic_mismatch_db;
@@ -382,7 +382,7 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
     const double gain = db_to_gain(out.mic_gain_db[k]);
     const std::vector<float> noise =
         make_noise(frames, voices.rate_hz(), p.sample_rate_hz, p.noise, db_to_gain(out.noise_dbfs[k]),
-                   gaze::derive_seed(p.shape.seed, kNoisePart + static_cast<std::uint64_t>(k)));
+                   random::derive_seed(p.shape.seed, kNoisePart + static_cast<std::uint64_t>(k)));
     for (std::size_t f = 0; f < frames; ++f) {
       const double leak = f >= delay[k] ? g * other[f - delay[k]] : 0.0;
       out.mix.at(f, k) = static_cast<float>(gain * (own[f] + leak) + noise[f]);

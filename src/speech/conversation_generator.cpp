@@ -6,13 +6,13 @@
 
 #include <fmt/format.h>
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
 namespace mesen::speech {
 
 VoiceActivity generate_conversation(const ConversationShape& shape) {
   const int seats = std::max(shape.seats, 1);
-  gaze::Rng rng(gaze::derive_seed(shape.seed, 0xc0ffee));
+  random::Rng rng(random::derive_seed(shape.seed, 0xc0ffee));
   VoiceActivity activity;
   activity.length_s = std::max(shape.length_s, 0.0);
   activity.per_seat.resize(seats);

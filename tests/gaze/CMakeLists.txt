@@ -3,7 +3,6 @@
 mesen_test(gaze_unit_tests unit
   head_eye_split_test.cpp
   episodes_test.cpp
-  random_test.cpp
   speech_states_test.cpp
   target_choice_test.cpp
   motion_test.cpp

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "mesen/gaze/episodes.hpp"
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
 namespace mesen::gaze {
 namespace {
@@ -68,7 +68,7 @@ class EpisodeDraws : public ::testing::TestWithParam<LawCase> {};
 
 TEST_P(EpisodeDraws, EpisodeMeanIsExactAndNeverBelowTheFloor) {
   const LawCase& c = GetParam();
-  Rng rng(0x5eed0001);
+  random::Rng rng(0x5eed0001);
   const double floor = effective_floor_ms(c.mean_ms, c.law);
   double sum = 0.0;
   double least = 1e300;
@@ -88,7 +88,7 @@ TEST_P(EpisodeDraws, ResidualMeanIsTheResidualLifeMean) {
   const Moments m = floor_gamma_moments(c.mean_ms, floor, c.law.gamma_shape);
   ASSERT_NEAR(m.m1, c.mean_ms, 1e-9 * c.mean_ms);
   const double expected = m.m2 / (2.0 * m.m1);
-  Rng rng(0x5eed0002);
+  random::Rng rng(0x5eed0002);
   double sum = 0.0;
   double least = 1e300;
   for (int i = 0; i < kDraws; ++i) {
@@ -106,7 +106,7 @@ TEST_P(EpisodeDraws, ResidualSecondMomentMatchesLengthBiasedLaw) {
   const double floor = effective_floor_ms(c.mean_ms, c.law);
   const Moments m = floor_gamma_moments(c.mean_ms, floor, c.law.gamma_shape);
   const double expected = m.m3 / (3.0 * m.m1);
-  Rng rng(0x5eed0003);
+  random::Rng rng(0x5eed0003);
   double sum2 = 0.0;
   for (int i = 0; i < kDraws; ++i) {
     const double x = draw_residual_ms(c.mean_ms, c.law, rng);
@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Episodes, ConstantLawGivesTheMeanAndAUniformResidual) {
   // gamma_shape 0: every episode is exactly the mean, so the residual is U(0, mean).
   const EpisodeLaw constant{150.0, 0.0};
-  Rng rng(7);
+  random::Rng rng(7);
   double sum = 0.0;
   double most = 0.0;
   for (int i = 0; i < kDraws; ++i) {
@@ -146,7 +146,7 @@ TEST(Episodes, ConstantLawGivesTheMeanAndAUniformResidual) {
 }
 
 TEST(Episodes, ZeroMeanGivesZeroLength) {
-  Rng rng(3);
+  random::Rng rng(3);
   EXPECT_EQ(draw_episode_ms(0.0, EpisodeLaw{}, rng), 0.0);
   EXPECT_EQ(draw_residual_ms(0.0, EpisodeLaw{}, rng), 0.0);
 }

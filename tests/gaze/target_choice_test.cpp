@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "mesen/gaze/preset.hpp"
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/gaze/target_choice.hpp"
 
 namespace mesen::gaze {
@@ -30,7 +30,7 @@ std::vector<SeatPoints> seats_in(std::initializer_list<S> states) {
 // How often each seat is chosen over `draws` picks (index n counts −1).
 std::vector<int> tally(const std::vector<SeatPoints>& seats, int self, const std::vector<double>& last,
                        double now_s, int draws, std::uint64_t seed = 11) {
-  Rng rng(seed);
+  random::Rng rng(seed);
   std::vector<int> count(seats.size() + 1, 0);
   for (int i = 0; i < draws; ++i) {
     const int k = choose_partner(seats, self, seats[static_cast<std::size_t>(self)].state, last,
@@ -122,7 +122,7 @@ TEST(TargetChoice, AbsentSeatsAreNeverChosen) {
 }
 
 TEST(TargetChoice, ALoneSeatHasNoPartner) {
-  Rng rng(1);
+  random::Rng rng(1);
   for (S s : kAllStates) {
     EXPECT_EQ(choose_partner(seats_in({s}), 0, s, kNeverLooked, 0.0, rng), -1);
     std::vector<SeatPoints> empty_room = seats_in({s, S::Listening, S::SpeakingLong});
@@ -155,7 +155,7 @@ TEST(TargetChoice, FallsBackToAnyPresentSeatWhenNobodyFitsTheRole) {
 TEST(TargetChoice, ALookGoesToTheFaceAtTheFaceProbability) {
   const GazePreset preset = preset_paper();
   ASSERT_DOUBLE_EQ(preset.face_probability, 0.7);  // GAZE_MODEL.md §2
-  Rng rng(21);
+  random::Rng rng(21);
   const int n = 200000;
   int face = 0;
   for (int i = 0; i < n; ++i) {
@@ -169,7 +169,7 @@ TEST(TargetChoice, ALookGoesToTheFaceAtTheFaceProbability) {
 
 TEST(TargetChoice, AvertedOffsetsAreTenToTwentyFiveDegrees) {
   const GazePreset preset = preset_paper();
-  Rng rng(22);
+  random::Rng rng(22);
   double least = 1e9, most = 0.0;
   for (int i = 0; i < 100000; ++i) {
     const GazeTarget t = choose_averted(1, preset, Personality{}, false, rng);
@@ -188,7 +188,7 @@ TEST(TargetChoice, AvertedOffsetsAreTenToTwentyFiveDegrees) {
 
 TEST(TargetChoice, AvertedPointsGoBelowOrToTheSideMoreOftenThanAbove) {
   const GazePreset preset = preset_paper();
-  Rng rng(23);
+  random::Rng rng(23);
   const int n = 200000;
   int below = 0, above = 0, side = 0, lower_half = 0, upper_half = 0;
   for (int i = 0; i < n; ++i) {
@@ -216,7 +216,7 @@ TEST(TargetChoice, CameraTargetsOnlyForHostsWithCameraAwarenessAndACamera) {
         preset.camera_awareness = awareness;
         Personality who;
         who.is_host = host;
-        Rng rng(24);
+        random::Rng rng(24);
         int cameras = 0;
         const int n = 20000;
         for (int i = 0; i < n; ++i)

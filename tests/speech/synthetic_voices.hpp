@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/speech/audio_clip.hpp"
 #include "mesen/speech/voice_activity.hpp"
 
@@ -17,7 +17,7 @@ constexpr int kRate = 48000;
 // A "voice": syllables of 120–220 ms of filtered noise with 30–80 ms gaps, inside `turns`.
 inline std::vector<float> voice(const std::vector<Interval>& turns, double length_s, std::uint64_t seed,
                                 double level = 0.1) {
-  gaze::Rng rng(seed);
+  random::Rng rng(seed);
   std::vector<float> out(static_cast<std::size_t>(length_s * kRate), 0.0f);
   double lp = 0.0;
   for (const Interval& turn : turns) {
@@ -40,7 +40,7 @@ inline std::vector<float> voice(const std::vector<Interval>& turns, double lengt
 inline AudioClip two_mics(const std::vector<float>& v0, const std::vector<float>& v1, double crosstalk_db,
                           double delay_ms, double noise_rms, std::uint64_t seed, double gain0_db = 0.0,
                           double gain1_db = 0.0) {
-  gaze::Rng rng(seed);
+  random::Rng rng(seed);
   AudioClip clip;
   clip.sample_rate_hz = kRate;
   clip.channels = 2;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/gaze/speech_states.hpp"
 
 namespace mesen::app {
@@ -26,7 +26,7 @@ Cast make_cast(const SimulationSetup& setup, double dt_s, std::uint64_t seed) {
     gaze::Personality who = setup.personalities.empty()
                                 ? gaze::Personality{}
                                 : setup.personalities[std::min<std::size_t>(k, setup.personalities.size() - 1)];
-    cast.controllers.emplace_back(setup.preset, who, gaze::derive_seed(seed, 100 + k));
+    cast.controllers.emplace_back(setup.preset, who, random::derive_seed(seed, 100 + k));
     cast.recorders.emplace_back(setup.preset, dt_s);
     gaze::SeatPoints p;
     p.face_world_m = world_point(setup.layout.world_from_torso[k], setup.layout.torso_eyes_m);
@@ -107,7 +107,7 @@ SimulationStats simulate_hold(const SimulationSetup& setup, SpeechState state, d
                               const FrameSink& sink) {
   const double dt_s = 1.0 / setup.fps;
   // Each held state gets its own random stream, so the rows of a --hold table are independent.
-  Cast cast = make_cast(setup, dt_s, gaze::derive_seed(setup.seed, 1000 + static_cast<int>(state)));
+  Cast cast = make_cast(setup, dt_s, random::derive_seed(setup.seed, 1000 + static_cast<int>(state)));
   for (int k = 0; k < setup.layout.seats(); ++k)
     cast.points[k].state = k == 0 ? state : counterpart_state(state);
   const long frames = frame_count(length_s, setup.fps);

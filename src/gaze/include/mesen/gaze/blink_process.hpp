@@ -3,7 +3,7 @@
 #pragma once
 
 #include "mesen/gaze/preset.hpp"
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
 namespace mesen::gaze {
 
@@ -15,13 +15,13 @@ class BlinkProcess {
   // shift_amplitude_deg: a gaze shift that starts now (0 if none). Returns true when a blink
   // starts. An evoked blink takes the place of the next spontaneous one (the rate stays the
   // configured one as long as evoked blinks are the fewer).
-  bool update(double now_s, double rate_per_min, double shift_amplitude_deg, Rng& rng);
+  bool update(double now_s, double rate_per_min, double shift_amplitude_deg, random::Rng& rng);
 
   // Lid closure of the blink in progress: 0 open … 1 closed.
   double closure(double now_s) const;
 
  private:
-  void schedule_next(double now_s, double rate_per_min, Rng& rng);
+  void schedule_next(double now_s, double rate_per_min, random::Rng& rng);
 
   Blinks law_;
   bool started_ = false;

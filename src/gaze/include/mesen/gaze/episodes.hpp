@@ -2,7 +2,7 @@
 // averted episodes of mean A = L (1 − R) / R, so R is the share of time and L the mean look.
 #pragma once
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
 namespace mesen::gaze {
 
@@ -19,11 +19,11 @@ double effective_floor_ms(double mean_ms, const EpisodeLaw& law);
 double mean_averted_ms(double share_R, double mean_look_ms);
 
 // A whole episode with the given mean.
-double draw_episode_ms(double mean_ms, const EpisodeLaw& law, Rng& rng);
+double draw_episode_ms(double mean_ms, const EpisodeLaw& law, random::Rng& rng);
 
 // The remaining length of the episode in progress at a random moment (residual life): a
 // length-biased episode times U(0, 1). For floor + Gamma(k, θ) the length-biased law is
 // floor + Gamma(k, θ) with probability floor/mean, else floor + Gamma(k + 1, θ): exact.
-double draw_residual_ms(double mean_ms, const EpisodeLaw& law, Rng& rng);
+double draw_residual_ms(double mean_ms, const EpisodeLaw& law, random::Rng& rng);
 
 }  // namespace mesen::gaze

@@ -9,7 +9,7 @@
 #include "mesen/gaze/blink_process.hpp"
 #include "mesen/gaze/motion.hpp"
 #include "mesen/gaze/preset.hpp"
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/gaze/types.hpp"
 
 namespace mesen::gaze {
@@ -41,7 +41,7 @@ class GazeController {
 
   GazePreset preset_;
   Personality personality_;
-  Rng rng_;
+  random::Rng rng_;
   BlinkProcess blinks_;
 
   double now_s_ = 0.0;

@@ -5,7 +5,7 @@
 #include <span>
 
 #include "mesen/gaze/preset.hpp"
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 #include "mesen/gaze/types.hpp"
 
 namespace mesen::gaze {
@@ -20,14 +20,14 @@ bool is_eligible_partner(std::span<const SeatPoints> seats, int self, SpeechStat
 // listener looked at less recently is favoured: weight = 0.5 s + time since the last look
 // (capped at 10 s). last_looked_s[k] is when seat k was last looked at.
 int choose_partner(std::span<const SeatPoints> seats, int self, SpeechState self_state,
-                   std::span<const double> last_looked_s, double now_s, Rng& rng);
+                   std::span<const double> last_looked_s, double now_s, random::Rng& rng);
 
 // A look at `partner`: the face with the preset's probability, else the upper body.
-GazeTarget choose_look(int partner, const GazePreset& preset, Rng& rng);
+GazeTarget choose_look(int partner, const GazePreset& preset, random::Rng& rng);
 
 // An averted point near `partner`'s direction (AvertLaw). Hosts with camera awareness on and
 // a camera present look at the camera for some of their averted episodes instead.
 GazeTarget choose_averted(int partner, const GazePreset& preset, const Personality& who,
-                          bool camera_present, Rng& rng);
+                          bool camera_present, random::Rng& rng);
 
 }  // namespace mesen::gaze

@@ -8,7 +8,7 @@
 // G_k: mic gain (the mics differ by up to mic_mismatch_db), g: crosstalk gain, d_k: the extra
 // path from the other mouth to mic k, noise_k: white or pink noise in the voices' band (up to
 // espeak-ng's 11 kHz) at snr_db below the own voice's active speech level in that mic.
-// Deterministic for a seed: every random draw comes from gaze::Rng streams derived from
+// Deterministic for a seed: every random draw comes from random::Rng streams derived from
 // shape.seed, and synthesize() is a pure function.
 #pragma once
 

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace mesen::gaze {
+namespace mesen::random {
 
 // xoshiro256** (Blackman & Vigna), seeded through splitmix64.
 class Rng {
@@ -25,4 +25,4 @@ class Rng {
 // A seed for a part of a system (seat k, component c) derived from one show seed.
 std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t part);
 
-}  // namespace mesen::gaze
+}  // namespace mesen::random

@@ -1,10 +1,10 @@
 // Seeded randomness for the gaze model (see random.hpp for why it is ours).
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace mesen::gaze {
+namespace mesen::random {
 namespace {
 
 std::uint64_t splitmix64(std::uint64_t& x) {
@@ -74,4 +74,4 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t part) {
   return splitmix64(x);
 }
 
-}  // namespace mesen::gaze
+}  // namespace mesen::random

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "mesen/gaze/random.hpp"
+#include "mesen/random/rng.hpp"
 
-namespace mesen::gaze {
+namespace mesen::random {
 namespace {
 
 TEST(Rng, SameSeedGivesTheSameSequence) {
@@ -164,4 +164,4 @@ TEST(Rng, DeriveSeedIsRepeatableAndSeparatesParts) {
 }
 
 }  // namespace
-}  // namespace mesen::gaze
+}  // namespace mesen::random
