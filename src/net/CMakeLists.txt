@@ -14,6 +14,7 @@ add_library(mesen_net
   clock_sync.cpp
   session.cpp
   enet_transport.cpp
+  impairment.cpp
 )
 target_include_directories(mesen_net PUBLIC include)
-target_link_libraries(mesen_net PUBLIC mesen_gaze glm::glm PRIVATE PkgConfig::SODIUM PkgConfig::ENET mesen_warnings)
+target_link_libraries(mesen_net PUBLIC mesen_gaze mesen_random glm::glm PRIVATE PkgConfig::SODIUM PkgConfig::ENET fmt::fmt mesen_warnings)

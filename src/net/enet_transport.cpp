@@ -2,6 +2,7 @@
 
 #include <enet/enet.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
@@ -79,7 +80,38 @@ ENetPeer* Transport::find(uint32_t peer) const {
   return it == peers_.end() ? nullptr : it->second;
 }
 
+void Transport::impair(const ImpairmentSpec& spec, std::function<int64_t()> now_us) {
+  impairment_ = std::make_unique<Impairment>(spec);
+  now_us_ = std::move(now_us);
+}
+
 bool Transport::poll(Event& event, uint32_t timeout_ms) {
+  uint8_t channel = 0;
+  if (!impairment_) return poll_host(event, timeout_ms, channel);
+  // Held packets come out when due; the host is serviced until then, never past the timeout.
+  const int64_t until_us = now_us_() + int64_t(timeout_ms) * 1000;
+  for (;;) {
+    const int64_t now_us = now_us_();
+    if (impairment_->take_due(now_us, event.peer, event.packet)) {
+      event.kind = Event::Kind::received;
+      return true;
+    }
+    int64_t wait_until_us = until_us;
+    if (const std::optional<int64_t> due = impairment_->next_due_us()) wait_until_us = std::min(wait_until_us, *due);
+    const auto wait_ms = uint32_t(std::max<int64_t>(0, (wait_until_us - now_us + 999) / 1000));
+    if (!poll_host(event, wait_ms, channel)) {
+      if (now_us_() >= until_us) return false;
+      continue;
+    }
+    if (event.kind == Event::Kind::received && channel == uint8_t(Channel::unreliable)) {
+      impairment_->arrive(event.peer, event.packet, now_us_());
+      continue;
+    }
+    return true;
+  }
+}
+
+bool Transport::poll_host(Event& event, uint32_t timeout_ms, uint8_t& channel) {
   ENetEvent e{};
   const int got = enet_host_service(host_, &e, timeout_ms);
   event.kind = Event::Kind::none;
@@ -97,6 +129,7 @@ bool Transport::poll(Event& event, uint32_t timeout_ms) {
     case ENET_EVENT_TYPE_RECEIVE:
       event.kind = Event::Kind::received;
       event.peer = id_of(e.peer);
+      channel = e.channelID;
       event.packet.assign(e.packet->data, e.packet->data + e.packet->dataLength);
       enet_packet_destroy(e.packet);
       return true;

@@ -32,10 +32,8 @@ int StudioSession::seat_for(const Hello& hello, RefusedReason& why) const {
   // A performer who held a seat gets it back.
   for (size_t s = 0; s < seats_.size(); ++s)
     if (seats_[s].performer == hello.performer) {
-      if (seats_[s].peer) {
-        why = RefusedReason::seat_taken;  // the same name is connected already
-        return -1;
-      }
+      // Still connected as far as the transport knows: the performer came back before their old
+      // connection timed out (a crash, a pulled cable), and the new one takes the seat over.
       return int(s);
     }
   if (hello.seat_wanted != kAnySeat) {
@@ -77,6 +75,10 @@ void StudioSession::on_proof(uint32_t peer, const Proof& proof, std::vector<Outg
   RefusedReason why = RefusedReason::show_full;
   const int seat = seat_for(p.hello, why);
   if (seat < 0) return refuse(peer, why, out);
+  if (const std::optional<uint32_t> old = seats_[size_t(seat)].peer; old && *old != peer) {
+    peers_.erase(*old);  // nothing more is taken from it; the transport is told to drop it
+    replaced_.push_back(*old);
+  }
   p.key = session_key(config_.secret, p.hello.client_nonce, p.server_nonce);
   p.state = Peer::State::joined;
   p.seat = seat;

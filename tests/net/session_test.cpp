@@ -85,12 +85,22 @@ TEST(NetSession, APerformerWhoComesBackGetsTheirSeatBack) {
   wire.join(2, "bob");
   wire.studio.disconnected(1);
   EXPECT_FALSE(wire.studio.peer_in_seat(0).has_value());
-  // Someone else cannot take the seat kept for alice, nor join as alice while she is connected.
+  // Someone else cannot take the seat kept for alice.
   EXPECT_EQ(wire.join(3, "carol").refused_because(), RefusedReason::show_full);
   ParticipantSession& back = wire.join(4, "alice", 1);  // asks for seat b: gets her own seat a
   ASSERT_EQ(back.state(), ParticipantSession::State::joined);
   EXPECT_EQ(back.seat(), 0);
-  EXPECT_EQ(wire.join(5, "alice").refused_because(), RefusedReason::seat_taken);
+  EXPECT_TRUE(wire.studio.take_replaced().empty());
+  // Alice again before her connection 4 has timed out (her PC crashed and she started again):
+  // the new connection takes the seat, and the old one is to be dropped.
+  ParticipantSession& again = wire.join(5, "alice");
+  ASSERT_EQ(again.state(), ParticipantSession::State::joined);
+  EXPECT_EQ(again.seat(), 0);
+  EXPECT_EQ(wire.studio.peer_in_seat(0), 5u);
+  EXPECT_EQ(wire.studio.take_replaced(), std::vector<uint32_t>{4});
+  EXPECT_FALSE(wire.studio.seat_of(4).has_value());
+  wire.studio.disconnected(4);  // its late disconnect leaves the seat with the new connection
+  EXPECT_EQ(wire.studio.peer_in_seat(0), 5u);
 }
 
 TEST(NetSession, JoinAttemptsAreRateLimited) {

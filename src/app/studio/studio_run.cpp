@@ -70,6 +70,11 @@ void StudioShow::handle(const net::Transport::Event& event, double at_s) {
     session.disconnected(event.peer);
   }
   for (const net::Outgoing& o : out) transport->send(o);
+  for (const uint32_t old : session.take_replaced()) {
+    fmt::print("t={:.2f} s: a performer came back on a new connection before the old one timed out: the old one is "
+               "dropped\n", at_s);
+    transport->disconnect(old);
+  }
 }
 
 bool StudioShow::step_ready(uint32_t tick_ticks) const {

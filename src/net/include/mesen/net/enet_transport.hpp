@@ -5,12 +5,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "mesen/net/impairment.hpp"
 #include "mesen/net/session.hpp"
 
 struct _ENetHost;
@@ -46,16 +48,23 @@ class Transport {
   // The peer's smoothed round trip [ms] and ENet's count of its lost reliable packets.
   uint32_t round_trip_ms(uint32_t peer) const;
   uint64_t packets_sent() const { return sent_; }
+  // From now on what arrives on the unreliable channel goes through impairment (a bad network on
+  // purpose, for fault tests), timed by now_us (microseconds, any steady origin).
+  void impair(const ImpairmentSpec& spec, std::function<int64_t()> now_us);
+  const Impairment* impairment() const { return impairment_.get(); }
 
  private:
   Transport() = default;
   _ENetPeer* find(uint32_t peer) const;
+  bool poll_host(Event& event, uint32_t timeout_ms, uint8_t& channel);
 
   _ENetHost* host_ = nullptr;
   std::map<uint32_t, _ENetPeer*> peers_;
   uint32_t next_peer_ = 1;
   _ENetPeer* studio_ = nullptr;  // a participant's one peer
   uint64_t sent_ = 0;
+  std::unique_ptr<Impairment> impairment_;
+  std::function<int64_t()> now_us_;
 };
 
 }  // namespace mesen::net

@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesen/net/auth.hpp"
@@ -59,6 +60,9 @@ class StudioSession {
   const std::string& performer_in_seat(int seat) const { return seats_[size_t(seat)].performer; }
   const RejectCounts& rejects() const { return rejects_; }
   uint64_t refused_joins() const { return refused_; }
+  // Peers whose seat a new connection of the same performer took over since the last call: the
+  // transport should drop them.
+  std::vector<uint32_t> take_replaced() { return std::exchange(replaced_, {}); }
 
  private:
   struct Peer {
@@ -84,6 +88,7 @@ class StudioSession {
   std::vector<double> attempts_s_;  // Hello times in the current window
   RejectCounts rejects_;
   uint64_t refused_ = 0;
+  std::vector<uint32_t> replaced_;
 };
 
 class ParticipantSession {
