@@ -1,11 +1,15 @@
 // mesen: one executable, one subcommand per role or tool. Errors become one line on stderr and
 // one of the documented exit codes (STYLE.md "Errors"; cli/top_level.hpp).
+#include <cstdio>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/top_level.hpp"
 #include "commands/commands.hpp"
 
 int main(int argc, char** argv) {
+  // Each line out as soon as it is said, in a log file too (mesen demo follows its processes' logs).
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"mesen: gaze for avatars in a VR talk show (see README.md)", "mesen"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mesen 0.1.0");

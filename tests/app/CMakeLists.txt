@@ -279,10 +279,12 @@ set_tests_properties(cli.interrupt_leaves_no_partial_trace PROPERTIES LABELS cli
 # `mesen participant` on the simulated headset through the stock loader (label client): the
 # performer's view captured and checked against where the poses put things.
 find_package(PNG REQUIRED)
-add_executable(participant_client_tests participant_view_test.cpp participant_faults_test.cpp studio_test.cpp participant_run.cpp)
-target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender fmt::fmt PNG::PNG mesen_warnings)
+add_executable(participant_client_tests participant_view_test.cpp participant_faults_test.cpp studio_test.cpp
+               studio_faults_test.cpp participant_run.cpp)
+target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender mesen_demo fmt::fmt PNG::PNG mesen_warnings)
 target_compile_definitions(participant_client_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\""
-                                                            "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
+                                                            "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\""
+                                                            "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 add_dependencies(participant_client_tests mesen mesen_simxr)
 gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
@@ -321,3 +323,7 @@ target_compile_definitions(demo_e2e_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mes
                                                   "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 add_dependencies(demo_e2e_tests mesen mesen_simxr)
 gtest_discover_tests(demo_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+# Another seat's head through a bad network, on a virtual clock (label unit).
+mesen_test(remote_seat_tests unit remote_motion_test.cpp)
+target_link_libraries(remote_seat_tests PRIVATE mesen_participant)

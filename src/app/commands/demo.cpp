@@ -9,6 +9,7 @@
 #include "commands/commands.hpp"
 #include "demo/demo_run.hpp"
 #include "showrender/render_args.hpp"
+#include "studio/address.hpp"
 
 namespace mesen::app {
 
@@ -37,17 +38,27 @@ void add_demo_command(CLI::App& app) {
       ->check(cli::finite_in(0.01, 3600.0))
       ->capture_default_str();
   cmd->add_option("--resolution-scale", o->resolution_scale, "the eyes' size, of the simulated headset's 1512x1680")
-      ->check(cli::finite_in(0.05, 1.0))
+      ->check(cli::finite_in(0.1, 1.0))
       ->capture_default_str();
   cmd->add_option("--program-camera", o->program_camera, "the program's camera: wide, twoshot, closeup-a, closeup-b")->capture_default_str();
   cmd->add_option("--program-size", o->program_size, "the program frames' size WIDTHxHEIGHT [px]")->capture_default_str();
   cmd->add_option("--quality", o->quality, "full or fast for every view (default: fast on a software device)");
+  cmd->add_option("--net-impair", o->net_impair,
+                  "with --real-time: a bad network on purpose between the studio and the participants, e.g. "
+                  "loss=0.1,jitter_ms=50 (keys loss, duplicate, delay_ms, jitter_ms)");
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10"});
   cmd->callback([o] {
     parse_picture_size(o->program_size, "--program-size");  // refused here, before any process starts
     if (!o->quality.empty() && o->quality != "full" && o->quality != "fast")
       throw cli::UsageError("--quality '" + o->quality + "': expected full or fast");
+    if (!o->net_impair.empty()) {
+      if (!o->real_time)
+        throw cli::UsageError("--net-impair: with --real-time only (on the virtual clock every message goes reliably, in step)");
+      if (o->net_impair.find("seed=") != std::string::npos)
+        throw cli::UsageError("--net-impair: the demo seeds each process's network itself; leave seed out");
+      parse_impairment_option(o->net_impair);
+    }
     o->manifest = MESEN_SIMXR_MANIFEST;
     run_demo(*o);
   });

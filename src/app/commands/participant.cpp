@@ -40,6 +40,7 @@ struct Args {
   std::string show = "mesen";
   std::string secret_file;
   bool virtual_clock = false;
+  std::string net_impair;
 };
 
 std::filesystem::path config_home() {
@@ -66,7 +67,10 @@ void run(const Args& a) {
     link.seat_wanted = uint8_t(a.seat[0] - 'a');
     if (!a.secret_file.empty()) link.secret = read_secret_file(a.secret_file);
     link.virtual_clock = a.virtual_clock;
+    if (!a.net_impair.empty()) link.impairment = parse_impairment_option(a.net_impair);
     o.studio = link;
+  } else if (!a.net_impair.empty()) {
+    throw cli::UsageError("--net-impair: only joined to a studio (--studio)");
   } else if (a.virtual_clock) {
     throw cli::UsageError("--virtual-clock: only joined to a studio (--studio) that runs on one too");
   }
@@ -123,6 +127,9 @@ void add_participant_command(CLI::App& app) {
   cmd->add_option("--studio", args->studio, "HOST:PORT of a `mesen studio` to join (instead of --solo)");
   cmd->add_option("--show", args->show, "with --studio: the show's name")->capture_default_str();
   cmd->add_option("--secret-file", args->secret_file, "with --studio: the file holding the show's passphrase");
+  cmd->add_option("--net-impair", args->net_impair,
+                  "with --studio: a bad network on purpose for what arrives unreliably, e.g. loss=0.1,jitter_ms=50 (keys "
+                  "loss, duplicate, delay_ms, jitter_ms, seed)");
   cmd->add_flag("--virtual-clock", args->virtual_clock,
                 "with --studio: the show on the runtime's virtual clock, in step with a studio on --virtual-clock (join "
                 "first, then each frame waits for the studio's answer to the one before): deterministic, as in mesen demo");

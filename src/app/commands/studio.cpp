@@ -34,6 +34,7 @@ struct Args {
   std::string quality;
   std::string states_csv;
   double progress_every_s = 0.0;
+  std::string net_impair;
 };
 
 void run(const Args& a) {
@@ -64,6 +65,7 @@ void run(const Args& a) {
   }
   o.states_csv = a.states_csv;
   o.progress_every_s = a.progress_every_s;
+  if (!a.net_impair.empty()) o.impairment = parse_impairment_option(a.net_impair);
   run_studio(o);
 }
 
@@ -104,6 +106,9 @@ void add_studio_command(CLI::App& app) {
   cmd->add_option("--quality", args->quality, "the program frames' quality: full or fast (default: fast on a software device)");
   cmd->add_option("--states-csv", args->states_csv,
                   "write every tick's speech state, speaking flag and gaze target per seat to this CSV file");
+  cmd->add_option("--net-impair", args->net_impair,
+                  "a bad network on purpose for what arrives unreliably, e.g. loss=0.1,jitter_ms=50 (keys loss, duplicate, "
+                  "delay_ms, jitter_ms, seed)");
   cmd->add_option("--progress-every", args->progress_every_s, "a progress line on stderr every this much show time [s] (0: none)")
       ->check(cli::finite_in(0.0, 3600.0));
   cli::examples(cmd, {"mesen studio --seconds 60",

@@ -71,6 +71,10 @@ void ChildProcess::terminate() {
   if (pid_ > 0 && !poll()) ::kill(pid_, SIGTERM);
 }
 
+void ChildProcess::kill_now() {
+  if (pid_ > 0 && !poll()) ::kill(pid_, SIGKILL);
+}
+
 int ChildProcess::finish(double timeout_s) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!poll() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -25,6 +25,7 @@ class ChildProcess {
   // The exit code once it has ended (128 + n for a signal n), else none.
   std::optional<int> poll();
   void terminate();  // SIGTERM (it finishes what it writes and says what it did)
+  void kill_now();   // SIGKILL: a crash, as far as anyone else can tell
   // Waits up to timeout_s for the end, then SIGKILLs it; the exit code.
   int finish(double timeout_s);
   const std::filesystem::path& log() const { return log_; }

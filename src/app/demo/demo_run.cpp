@@ -100,6 +100,7 @@ void run_demo(const DemoOptions& o) {
                                           "--states-csv", (out / "states.csv").string(), "--progress-every", "1"};
   if (!o.quality.empty()) studio_args.insert(studio_args.end(), {"--quality", o.quality});
   if (!o.real_time) studio_args.push_back("--virtual-clock");
+  if (!o.net_impair.empty()) studio_args.insert(studio_args.end(), {"--net-impair", o.net_impair});
 
   demo_stop = false;
   const auto previous_int = std::signal(SIGINT, on_demo_stop);
@@ -124,10 +125,13 @@ void run_demo(const DemoOptions& o) {
     for (int k = 0; k < o.seats; ++k) {
       const std::string seat(1, seat_letter(k));
       std::vector<std::string> args = {exe, "participant", "--studio", fmt::format("127.0.0.1:{}", *port), "--show", "demo",
-                                       "--seat", seat, "--frames", std::to_string(frames), "--resolution-scale",
-                                       fmt::format("{:g}", o.resolution_scale)};
+                                       "--seat", seat, "--resolution-scale", fmt::format("{:g}", o.resolution_scale)};
+      // On the virtual clock a participant draws the show's frames, all of them; on the real one
+      // it runs until the studio ends the show (it may not draw every frame in time).
+      if (!o.real_time) args.insert(args.end(), {"--frames", std::to_string(frames)});
       if (!o.quality.empty()) args.insert(args.end(), {"--quality", o.quality});
       if (!o.real_time) args.push_back("--virtual-clock");
+      if (!o.net_impair.empty()) args.insert(args.end(), {"--net-impair", o.net_impair + fmt::format(",seed={}", 11 + k)});
       const std::map<std::string, std::string> env = {
           {"XR_RUNTIME_JSON", o.manifest.string()},
           {"MESEN_SIMXR_SCENARIO", bundled_scenario_path(k)},
@@ -147,6 +151,7 @@ void run_demo(const DemoOptions& o) {
   std::string shown;
   const double limit_s = 120.0 + 60.0 * o.seconds;  // far beyond any show's pace: only a hang gets here
   bool stopping = !failure.empty();
+  bool participants_stopped = false;
   for (;;) {
     bool all_done = true;
     for (size_t i = 0; i < children.size(); ++i) {
@@ -158,6 +163,11 @@ void run_demo(const DemoOptions& o) {
       }
     }
     if (all_done) break;
+    // On the real clock the studio ends the show; the participants are then asked to stop.
+    if (o.real_time && children[0]->poll() == 0 && !participants_stopped) {
+      for (size_t i = 1; i < children.size(); ++i) children[i]->terminate();
+      participants_stopped = true;
+    }
     if ((demo_stop || elapsed_s() > limit_s) && !stopping) {
       if (!demo_stop) failure = fmt::format("the show took over {:.0f} s: stopped", limit_s);
       stopping = true;

@@ -25,6 +25,7 @@ struct DemoOptions {
   std::string quality;  // full | fast; empty: each process's default
   std::uint64_t seed = 1;
   std::filesystem::path manifest;  // the simulated runtime's OpenXR manifest
+  std::string net_impair;          // given to the studio and every participant (--real-time only)
 };
 
 // Exit code: 0 when every process ended well; throws cli::UsageError for options that cannot work,

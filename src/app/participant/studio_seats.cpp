@@ -4,6 +4,7 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <glm/gtc/quaternion.hpp>
 
 namespace mesen::app {
 namespace {
@@ -25,6 +26,7 @@ StudioSeats::StudioSeats(StudioLink link, const std::vector<avatar::AvatarModel>
       session_(link_.show, link_.performer, link_.seat_wanted, net::SharedSecret::from_passphrase(link_.secret)) {
   for (size_t k = 0; k < avatars_.size(); ++k)
     remotes_.push_back({net::JitterBuffer<net::SeatState>(blend_states), RemoteSeat(avatars_[k], seats_[k]), {}, 0});
+  last_heads_.resize(avatars_.size());
   connect();
 }
 
@@ -47,7 +49,15 @@ bool StudioSeats::answered(uint32_t ticks) const {
 }
 
 void StudioSeats::connect() {
+  if (transport_) {
+    earlier_packets_sent_ += transport_->packets_sent();
+    if (const net::Impairment* bad = transport_->impairment()) {
+      earlier_dropped_ += bad->dropped();
+      earlier_duplicated_ += bad->duplicated();
+    }
+  }
   transport_ = net::Transport::connect(link_.host, link_.port);
+  if (link_.impairment) transport_->impair(*link_.impairment, now_us_);
   connected_ = false;
   retry_at_us_ = now_us_() + kRetryEveryUs;
 }
@@ -148,6 +158,11 @@ void StudioSeats::pose(double time_s, int own_seat, std::vector<avatar::AvatarPo
     net::SeatState state;
     if (r.buffer.sample(now_s, state) == net::Playout::empty) continue;
     r.seat.pose(state, time_s, *poses[k]);
+    if (state.head) {
+      if (const std::optional<glm::dquat>& last = last_heads_[k])
+        largest_head_step_deg_ = std::max(largest_head_step_deg_, glm::degrees(glm::angle(*state.head * glm::inverse(*last))));
+      last_heads_[k] = state.head;
+    }
   }
 }
 
@@ -182,9 +197,14 @@ std::string StudioSeats::report() const {
     late += r.buffer.late();
   }
   std::string line = fmt::format("network: {} tracking messages sent, {} seat states received ({} late), {} packets sent",
-                                 tracking_sent_, received, late, transport_->packets_sent());
+                                 tracking_sent_, received, late, earlier_packets_sent_ + transport_->packets_sent());
   if (link_.virtual_clock)
     line += fmt::format("; in step with the studio: waited {:.1f} s in all, {} timeouts", lockstep_wait_s_, lockstep_timeouts_);
+  else
+    line += fmt::format("; the others' heads turned at most {:.1f}° from one frame to the next", largest_head_step_deg_);
+  if (const net::Impairment* bad = transport_->impairment())
+    line += fmt::format("; impaired on purpose ({}): {} dropped, {} duplicated", net::describe(*link_.impairment),
+                        earlier_dropped_ + bad->dropped(), earlier_duplicated_ + bad->duplicated());
   return line;
 }
 

@@ -32,6 +32,7 @@ struct StudioLink {
   // tracking carries its frame's show time, and each frame waits (at most 2 s) until the studio
   // has answered the frame before it, so the same show gives the same pictures.
   bool virtual_clock = false;
+  std::optional<net::ImpairmentSpec> impairment;  // a bad network on purpose (fault tests)
 };
 
 class StudioSeats : public SeatSource {
@@ -84,7 +85,12 @@ class StudioSeats : public SeatSource {
   double show_time_s_ = 0.0;
   std::optional<uint32_t> sent_ticks_;  // the newest tracking sent (virtual clock: the frame's time)
   uint64_t tracking_sent_ = 0, lockstep_timeouts_ = 0;
+  // Of the transports before this one (each connection has its own).
+  uint64_t earlier_packets_sent_ = 0, earlier_dropped_ = 0, earlier_duplicated_ = 0;
   double lockstep_wait_s_ = 0.0;
+  // The largest turn of another seat's tracked head from one frame to the next, over the run.
+  std::vector<std::optional<glm::dquat>> last_heads_;
+  double largest_head_step_deg_ = 0.0;
 };
 
 }  // namespace mesen::app

@@ -41,4 +41,11 @@ std::string read_secret_file(const std::string& path) {
   return line;
 }
 
+net::ImpairmentSpec parse_impairment_option(const std::string& text) {
+  std::string error;
+  const std::optional<net::ImpairmentSpec> spec = net::parse_impairment(text, error);
+  if (!spec) throw cli::UsageError(fmt::format("--net-impair '{}': {}", text, error));
+  return *spec;
+}
+
 }  // namespace mesen::app

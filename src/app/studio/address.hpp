@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "mesen/net/impairment.hpp"
+
 namespace mesen::app {
 
 struct HostPort {
@@ -18,5 +20,7 @@ HostPort parse_host_port(const std::string& option, const std::string& text, boo
 std::string check_show_name(const std::string& option, const std::string& name);
 // The first line of the file, at least 16 characters; throws cli::UsageError naming the file.
 std::string read_secret_file(const std::string& path);
+// --net-impair's text (net::parse_impairment); throws cli::UsageError saying what is wrong.
+net::ImpairmentSpec parse_impairment_option(const std::string& text);
 
 }  // namespace mesen::app

@@ -211,6 +211,12 @@ void run_studio(const StudioOptions& options) {
   } catch (const std::runtime_error& e) {
     throw cli::UsageError(fmt::format("--listen: {}", e.what()));
   }
+  const Clock::time_point start = Clock::now();
+  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  if (options.impairment) {
+    show.transport->impair(*options.impairment, [&] { return int64_t(std::llround(wall_s() * 1e6)); });
+    fmt::print("studio: what arrives unreliably is impaired on purpose: {}\n", net::describe(*options.impairment));
+  }
   fmt::print("studio: show '{}' with {} seats on {}:{}{}{}\n", options.show, seats, options.listen_host, show.transport->port(),
              options.secret.empty() ? " (no secret: this machine only)" : "",
              options.virtual_clock ? fmt::format(", virtual clock at {:g} Hz", options.rate_hz) : std::string());
@@ -223,8 +229,6 @@ void run_studio(const StudioOptions& options) {
   studio_stop = false;
   const auto previous_int = std::signal(SIGINT, on_studio_stop);
   const auto previous_term = std::signal(SIGTERM, on_studio_stop);
-  const Clock::time_point start = Clock::now();
-  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const double period_s = 1.0 / options.rate_hz;
   net::Transport::Event event;
   if (options.virtual_clock) {
@@ -282,6 +286,8 @@ void run_studio(const StudioOptions& options) {
   fmt::print("studio: {} ticks, {} seat states sent, {} tracking messages received, {} packets rejected, {} joins refused\n",
              show.ticks, show.states_sent, show.tracking_received, show.session.rejects().total(), show.session.refused_joins());
   if (show.program) fmt::print("studio: {} program frames in {}\n", show.program->written(), options.program->dir.string());
+  if (const net::Impairment* bad = show.transport->impairment())
+    fmt::print("studio: impaired on purpose: {} dropped, {} duplicated\n", bad->dropped(), bad->duplicated());
   show.summary();
 }
 

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "mesen/net/impairment.hpp"
 #include "studio/program_frames.hpp"
 
 namespace mesen::app {
@@ -35,6 +36,7 @@ struct StudioOptions {
   double program_every_s = 1.0;
   std::filesystem::path states_csv;  // every tick's speech states and gaze targets, if named
   double progress_every_s = 0.0;     // a progress line every this much show time (0: none)
+  std::optional<net::ImpairmentSpec> impairment;  // a bad network on purpose (fault tests)
 };
 
 // Throws cli::UsageError for options that cannot work (a secretless studio beyond loopback, an

@@ -1,0 +1,98 @@
+// Another seat's head as a participant plays it, through a bad network (issue 13: 10% loss and
+// 50 ms of jitter): the studio's states at 90 Hz, a head turning and nodding briskly, through the
+// impairment, into the jitter buffer with the participant's own blend (participant/remote_seat),
+// played at 90 Hz. All on one virtual clock: no sockets, no sleeping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "mesen/net/impairment.hpp"
+#include "mesen/net/jitter_buffer.hpp"
+#include "participant/remote_seat.hpp"
+
+namespace mesen::app {
+namespace {
+
+constexpr double kRateHz = 90.0;
+
+// Up to 40° of yaw at 0.5 Hz (126°/s at its fastest) and 15° of nodding at 1.5 Hz.
+glm::dquat head_at(double t_s) {
+  const double yaw = glm::radians(40.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t_s));
+  const double pitch = glm::radians(15.0 * std::sin(2.0 * std::numbers::pi * 1.5 * t_s));
+  return glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0));
+}
+
+double angle_deg(const glm::dquat& a, const glm::dquat& b) { return glm::degrees(glm::angle(a * glm::inverse(b))); }
+
+struct Played {
+  double largest_step_deg = 0.0;
+  double largest_clean_step_deg = 0.0;  // the motion's own, frame to frame
+  double mean_error_deg = 0.0;          // against the true head at the play time
+  int held = 0, frames = 0;
+};
+
+Played play(const net::ImpairmentSpec& spec, double seconds) {
+  net::Impairment network(spec);
+  net::JitterBuffer<net::SeatState> buffer(blend_states);
+  Played p;
+  std::optional<glm::dquat> last;
+  double error_sum = 0.0;
+  uint32_t peer = 0;
+  std::vector<uint8_t> bytes;
+  std::vector<net::SeatState> sent;
+  const auto frames = int(seconds * kRateHz);
+  for (int k = 0; k < frames; ++k) {
+    const double t_s = k / kRateHz;
+    const auto t_us = int64_t(std::llround(t_s * 1e6));
+    // The studio's state for this tick goes out (its index is the packet); what is due arrives.
+    net::SeatState s;
+    s.time_ticks = uint32_t(std::llround(t_s * 1e4));
+    s.head = head_at(t_s);
+    sent.push_back(s);
+    network.arrive(0, std::vector<uint8_t>{uint8_t(k), uint8_t(k >> 8), uint8_t(k >> 16)}, t_us);
+    while (network.take_due(t_us, peer, bytes)) {
+      const net::SeatState& got = sent[size_t(bytes[0]) | size_t(bytes[1]) << 8 | size_t(bytes[2]) << 16];
+      buffer.push(double(got.time_ticks) * 1e-4, t_s, got);
+    }
+    net::SeatState shown;
+    const net::Playout how = buffer.sample(t_s, shown);
+    if (how == net::Playout::empty || !shown.head) continue;
+    p.held += how == net::Playout::held ? 1 : 0;
+    if (last) p.largest_step_deg = std::max(p.largest_step_deg, angle_deg(*shown.head, *last));
+    if (k > 0) p.largest_clean_step_deg = std::max(p.largest_clean_step_deg, angle_deg(head_at(t_s), head_at(t_s - 1.0 / kRateHz)));
+    error_sum += angle_deg(*shown.head, head_at(t_s - buffer.delay_s()));
+    ++p.frames;
+    last = shown.head;
+  }
+  p.mean_error_deg = error_sum / std::max(1, p.frames);
+  return p;
+}
+
+TEST(RemoteMotion, TenPercentLossAndFiftyMillisecondsOfJitterNeverSnapTheHead) {
+  net::ImpairmentSpec spec;
+  spec.loss = 0.1;
+  spec.jitter_ms = 50.0;
+  for (const uint64_t seed : {1u, 2u, 3u}) {
+    spec.seed = seed;
+    const Played p = play(spec, 60.0);
+    std::printf("seed %llu: largest step %.2f° a frame (the motion's own %.2f°), mean error %.2f°, %d of %d frames held\n",
+                static_cast<unsigned long long>(seed), p.largest_step_deg, p.largest_clean_step_deg, p.mean_error_deg, p.held,
+                p.frames);
+    EXPECT_GT(p.frames, 5300);
+    EXPECT_LE(p.largest_step_deg, 10.0) << "seed " << seed;
+    EXPECT_LT(p.mean_error_deg, 3.0) << "seed " << seed;  // it plays the head as it was, a delay behind
+  }
+}
+
+TEST(RemoteMotion, WithoutImpairmentThePlayedHeadIsTheSentOne) {
+  const Played p = play(net::ImpairmentSpec{}, 10.0);
+  EXPECT_EQ(p.held, 0);
+  EXPECT_LE(p.largest_step_deg, p.largest_clean_step_deg + 0.01);
+  EXPECT_LT(p.mean_error_deg, 0.05);
+}
+
+}  // namespace
+}  // namespace mesen::app
