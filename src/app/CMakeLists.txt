@@ -20,10 +20,14 @@ add_library(mesen_showrender
   showrender/render_args.cpp
   showrender/set_lighting.cpp
   showrender/show_moment.cpp
+  showrender/data_dir.cpp
 )
 target_include_directories(mesen_showrender PUBLIC .)
 target_link_libraries(mesen_showrender PUBLIC mesen_broadcast mesen_show mesen_render PRIVATE fmt::fmt mesen_warnings)
-target_compile_definitions(mesen_showrender PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+# Its assets are found from the running program (showrender/data_dir.hpp): in the build folder,
+# share/mesen/assets links to the source tree's; installed, they are copied to PREFIX/share/mesen.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/mesen)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/share/mesen/assets SYMBOLIC)
 
 # What every command shares: numeric validators, exit codes, the top-level dispatch.
 add_library(mesen_cli
@@ -86,8 +90,8 @@ add_executable(mesen
 )
 target_link_libraries(mesen PRIVATE mesen_cli mesen_demo mesen_studio mesen_participant mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# sim-runtime prints the manifest path; the runtime is built with mesen, never linked into it.
-target_compile_definitions(mesen PRIVATE "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\"")
+# sim-runtime prints the manifest path (found beside the program, showrender/data_dir.hpp); the
+# runtime is built with mesen, never linked into it.
 # sim-runtime --help prints the bundled example scenario, read here so the two never disagree.
 set(MESEN_SIMXR_EXAMPLE_PATH assets/simxr/seat_a.toml)
 file(READ ${PROJECT_SOURCE_DIR}/${MESEN_SIMXR_EXAMPLE_PATH} MESEN_SIMXR_EXAMPLE)
@@ -104,3 +108,18 @@ add_custom_target(bundled_conversation ALL
   COMMENT "Checking assets/conversation/two_mics.flac"
   VERBATIM)
 add_dependencies(bundled_conversation mesen)
+
+# cmake --install: PREFIX/bin/mesen, the simulated runtime in PREFIX/lib/mesen with a manifest
+# that names it relative to itself, and the assets (with the bundled conversation made at build).
+install(TARGETS mesen RUNTIME DESTINATION bin)
+install(TARGETS mesen_simxr LIBRARY DESTINATION lib/mesen)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/install/mesen_simxr.json CONTENT [[{
+    "file_format_version": "1.0.0",
+    "runtime": {
+        "name": "mesen simxr",
+        "library_path": "../../../lib/mesen/$<TARGET_FILE_NAME:mesen_simxr>"
+    }
+}
+]])
+install(FILES ${CMAKE_BINARY_DIR}/install/mesen_simxr.json DESTINATION share/mesen/simxr)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION share/mesen/assets)

@@ -11,6 +11,7 @@ add_library(mesen_show
   seating.cpp
   gaze_seats.cpp
   conversation_driver.cpp
+  turn_bridge.cpp
   face_from_show.cpp
   tracked_pose.cpp
   body_solver.cpp

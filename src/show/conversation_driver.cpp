@@ -31,10 +31,10 @@ ConversationDriver::ConversationDriver(ConversationSetup setup)
     : setup_(std::move(setup)),
       detector_(checked_seats(setup_), setup_.sample_rate_hz),
       tracker_(static_cast<int>(setup_.seats.size()), rules_of(setup_.preset)),
+      bridge_(static_cast<int>(setup_.seats.size()), setup_.bridge_pauses_s),
       points_(seat_points(setup_.seats)),
       voice_(setup_.seats.size()),
-      gaze_(setup_.seats.size()),
-      speaking_(std::make_unique<bool[]>(setup_.seats.size())) {
+      gaze_(setup_.seats.size()) {
   for (size_t k = 0; k < setup_.seats.size(); ++k) {
     const gaze::Personality who = k < setup_.personalities.size() ? setup_.personalities[k] : gaze::Personality{};
     // The same per-seat streams as gaze-sim's (derive_seed(seed, 100 + seat)).
@@ -49,12 +49,9 @@ double ConversationDriver::now_s() const { return double(hops_) * hop_s(); }
 void ConversationDriver::push(std::span<const std::span<const float>> hops) {
   const std::span<const speech::VoiceFrame> frames = detector_.push(hops);
   const int n = static_cast<int>(setup_.seats.size());
-  for (int k = 0; k < n; ++k) {
-    voice_[static_cast<size_t>(k)] = frames[static_cast<size_t>(k)];
-    speaking_[static_cast<size_t>(k)] = frames[static_cast<size_t>(k)].speaking;
-  }
+  for (int k = 0; k < n; ++k) voice_[static_cast<size_t>(k)] = frames[static_cast<size_t>(k)];
   const double t_s = now_s();
-  tracker_.update(t_s, std::span<const bool>(speaking_.get(), static_cast<size_t>(n)));
+  tracker_.update(t_s, bridge_.update(t_s + hop_s(), frames));  // turns as of this hop's end
   for (int k = 0; k < n; ++k) points_[static_cast<size_t>(k)].state = tracker_.state(k);
   for (int k = 0; k < n; ++k) {
     const GazeSeat& seat = setup_.seats[static_cast<size_t>(k)];

@@ -65,7 +65,8 @@ set_target_properties(mesen_simxr PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBI
 target_link_options(mesen_simxr PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 
 # Runtime manifest (loader spec "Runtime Manifest File Format"), absolute library_path.
-set(MESEN_SIMXR_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/mesen_simxr.json CACHE INTERNAL "simxr runtime manifest")
+# In the build folder's share/mesen, where mesen finds it (an installed mesen has its own).
+set(MESEN_SIMXR_MANIFEST ${CMAKE_BINARY_DIR}/share/mesen/simxr/mesen_simxr.json CACHE INTERNAL "simxr runtime manifest")
 file(GENERATE OUTPUT ${MESEN_SIMXR_MANIFEST} CONTENT [[{
     "file_format_version": "1.0.0",
     "runtime": {

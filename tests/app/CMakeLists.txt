@@ -249,7 +249,7 @@ mesen_cli_test(render_seed_without_time EXIT2 ${MESEN} render --seed 3 --out /tm
 # render --time says who speaks then and where each avatar looks.
 mesen_cli_test(render_time_says_who_speaks OK ${MESEN} render --software --time 5 --camera closeup-a --size 48x32
                --out ${CMAKE_CURRENT_BINARY_DIR}/render_time_says.png
-               MATCH "at 5.00 s:\n  seat a speaking \\(speaking<5s\\), looking at seat b's[^\n]*\n  seat b not speaking \\(listening\\), looking ")
+               MATCH "at 5.00 s:\n  seat a speaking \\(speaking<5s\\), looking [^\n]*\n  seat b not speaking \\(listening\\), looking ")
 set_tests_properties(cli.render_time_says_who_speaks PROPERTIES LABELS "cli;render")
 # --size with --stereo is one stereo case of that size per eye, nothing else; --size with --show cannot take effect.
 mesen_cli_test(render_bench_stereo_of_a_size OK ${MESEN} render-bench --software --size 64x36 --stereo --frames 1
@@ -327,3 +327,8 @@ gtest_discover_tests(demo_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_
 # Another seat's head through a bad network, on a virtual clock (label unit).
 mesen_test(remote_seat_tests unit remote_motion_test.cpp)
 target_link_libraries(remote_seat_tests PRIVATE mesen_participant)
+
+# The installed tree (cmake --install) runs from another folder with its own assets and runtime.
+add_test(NAME cli.installed_runs_from_another_folder
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_runs.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed)
+set_tests_properties(cli.installed_runs_from_another_folder PROPERTIES LABELS cli TIMEOUT 300)

@@ -8,6 +8,7 @@ mesen_test(show_unit_tests unit
   conversation_test.cpp
   tracked_pose_test.cpp
   body_solver_test.cpp
+  turn_bridge_test.cpp
 )
 target_link_libraries(show_unit_tests PRIVATE mesen_show mesen_broadcast)
 target_compile_definitions(show_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

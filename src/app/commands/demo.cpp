@@ -8,6 +8,7 @@
 #include "cli/validators.hpp"
 #include "commands/commands.hpp"
 #include "demo/demo_run.hpp"
+#include "showrender/data_dir.hpp"
 #include "showrender/render_args.hpp"
 #include "studio/address.hpp"
 
@@ -59,7 +60,7 @@ void add_demo_command(CLI::App& app) {
         throw cli::UsageError("--net-impair: the demo seeds each process's network itself; leave seed out");
       parse_impairment_option(o->net_impair);
     }
-    o->manifest = MESEN_SIMXR_MANIFEST;
+    o->manifest = simxr_manifest_path();
     run_demo(*o);
   });
 }

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "showrender/data_dir.hpp"
+
 #include "cli/examples.hpp"
 #include "cli/usage_error.hpp"
 #include "commands/commands.hpp"
@@ -61,7 +63,7 @@ void add_sim_runtime_command(CLI::App& app) {
   cli::examples(cmd, {"mesen sim-runtime --print-manifest", "XR_RUNTIME_JSON=$(mesen sim-runtime --print-manifest) hello_xr -g Vulkan2"});
   cmd->callback([print_manifest] {
     if (!*print_manifest) throw cli::UsageError("sim-runtime: give --print-manifest (see --help)");
-    const std::filesystem::path manifest = MESEN_SIMXR_MANIFEST;
+    const std::filesystem::path manifest = simxr_manifest_path();
     if (!std::filesystem::is_regular_file(manifest))
       throw std::runtime_error(fmt::format("runtime manifest '{}' is missing (build the mesen_simxr target)",
                                            manifest.string()));

@@ -10,12 +10,13 @@
 #include "cli/usage_error.hpp"
 #include "mesen/show/conversation_driver.hpp"
 #include "mesen/show/face_from_show.hpp"
+#include "showrender/data_dir.hpp"
 #include "mesen/show/gaze_seats.hpp"
 #include "mesen/speech/audio_file.hpp"
 
 namespace mesen::app {
 
-std::string bundled_conversation_path() { return std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.flac"; }
+std::string bundled_conversation_path() { return asset_dir().string() + "/conversation/two_mics.flac"; }
 
 speech::AudioClip read_conversation(const std::string& path, size_t seats) {
   speech::AudioClip clip = cli::reading_input([&] { return speech::read_audio_file(path); });

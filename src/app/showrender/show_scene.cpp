@@ -7,16 +7,17 @@
 #include "mesen/avatar/load.hpp"
 #include "mesen/show/seating.hpp"
 #include "set_lighting.hpp"
+#include "showrender/data_dir.hpp"
 
 namespace mesen::app {
 
-std::string bundled_set_path() { return std::string(MESEN_ASSET_DIR) + "/set/studio.glb"; }
+std::string bundled_set_path() { return asset_dir().string() + "/set/studio.glb"; }
 std::string bundled_scenario_path(int seat) {
-  return std::string(MESEN_ASSET_DIR) + "/simxr/seat_" + char('a' + seat) + ".toml";
+  return asset_dir().string() + "/simxr/seat_" + char('a' + seat) + ".toml";
 }
 
 std::vector<std::string> bundled_avatar_paths() {
-  return {std::string(MESEN_ASSET_DIR) + "/avatars/host.vrm", std::string(MESEN_ASSET_DIR) + "/avatars/guest.vrm"};
+  return {asset_dir().string() + "/avatars/host.vrm", asset_dir().string() + "/avatars/guest.vrm"};
 }
 
 ShowModels load_show_models(const std::string& set_path, const std::vector<std::string>& avatar_paths) {

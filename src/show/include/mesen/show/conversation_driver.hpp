@@ -1,6 +1,6 @@
 // The conversation half of the show (DESIGN.md, show/: speech → gaze → AvatarPose): each seat's
 // mic through the speaker detector every 10 ms, speech states from who speaks, and one gaze
-// controller per seat. It runs on the audio's own clock, hop by hop: time is the number of hops
+// controller per seat (a turn held through its short pauses first). It runs on the audio's own clock, hop by hop: time is the number of hops
 // pushed, nothing reads a clock, and the same audio and seed give the same gaze.
 #pragma once
 
@@ -14,6 +14,7 @@
 #include "mesen/gaze/preset.hpp"
 #include "mesen/gaze/speech_states.hpp"
 #include "mesen/show/gaze_seats.hpp"
+#include "mesen/show/turn_bridge.hpp"
 #include "mesen/speech/speaker_detector.hpp"
 
 namespace mesen::show {
@@ -25,6 +26,8 @@ struct ConversationSetup {
   std::vector<gaze::Personality> personalities;  // per seat; missing seats get the default
   std::uint64_t seed = 1;
   std::optional<glm::dvec3> camera_world_m;  // the broadcast camera, for camera awareness
+  // A turn is held through pauses of the voice shorter than this (TurnBridge); 0: not bridged.
+  double bridge_pauses_s = 0.7;
 };
 
 class ConversationDriver {
@@ -46,11 +49,11 @@ class ConversationDriver {
   ConversationSetup setup_;
   speech::SpeakerDetector detector_;
   gaze::SpeechStateTracker tracker_;
+  TurnBridge bridge_;
   std::vector<gaze::GazeController> controllers_;
   std::vector<gaze::SeatPoints> points_;
   std::vector<speech::VoiceFrame> voice_;
   std::vector<gaze::GazeOutput> gaze_;
-  std::unique_ptr<bool[]> speaking_;  // per seat, as span<const bool> (vector<bool> has none)
   long hops_ = 0;
 };
 
