@@ -43,4 +43,11 @@ target_sources(mesen_speech PRIVATE
   conversation_lines.cpp
   conversation_audio.cpp
 )
-target_link_libraries(mesen_speech PRIVATE PkgConfig::ESPEAK)
+target_link_libraries(mesen_speech PRIVATE PkgConfig::ESPEAK)  # its header's rate limits
+# The helper that speaks one utterance per process (synth.hpp), in lib/mesen where synthesize()
+# looks for it: build/lib/mesen here, PREFIX/lib/mesen installed.
+add_executable(mesen_espeak espeak_helper_main.cpp)
+target_link_libraries(mesen_espeak PRIVATE PkgConfig::ESPEAK fmt::fmt mesen_warnings)
+set_target_properties(mesen_espeak PROPERTIES OUTPUT_NAME mesen-espeak RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/mesen)
+add_dependencies(mesen_speech mesen_espeak)
+install(TARGETS mesen_espeak RUNTIME DESTINATION lib/mesen)

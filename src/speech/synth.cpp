@@ -1,7 +1,9 @@
-// libespeak-ng behind synthesize(): one child process per utterance (see the header for why),
-// which initialises espeak-ng, speaks into a callback and writes the result to a pipe.
+// libespeak-ng behind synthesize(): one helper process per utterance (see the header for why),
+// mesen-espeak, which initialises espeak-ng, speaks into a callback and writes the result to a pipe.
 #include "mesen/speech/synth.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,103 +13,28 @@
 #include <cstring>
 #include <filesystem>
 
-#include <espeak-ng/espeak_ng.h>
-#include <espeak-ng/speak_lib.h>
+#include <espeak-ng/speak_lib.h>  // the rate limits only: the helper does the speaking
 #include <fmt/format.h>
+
+extern char** environ;
 
 namespace mesen::speech {
 namespace {
 
-// What the child sends back: a status byte, then either a message or the rate, the samples and
-// the word onsets (ms). Native byte order: both ends are the same program.
+// The helper's answer (espeak_helper_main.cpp): a status byte, then a message or the audio.
 enum : std::uint8_t { kOk = 0, kFailed = 1 };
 
-struct Collected {
-  std::vector<short> samples;
-  std::vector<int> word_ms;
-};
-Collected* g_collected = nullptr;  // the child's only caller of the callback is espeak, in-thread
-
-int collect_samples(short* wav, int count, espeak_EVENT* events) {
-  if (wav != nullptr && count > 0) g_collected->samples.insert(g_collected->samples.end(), wav, wav + count);
-  for (espeak_EVENT* e = events; e != nullptr && e->type != espeakEVENT_LIST_TERMINATED; ++e)
-    if (e->type == espeakEVENT_WORD) g_collected->word_ms.push_back(e->audio_position);
-  return 0;  // continue
-}
-
-std::string status_text(espeak_ng_STATUS status) {
-  char buffer[512] = {};
-  espeak_ng_GetStatusCodeMessage(status, buffer, sizeof buffer);
-  return buffer;
-}
-
-class Writer {
- public:
-  explicit Writer(int fd) : fd_(fd) {}
-  template <typename T>
-  void put(const T& value) { bytes(&value, sizeof value); }
-  void bytes(const void* data, std::size_t size) {
-    const char* p = static_cast<const char*>(data);
-    while (size > 0) {
-      const ssize_t n = ::write(fd_, p, size);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) _exit(3);  // the parent went away; nobody to tell
-      p += n;
-      size -= static_cast<std::size_t>(n);
-    }
+// mesen-espeak: MESEN_ESPEAK_HELPER, else lib/mesen/mesen-espeak in the nearest folder above the
+// running program that has one (PREFIX/bin/mesen → PREFIX/lib/mesen; build/… → build/lib/mesen).
+std::filesystem::path helper_path() {
+  if (const char* named = std::getenv("MESEN_ESPEAK_HELPER"); named != nullptr && named[0] != '\0') return named;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  for (std::filesystem::path at = exe.parent_path(); !ec && !at.empty(); at = at.parent_path()) {
+    if (std::filesystem::exists(at / "lib" / "mesen" / "mesen-espeak", ec)) return at / "lib" / "mesen" / "mesen-espeak";
+    if (at == at.root_path()) break;
   }
-  void message(std::uint8_t status, const std::string& text) {
-    put(status);
-    put(static_cast<std::uint32_t>(text.size()));
-    bytes(text.data(), text.size());
-  }
-
- private:
-  int fd_;
-};
-
-// Runs in the child; never returns.
-[[noreturn]] void speak_in_child(int fd, const VoiceSpec& voice, const std::string& text,
-                                 const std::string& data_path) {
-  Writer out(fd);
-  espeak_ng_InitializePath(data_path.empty() ? nullptr : data_path.c_str());
-  espeak_ng_ERROR_CONTEXT context = nullptr;
-  espeak_ng_STATUS status = espeak_ng_Initialize(&context);
-  if (status == ENS_OK) status = espeak_ng_InitializeOutput(ENOUTPUT_MODE_SYNCHRONOUS, 0, nullptr);
-  if (status != ENS_OK) {
-    const std::string where = data_path.empty() ? "" : fmt::format(" in '{}'", data_path);
-    out.message(kFailed, fmt::format("espeak-ng data{}: cannot load it ({}); install the espeak-ng-data package "
-                                     "or point ESPEAK_DATA_PATH at the folder holding espeak-ng-data",
-                                     where, status_text(status)));
-    _exit(0);
-  }
-  status = espeak_ng_SetVoiceByName(voice.name.c_str());
-  if (status != ENS_OK) {
-    out.message(kFailed, fmt::format("espeak-ng voice '{}': {} (`espeak-ng --voices=en` lists the voices; "
-                                     "a variant is written as in 'en-us+f3')",
-                                     voice.name, status_text(status)));
-    _exit(0);
-  }
-  espeak_ng_SetParameter(espeakPITCH, voice.pitch, 0);
-  espeak_ng_SetParameter(espeakRATE, voice.rate_wpm, 0);
-  Collected collected;
-  g_collected = &collected;
-  espeak_SetSynthCallback(collect_samples);
-  std::srand(1);  // espeak-ng 1.51 draws its breath noise from rand()
-  status = espeak_ng_Synthesize(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, nullptr,
-                                nullptr);
-  if (status == ENS_OK) status = espeak_ng_Synchronize();
-  if (status != ENS_OK) {
-    out.message(kFailed, fmt::format("espeak-ng voice '{}': synthesis failed ({})", voice.name, status_text(status)));
-    _exit(0);
-  }
-  out.put(kOk);
-  out.put(static_cast<std::int32_t>(espeak_ng_GetSampleRate()));
-  out.put(static_cast<std::uint32_t>(collected.samples.size()));
-  out.bytes(collected.samples.data(), collected.samples.size() * sizeof(short));
-  out.put(static_cast<std::uint32_t>(collected.word_ms.size()));
-  out.bytes(collected.word_ms.data(), collected.word_ms.size() * sizeof(int));
-  _exit(0);  // no destructors, atexit handlers or leak checks of espeak's globals
+  return exe.parent_path() / "lib" / "mesen" / "mesen-espeak";
 }
 
 class Reader {
@@ -164,21 +91,30 @@ Utterance synthesize(const VoiceSpec& voice, const std::string& text, const std:
                                  "name the espeak-ng-data folder or the folder holding it",
                                  data_path));
 
+  // The helper is spawned (posix_spawn, safe in a program with threads, unlike fork then
+  // espeak, malloc and fmt in the child), its answer read from a pipe.
+  const std::string helper = helper_path().string();
+  const std::string pitch = std::to_string(voice.pitch), rate = std::to_string(voice.rate_wpm);
+  const std::string data = data_path.empty() ? "-" : data_path;
+  std::vector<char*> argv = {const_cast<char*>(helper.c_str()), const_cast<char*>(voice.name.c_str()),
+                             const_cast<char*>(pitch.c_str()), const_cast<char*>(rate.c_str()),
+                             const_cast<char*>(data.c_str()), const_cast<char*>(text.c_str()), nullptr};
   int fds[2];
-  if (::pipe(fds) != 0)
+  if (::pipe2(fds, O_CLOEXEC) != 0)
     throw SynthError(fmt::format("espeak-ng: cannot make a pipe to the synthesis process ({})", std::strerror(errno)));
-  const pid_t child = ::fork();
-  if (child < 0) {
-    const int error = errno;
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw SynthError(fmt::format("espeak-ng: cannot start the synthesis process ({})", std::strerror(error)));
-  }
-  if (child == 0) {
-    ::close(fds[0]);
-    speak_in_child(fds[1], voice, text, data_path);
-  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  pid_t child = -1;
+  const int spawned = posix_spawn(&child, helper.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
   ::close(fds[1]);
+  if (spawned != 0) {
+    ::close(fds[0]);
+    throw SynthError(fmt::format("espeak-ng: cannot start the synthesis helper '{}' ({}); build the mesen_espeak target, "
+                                 "or name it with MESEN_ESPEAK_HELPER",
+                                 helper, std::strerror(spawned)));
+  }
   const std::string bytes = read_all(fds[0]);
   ::close(fds[0]);
   int wait_status = 0;

@@ -24,4 +24,9 @@ grep -qF "$prefix/share/mesen/assets/set/studio.glb" <<<"$help" || fail "render'
 output=$(XR_RUNTIME_JSON=$manifest "$prefix/bin/mesen" participant --solo --frames 5 --resolution-scale 0.1 2>&1) ||
   fail "participant on the installed runtime: $output"
 grep -q "frames: 4 drawn of 5" <<<"$output" || fail "participant drew: $output"
-echo "the installed mesen ran from $PWD: render, sim-runtime, participant"
+# Speech from the installed espeak helper (PREFIX/lib/mesen/mesen-espeak).
+[[ -x $prefix/lib/mesen/mesen-espeak ]] || fail "no $prefix/lib/mesen/mesen-espeak"
+"$prefix/bin/mesen" make-conversation --out-audio talk.flac --out-labels talk.rttm --minutes 0.1 --seed 2 >/dev/null 2>&1 ||
+  fail "make-conversation with the installed helper"
+[[ -s talk.flac ]] || fail "make-conversation wrote nothing"
+echo "the installed mesen ran from $PWD: render, sim-runtime, participant, make-conversation"

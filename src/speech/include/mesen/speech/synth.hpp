@@ -1,5 +1,5 @@
 // Speech synthesis with libespeak-ng, for making labelled test conversations (not for the show:
-// it blocks, and it forks). A voice is an espeak-ng name, optionally with a variant ("en-us",
+// it blocks, and it starts a process). A voice is an espeak-ng name, optionally with a variant ("en-us",
 // "en-us+f3"), plus base pitch and rate, so two seats sound like two people.
 //
 // libespeak-ng keeps its synthesis state in global variables: its pitch-flutter phase and wave
@@ -7,10 +7,10 @@
 // a few samples apart), no call resets them, and it hangs if initialised again after
 // espeak_ng_Terminate. So each utterance is synthesized in a short-lived child process that
 // initialises espeak-ng once (synchronous output, a callback collecting the samples), speaks,
-// and hands the samples back through a pipe. That makes synthesize() a pure function of its
-// arguments: deterministic wherever and in whatever order it is called. It is not thread-safe
-// (fork from a multi-threaded program is unsafe); call it from one thread, never from an audio
-// callback.
+// and hands the samples back through a pipe: mesen-espeak (lib/mesen/mesen-espeak beside the
+// program, or MESEN_ESPEAK_HELPER), started with posix_spawn, which is safe in a program with
+// threads. That makes synthesize() a pure function of its arguments: deterministic wherever and in
+// whatever order it is called, from any thread (it blocks: never from an audio callback).
 #pragma once
 
 #include <stdexcept>
