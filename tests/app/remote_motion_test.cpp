@@ -9,6 +9,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "mesen/avatar/load.hpp"
 #include "mesen/net/impairment.hpp"
 #include "mesen/net/jitter_buffer.hpp"
 #include "participant/remote_seat.hpp"
@@ -92,6 +93,39 @@ TEST(RemoteMotion, WithoutImpairmentThePlayedHeadIsTheSentOne) {
   EXPECT_EQ(p.held, 0);
   EXPECT_LE(p.largest_step_deg, p.largest_clean_step_deg + 0.01);
   EXPECT_LT(p.mean_error_deg, 0.05);
+}
+
+// A seat whose states come without a body (its performer gone: the studio sends none; or the
+// studio gone: the participant's buffer holds, and gives none): held where it was, then eased to
+// sitting, as the body solver does with lost devices.
+TEST(RemoteMotion, ASeatWhoseBodyIsGoneIsHeldThenEasedToItsSeat) {
+  const avatar::AvatarModel host = avatar::load_avatar(std::string(MESEN_ASSET_DIR) + "/avatars/host.vrm");
+  const glm::mat4 seat(1.0f);
+  RemoteSeat waving(host, seat), resting(host, seat);
+  net::SeatState raised;
+  raised.head = glm::dquat(1, 0, 0, 0);
+  raised.right_grip = gaze::Pose{{0.3, 1.3, -0.35}, glm::dquat(1, 0, 0, 0)};
+  net::SeatState lost = raised;
+  without_body(lost);
+  avatar::AvatarPose pose, rest;
+  const auto upper_arm = [](const avatar::AvatarPose& p) {
+    return glm::dquat(p.bone_rotations[size_t(avatar::HumanoidBone::rightUpperArm)].value_or(glm::quat(1, 0, 0, 0)));
+  };
+  resting.pose(lost, 0.0, rest);  // never tracked: the seated rest
+  std::optional<glm::dquat> raised_arm, before_last;
+  for (int k = 0; k <= int(5.0 * kRateHz); ++k) {
+    const double t = k / kRateHz;
+    before_last = upper_arm(pose);
+    waving.pose(t < 1.0 ? raised : lost, t, pose);
+    if (k == int(1.0 * kRateHz) - 1) raised_arm = upper_arm(pose);
+    if (k == int(1.5 * kRateHz)) EXPECT_LT(angle_deg(upper_arm(pose), *raised_arm), 1.0) << "held at 1.5 s";
+  }
+  ASSERT_TRUE(raised_arm);
+  // By 5 s the hand has come down to the lap (its fallback, reached by the arm's IK, so not the
+  // exact angles of a seat never tracked) and rests there.
+  EXPECT_GT(angle_deg(upper_arm(pose), *raised_arm), 30.0) << "eased down by 5 s";
+  EXPECT_LT(angle_deg(upper_arm(pose), upper_arm(rest)), 0.5 * angle_deg(*raised_arm, upper_arm(rest)));
+  EXPECT_LT(angle_deg(upper_arm(pose), *before_last), 0.05) << "and still";
 }
 
 }  // namespace

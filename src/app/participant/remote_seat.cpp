@@ -60,6 +60,13 @@ gaze::GazeOutput gaze_of(const net::SeatState& s) {
   return g;
 }
 
+void without_body(net::SeatState& state) {
+  state.head.reset();
+  state.chest.reset();
+  state.left_grip.reset();
+  state.right_grip.reset();
+}
+
 RemoteSeat::RemoteSeat(const avatar::AvatarModel& avatar, const glm::mat4& world_from_seat_hips)
     : avatar_(&avatar), world_from_seat_hips_(world_from_seat_hips) {}
 

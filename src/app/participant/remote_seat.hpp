@@ -25,6 +25,9 @@ gaze::GazeOutput gaze_of(const net::SeatState& state);
 // second (u > 1) the grips carried on the same way, for a short extrapolation.
 net::SeatState blend_states(const net::SeatState& a, const net::SeatState& b, double u);
 
+// The state with its body taken out (every device lost), its face kept.
+void without_body(net::SeatState& state);
+
 class RemoteSeat {
  public:
   RemoteSeat(const avatar::AvatarModel& avatar, const glm::mat4& world_from_seat_hips);

@@ -156,7 +156,11 @@ void StudioSeats::pose(double time_s, int own_seat, std::vector<avatar::AvatarPo
       continue;
     }
     net::SeatState state;
-    if (r.buffer.sample(now_s, state) == net::Playout::empty) continue;
+    const net::Playout how = r.buffer.sample(now_s, state);
+    if (how == net::Playout::empty) continue;
+    // Nothing new past the short extrapolation (the studio lost, or the seat's performer): the
+    // body is given as lost, so its solver holds it where it was, then eases it to the seat.
+    if (how == net::Playout::held) without_body(state);
     r.seat.pose(state, time_s, *poses[k]);
     if (state.head) {
       if (const std::optional<glm::dquat>& last = last_heads_[k])
@@ -202,6 +206,9 @@ std::string StudioSeats::report() const {
     line += fmt::format("; in step with the studio: waited {:.1f} s in all, {} timeouts", lockstep_wait_s_, lockstep_timeouts_);
   else
     line += fmt::format("; the others' heads turned at most {:.1f}° from one frame to the next", largest_head_step_deg_);
+  if (const net::ClockSync& clock = session_.clock(); clock.ready())
+    line += fmt::format("; the studio's clock {:+.3f} ms from ours, drift {:+.1f} ppm, best round trip {:.3f} ms",
+                        clock.offset_us() * 1e-3, clock.drift_ppm(), double(clock.best_round_trip_us()) * 1e-3);
   if (const net::Impairment* bad = transport_->impairment())
     line += fmt::format("; impaired on purpose ({}): {} dropped, {} duplicated", net::describe(*link_.impairment),
                         earlier_dropped_ + bad->dropped(), earlier_duplicated_ + bad->duplicated());

@@ -105,6 +105,7 @@ const char* target_name(const gaze::GazeTarget& target) {
 }
 
 void StudioShow::tick(double t_s) {
+  static const std::optional<net::Tracking> no_tracking;
   ++ticks;
   feed->advance_to(t_s);
   for (size_t k = 0; k < seen.size(); ++k) {
@@ -120,7 +121,9 @@ void StudioShow::tick(double t_s) {
   // On the virtual clock every state arrives (reliable channel): the step needs each one.
   const net::Channel channel = options.virtual_clock ? net::Channel::reliable : net::Channel::unreliable;
   for (int k = 0; k < seat_count(); ++k) {
-    states[size_t(k)] = seat_state_of(k, ticks_of(t_s), session.tracking(k), *feed);
+    // A seat whose participant has gone goes out without a body: each receiver's solver holds it,
+    // then eases it to the seat, until its performer comes back.
+    states[size_t(k)] = seat_state_of(k, ticks_of(t_s), seen[size_t(k)] ? session.tracking(k) : no_tracking, *feed);
     for (size_t to = 0; to < seen.size(); ++to)
       if (seen[to] && session.send(*seen[to], states[size_t(k)], channel, out)) ++states_sent;
   }
