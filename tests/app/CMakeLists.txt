@@ -297,6 +297,15 @@ mesen_cli_test(participant_live_mic OK ${MESEN} participant --solo --frames 20 -
                MATCH "mic: seat a from 'mesen_cli_mic' at 48000 Hz.*frames: 19 drawn of 20")
 mesen_cli_test(participant_missing_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic no_such_mic
                MATCH "mic: seat a silent \\(no device\\): .*no_such_mic.*frames: 19 drawn of 20")
+# mesen studio on its own audio interface, live (the file-backed ALSA device: zeros, two channels).
+mesen_cli_test(studio_live_mics OK ${MESEN} studio --listen 127.0.0.1:0 --seconds 1 --mics mesen_cli_mic
+               MATCH "mic: seat a from 'mesen_cli_mic' channel 0 at 48000 Hz\n[^\n]*mic: seat b from 'mesen_cli_mic' channel 1 at 48000 Hz")
+mesen_cli_test(studio_missing_mics OK ${MESEN} studio --listen 127.0.0.1:0 --seconds 1 --mics no_such_mic
+               MATCH "mic: seat a silent \\(no device\\): [^\n]*no_such_mic[^\n]*tries again every 2 s.*studio: [0-9]+ ticks")
+mesen_cli_test(studio_mics_not_virtual EXIT2 ${MESEN} studio --listen 127.0.0.1:0 --seconds 1 --mics x --virtual-clock
+               MATCH "--mics: live mics run on the real clock")
+set_tests_properties(cli.studio_live_mics cli.studio_missing_mics PROPERTIES ENVIRONMENT
+  "ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${CMAKE_CURRENT_SOURCE_DIR}/../data/capture.asoundrc")
 set_tests_properties(cli.participant_live_mic cli.participant_missing_mic PROPERTIES ENVIRONMENT
   "XR_RUNTIME_JSON=${MESEN_SIMXR_MANIFEST};ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${CMAKE_CURRENT_SOURCE_DIR}/../data/capture.asoundrc;HOME=${CMAKE_CURRENT_BINARY_DIR}")
 mesen_cli_test(participant_vulkan_enable1 OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --xr-vulkan enable1 --validation

@@ -35,6 +35,7 @@ struct Args {
   std::string states_csv;
   double progress_every_s = 0.0;
   std::string net_impair;
+  std::string mics;
 };
 
 void run(const Args& a) {
@@ -66,6 +67,11 @@ void run(const Args& a) {
   o.states_csv = a.states_csv;
   o.progress_every_s = a.progress_every_s;
   if (!a.net_impair.empty()) o.impairment = parse_impairment_option(a.net_impair);
+  if (!a.mics.empty()) {
+    if (a.virtual_clock) throw cli::UsageError("--mics: live mics run on the real clock, not with --virtual-clock");
+    const bool index = a.mics.find_first_not_of("0123456789") == std::string::npos;
+    o.mics = index ? speech::CaptureDevice::at_index(std::stoi(a.mics)) : speech::CaptureDevice::named(a.mics);
+  }
   run_studio(o);
 }
 
@@ -78,7 +84,8 @@ void add_studio_command(CLI::App& app) {
       "Listens for `mesen participant --studio HOST:PORT`, gives each performer a seat (the same one again\n"
       "when they come back), takes their tracking and, 90 times a second, sends every participant every\n"
       "seat's state: the body its performer sent and the face from the studio's gaze and voice. The audio\n"
-      "is the studio's: for now a conversation file (channel k is seat k's mic); a seat nobody has joined\n"
+      "is the studio's: its audio interface live (--mics, channel k is seat k's mic, as in the paper), or a\n"
+      "conversation file (channel k is seat k's mic); a seat nobody has joined\n"
       "sits and talks as in the file. Without --secret-file it listens on this machine only; with one\n"
       "(a file holding a long random passphrase, the same on every participant's PC), a participant proves\n"
       "it knows the secret without sending it, and every packet after is authenticated. Runs until Ctrl-C\n"
@@ -88,6 +95,9 @@ void add_studio_command(CLI::App& app) {
   cmd->add_option("--show", args->show, "the show's name, which participants join by")->capture_default_str();
   cmd->add_option("--secret-file", args->secret_file, "a file whose first line is the show's passphrase (16 characters or more)");
   cmd->add_option("--conversation", args->conversation, "the studio's audio: channel k = seat k's mic")->capture_default_str();
+  cmd->add_option("--mics", args->mics,
+                  "the studio's audio interface, live, instead of --conversation: channel k = seat k's mic (a device's "
+                  "name, part of it, or its index as `mesen audio-devices` lists it)");
   cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cmd->add_option("--seconds", args->seconds, "end after this much show time")->check(cli::finite_in(0.1, 1e7));
   cmd->add_option("--rate", args->rate_hz, "seat states sent a second (the headsets' rate) [Hz]")

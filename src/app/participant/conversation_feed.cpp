@@ -10,12 +10,13 @@ ConversationFeed::ConversationFeed(speech::AudioClip clip, show::ConversationSet
   for (size_t k = 0; k < seats; ++k) mics_.push_back(speech::channel_of(clip_, static_cast<int>(k)));
   silence_.assign(size_t(driver_.hop_samples()), 0.0f);
   spans_.resize(seats);
+  live_read_.resize(seats);
+  live_hop_.resize(seats);
 }
 
 void ConversationFeed::set_live_seat(int seat, LiveRead read) {
-  live_seat_ = seat;
-  live_read_ = std::move(read);
-  live_hop_.assign(silence_.size(), 0.0f);
+  live_read_.at(size_t(seat)) = std::move(read);
+  live_hop_[size_t(seat)].assign(silence_.size(), 0.0f);
 }
 
 void ConversationFeed::advance_to(double time_s) {
@@ -24,8 +25,8 @@ void ConversationFeed::advance_to(double time_s) {
   for (; hops_ < due; ++hops_) {
     const size_t start = size_t(hops_) * hop;
     for (size_t k = 0; k < mics_.size(); ++k) {
-      if (int(k) == live_seat_) {
-        spans_[k] = live_read_(live_hop_) ? std::span<const float>(live_hop_) : std::span<const float>(silence_);
+      if (live_read_[k]) {
+        spans_[k] = live_read_[k](live_hop_[k]) ? std::span<const float>(live_hop_[k]) : std::span<const float>(silence_);
         continue;
       }
       spans_[k] = start + hop <= mics_[k].samples.size() ? std::span<const float>(mics_[k].samples).subspan(start, hop)

@@ -19,8 +19,8 @@ class ConversationFeed {
   // clip: read_conversation's; one channel per seat of setup.
   ConversationFeed(speech::AudioClip clip, show::ConversationSetup setup);
 
-  // One seat's mic live instead of from the file: read fills one hop and says whether it could
-  // (false: that hop is silence, as a mic that is down or behind).
+  // A seat's mic live instead of from the file (any number of seats): read fills one hop and says
+  // whether it could (false: that hop is silence, as a mic that is down or behind).
   using LiveRead = std::function<bool(std::span<float>)>;
   void set_live_seat(int seat, LiveRead read);
 
@@ -34,9 +34,9 @@ class ConversationFeed {
   speech::AudioClip clip_;
   std::vector<speech::AudioClip> mics_;
   show::ConversationDriver driver_;
-  std::vector<float> silence_, live_hop_;
-  int live_seat_ = -1;
-  LiveRead live_read_;
+  std::vector<float> silence_;
+  std::vector<LiveRead> live_read_;          // per seat; empty: from the file
+  std::vector<std::vector<float>> live_hop_;  // per seat
   std::vector<std::span<const float>> spans_;
   long hops_ = 0;
 };

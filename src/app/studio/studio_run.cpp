@@ -46,6 +46,8 @@ struct StudioShow {
   std::vector<net::SeatState> states;
   std::unique_ptr<ProgramFrames> program;
   std::ofstream states_csv;
+  std::unique_ptr<speech::AudioCapture> mics;     // the studio's own, live; none: the file
+  std::vector<std::optional<speech::SeatState>> mic_states;  // what was said of each seat's mic
   uint64_t ticks = 0, states_sent = 0, tracking_received = 0, program_failures = 0;
   double next_program_s = 0.0, next_progress_s = 0.0;
   Clock::time_point started_at = Clock::now();
@@ -58,7 +60,8 @@ struct StudioShow {
   bool step_ready(uint32_t tick_ticks) const;
   void leave_laggards_out(uint32_t tick_ticks, double t_s);
   void tick(double t_s);
-  void summary() const;
+  void watch_mics(double t_s);
+  void summary();
 };
 
 void StudioShow::handle(const net::Transport::Event& event, double at_s) {
@@ -104,9 +107,27 @@ const char* target_name(const gaze::GazeTarget& target) {
   }
 }
 
+void StudioShow::watch_mics(double t_s) {
+  if (!mics) return;
+  mics->update(t_s);
+  for (int k = 0; k < seat_count(); ++k) {
+    const speech::SeatStatus& status = mics->status(k);
+    if (mic_states[size_t(k)] == status.state) continue;
+    mic_states[size_t(k)] = status.state;
+    if (status.state == speech::SeatState::Running)
+      fmt::print("t={:.2f} s: mic: seat {} from '{}' channel {} at {} Hz\n", t_s, seat_letter(k), status.device, k,
+                 status.device_rate_hz);
+    else
+      fmt::print("t={:.2f} s: mic: seat {} silent ({}): {}\n", t_s, seat_letter(k), speech::to_string(status.state),
+                 status.message);
+    std::fflush(stdout);
+  }
+}
+
 void StudioShow::tick(double t_s) {
   static const std::optional<net::Tracking> no_tracking;
   ++ticks;
+  watch_mics(t_s);
   feed->advance_to(t_s);
   for (size_t k = 0; k < seen.size(); ++k) {
     const std::optional<uint32_t> peer = session.peer_in_seat(int(k));
@@ -157,8 +178,9 @@ void StudioShow::tick(double t_s) {
 
 // Per seat: time in each speech state, and the share of time it looked at its partner against
 // what the model gives for that mix of states (GAZE_MODEL.md's R, with 4 standard deviations).
-void StudioShow::summary() const {
+void StudioShow::summary() {
   for (int k = 0; k < seat_count(); ++k) {
+    recorders[size_t(k)].finish();  // the look and the state going on at the end count too
     const auto& stats = recorders[size_t(k)].stats();
     double total_s = 0.0, at_s = 0.0, expected_s = 0.0, variance_s2 = 0.0;
     std::string states_text;
@@ -199,6 +221,20 @@ void run_studio(const StudioOptions& options) {
   show::ConversationSetup setup = conversation_setup(show.models.set, show.models.avatars, seated, rate_hz, options.seed);
   show.preset = setup.preset;
   show.feed = std::make_unique<ConversationFeed>(std::move(clip), std::move(setup));
+  const Clock::time_point start = Clock::now();
+  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  if (options.mics) {
+    // The mics live: each seat's 10 ms hops as the show's time goes; a mic that is missing or
+    // goes away leaves its seat silent, says why, and is tried again.
+    try {
+      show.mics = std::make_unique<speech::AudioCapture>(speech::CaptureConfig::one_device(*options.mics, seats), wall_s());
+    } catch (const speech::CaptureError& e) {
+      throw cli::UsageError(fmt::format("--mics {}: {}", options.mics->describe(), e.what()));
+    }
+    for (int k = 0; k < seats; ++k)
+      show.feed->set_live_seat(k, [&show, k](std::span<float> hop) { return show.mics->read(k, hop); });
+    show.mic_states.resize(size_t(seats));
+  }
   show.seen.resize(size_t(seats));
   show.in_step.assign(size_t(seats), true);
   show.states.resize(size_t(seats));
@@ -214,8 +250,6 @@ void run_studio(const StudioOptions& options) {
   } catch (const std::runtime_error& e) {
     throw cli::UsageError(fmt::format("--listen: {}", e.what()));
   }
-  const Clock::time_point start = Clock::now();
-  const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   if (options.impairment) {
     show.transport->impair(*options.impairment, [&] { return int64_t(std::llround(wall_s() * 1e6)); });
     fmt::print("studio: what arrives unreliably is impaired on purpose: {}\n", net::describe(*options.impairment));

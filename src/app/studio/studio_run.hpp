@@ -16,6 +16,7 @@
 #include <string>
 
 #include "mesen/net/impairment.hpp"
+#include "mesen/speech/capture.hpp"
 #include "studio/program_frames.hpp"
 
 namespace mesen::app {
@@ -37,6 +38,9 @@ struct StudioOptions {
   std::filesystem::path states_csv;  // every tick's speech states and gaze targets, if named
   double progress_every_s = 0.0;     // a progress line every this much show time (0: none)
   std::optional<net::ImpairmentSpec> impairment;  // a bad network on purpose (fault tests)
+  // The studio's own audio interface, live (as in the paper): channel k is seat k's mic; none: the
+  // conversation file.
+  std::optional<speech::CaptureDevice> mics;
 };
 
 // Throws cli::UsageError for options that cannot work (a secretless studio beyond loopback, an
