@@ -40,19 +40,26 @@ add_library(mesen_cli
 target_include_directories(mesen_cli PUBLIC .)
 target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warnings)
 
+# The live show both ends play: the conversation fed as the show's time goes, and another seat
+# made from the studio's state (the participant's others, the studio's program).
+add_library(mesen_showlive
+  showlive/conversation_feed.cpp
+  showlive/remote_seat.cpp
+)
+target_include_directories(mesen_showlive PUBLIC .)
+target_link_libraries(mesen_showlive PUBLIC mesen_show mesen_net mesen_speech PRIVATE fmt::fmt mesen_warnings)
+
 # The performer's client: OpenXR session, body, the other seats, the stereo view.
 add_library(mesen_participant
-  participant/conversation_feed.cpp
   participant/conversation_seats.cpp
   participant/studio_seats.cpp
-  participant/remote_seat.cpp
   participant/calibration_step.cpp
   participant/frame_stats.cpp
   participant/xr_poses.cpp
   participant/participant_run.cpp
 )
 target_include_directories(mesen_participant PUBLIC .)
-target_link_libraries(mesen_participant PUBLIC mesen_xr mesen_net mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
+target_link_libraries(mesen_participant PUBLIC mesen_xr mesen_net mesen_showlive mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 
 # The show's authority: the session with the participants, the audio, the gaze, the seats' states.
 add_library(mesen_studio
@@ -70,7 +77,7 @@ add_library(mesen_demo
 target_include_directories(mesen_demo PUBLIC .)
 target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
-target_link_libraries(mesen_studio PUBLIC mesen_participant mesen_net mesen_showrender mesen_cli PRIVATE mesen_gazesim fmt::fmt mesen_warnings)
+target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_cli PRIVATE mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen

@@ -335,7 +335,7 @@ gtest_discover_tests(demo_e2e_tests PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_
 
 # Another seat's head through a bad network, on a virtual clock (label unit).
 mesen_test(remote_seat_tests unit remote_motion_test.cpp)
-target_link_libraries(remote_seat_tests PRIVATE mesen_participant)
+target_link_libraries(remote_seat_tests PRIVATE mesen_showlive)
 target_compile_definitions(remote_seat_tests PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 
 # The installed tree (cmake --install) runs from another folder with its own assets and runtime.

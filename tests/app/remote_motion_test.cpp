@@ -12,7 +12,7 @@
 #include "mesen/avatar/load.hpp"
 #include "mesen/net/impairment.hpp"
 #include "mesen/net/jitter_buffer.hpp"
-#include "participant/remote_seat.hpp"
+#include "showlive/remote_seat.hpp"
 
 namespace mesen::app {
 namespace {

@@ -58,6 +58,7 @@ TEST(StudioFaults, APerformerWhoseProcessDiesComesBackToTheirSeatWhileTheOtherGo
   auto alice = std::make_unique<ChildProcess>(participant("a", "alice"), headset("a"), dir / "alice.log");
   ASSERT_TRUE(log_says(dir / "alice.log", "in seat a", 30.0)) << read_text(dir / "alice.log");
   ASSERT_TRUE(log_says(dir / "bob.log", "in seat b", 30.0)) << read_text(dir / "bob.log");
+  ASSERT_TRUE(log_says(dir / "bob.log", "studio clock:", 30.0)) << read_text(dir / "bob.log");  // four pings, 2 s
 
   alice->kill_now();  // her PC dies: nothing said to the studio, the connection just goes quiet
   EXPECT_EQ(alice->finish(10.0), 128 + 9);
@@ -76,6 +77,10 @@ TEST(StudioFaults, APerformerWhoseProcessDiesComesBackToTheirSeatWhileTheOtherGo
   std::smatch m;
   ASSERT_TRUE(std::regex_search(bob_log, m, std::regex("([0-9]+) seat states received"))) << bob_log;
   EXPECT_GT(std::stoi(m[1]), 100);
+  // The clock sync, said while joined: on loopback its error is bounded well under 1 ms.
+  ASSERT_TRUE(std::regex_search(bob_log, m, std::regex("studio clock: [-+][0-9.]+ ms from ours, drift [-+][0-9.]+ ppm, within ±([0-9.]+) ms")))
+      << bob_log;
+  EXPECT_LT(std::stod(m[1]), 1.0);
   // The studio gave her seat back to her new connection at once, before the dead one timed out.
   EXPECT_EQ(count_of(studio.output, "seat a joined by 'alice'"), 2u) << studio.output;
   EXPECT_NE(studio.output.find("came back on a new connection before the old one timed out"), std::string::npos) << studio.output;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "mesen/avatar/model.hpp"
-#include "participant/conversation_feed.hpp"
+#include "showlive/conversation_feed.hpp"
 #include "participant/seat_source.hpp"
 
 namespace mesen::app {

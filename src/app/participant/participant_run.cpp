@@ -19,7 +19,7 @@
 #include "mesen/xr/swapchain.hpp"
 #include "mesen/xr/xr_result.hpp"
 #include "participant/calibration_step.hpp"
-#include "participant/conversation_feed.hpp"
+#include "showlive/conversation_feed.hpp"
 #include "participant/frame_stats.hpp"
 #include "participant/conversation_seats.hpp"
 #include "participant/studio_seats.hpp"

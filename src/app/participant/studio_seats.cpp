@@ -10,7 +10,11 @@ namespace mesen::app {
 namespace {
 
 constexpr int64_t kPingEveryUs = 500'000;
+// How often the clock sync's estimate is said while joined (live, not only at the end).
+constexpr int64_t kClockReportEveryUs = 10'000'000;
 constexpr int64_t kRetryEveryUs = 2'000'000;
+// How long a ping waits for its pong before the frame goes on (it then comes a frame later).
+constexpr int64_t kPongWaitUs = 3'000;
 
 // Virtual clock: how long a frame waits for the studio's answer before it goes on without.
 constexpr int64_t kLockstepWaitUs = 2'000'000;
@@ -70,6 +74,12 @@ void StudioSeats::flush(std::vector<net::Outgoing>& out) {
 
 void StudioSeats::pump(uint32_t wait_ms) {
   std::vector<net::Outgoing> out;
+  pump_events(wait_ms, out);
+  flush(out);
+  pump_rest(out);
+}
+
+void StudioSeats::pump_events(uint32_t wait_ms, std::vector<net::Outgoing>& out) {
   net::Transport::Event e;
   while (transport_->poll(e, std::exchange(wait_ms, 0))) {
     switch (e.kind) {
@@ -79,6 +89,7 @@ void StudioSeats::pump(uint32_t wait_ms) {
         break;
       case net::Transport::Event::Kind::received: {
         session_.receive(e.packet, now_us_(), out);
+        if (e.packet.size() > 1 && e.packet[1] == uint8_t(net::MessageType::clock_pong)) ++pongs_;
         if (e.packet.size() > 1 && e.packet[1] == uint8_t(net::MessageType::seat_state) && joined()) {
           // The seat whose state this was: the one whose newest state is newer than the buffer's.
           for (size_t k = 0; k < remotes_.size(); ++k) {
@@ -100,11 +111,25 @@ void StudioSeats::pump(uint32_t wait_ms) {
       case net::Transport::Event::Kind::none: break;
     }
   }
-  flush(out);
+}
+
+void StudioSeats::pump_rest(std::vector<net::Outgoing>& out) {
   if (!connected_ && now_us_() >= retry_at_us_) connect();
+  if (const net::ClockSync& clock = session_.clock();
+      joined() && !link_.virtual_clock && clock.ready() && now_us_() - last_clock_report_us_ >= kClockReportEveryUs) {
+    last_clock_report_us_ = now_us_();
+    // Half the best round trip bounds the offset's error (the two ways could differ that much).
+    news_ += fmt::format("studio clock: {:+.3f} ms from ours, drift {:+.1f} ppm, within ±{:.3f} ms\n", clock.offset_us() * 1e-3,
+                         clock.drift_ppm(), double(clock.best_round_trip_us()) * 0.5e-3);
+  }
   if (joined() && now_us_() - last_ping_us_ >= kPingEveryUs) {
     last_ping_us_ = now_us_();
     session_.ping(last_ping_us_, out);
+    flush(out);
+    // The pong is read as it comes (a few milliseconds at most), not a frame later: its time of
+    // arrival is what the clock sync's round trip is made of.
+    const uint64_t pongs_before = pongs_;
+    while (pongs_ == pongs_before && now_us_() - last_ping_us_ < kPongWaitUs) pump_events(1, out);
     flush(out);
   }
   if (session_.state() != reported_) {

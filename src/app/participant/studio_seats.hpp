@@ -7,6 +7,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,7 +17,7 @@
 #include "mesen/net/enet_transport.hpp"
 #include "mesen/net/jitter_buffer.hpp"
 #include "mesen/show/body_solver.hpp"
-#include "participant/remote_seat.hpp"
+#include "showlive/remote_seat.hpp"
 #include "participant/seat_source.hpp"
 
 namespace mesen::app {
@@ -66,6 +67,8 @@ class StudioSeats : public SeatSource {
   };
   void connect();
   void pump(uint32_t wait_ms = 0);
+  void pump_events(uint32_t wait_ms, std::vector<net::Outgoing>& out);  // what has come, handled
+  void pump_rest(std::vector<net::Outgoing>& out);  // reconnecting, pinging, what to say
   // Virtual clock: whether every other seat's newest state is at least at ticks.
   bool answered(uint32_t ticks) const;
   void flush(std::vector<net::Outgoing>& out);
@@ -80,11 +83,12 @@ class StudioSeats : public SeatSource {
   std::vector<Remote> remotes_;
   bool connected_ = false;
   int64_t last_ping_us_ = 0, retry_at_us_ = 0;
+  int64_t last_clock_report_us_ = std::numeric_limits<int64_t>::min() / 2;  // the first as soon as it is ready
   net::ParticipantSession::State reported_ = net::ParticipantSession::State::starting;
   std::string news_;
   double show_time_s_ = 0.0;
   std::optional<uint32_t> sent_ticks_;  // the newest tracking sent (virtual clock: the frame's time)
-  uint64_t tracking_sent_ = 0, lockstep_timeouts_ = 0;
+  uint64_t tracking_sent_ = 0, lockstep_timeouts_ = 0, pongs_ = 0;
   // Of the transports before this one (each connection has its own).
   uint64_t earlier_packets_sent_ = 0, earlier_dropped_ = 0, earlier_duplicated_ = 0;
   double lockstep_wait_s_ = 0.0;

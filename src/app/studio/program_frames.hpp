@@ -13,7 +13,7 @@
 
 #include "mesen/net/messages.hpp"
 #include "mesen/render/quality.hpp"
-#include "participant/remote_seat.hpp"
+#include "showlive/remote_seat.hpp"
 #include "showrender/show_scene.hpp"
 
 namespace mesen::render {

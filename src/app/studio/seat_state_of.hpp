@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "mesen/net/messages.hpp"
-#include "participant/conversation_feed.hpp"
+#include "showlive/conversation_feed.hpp"
 
 namespace mesen::app {
 

@@ -12,7 +12,7 @@
 #include "cli/usage_error.hpp"
 #include "gazesim/statistics.hpp"
 #include "mesen/net/enet_transport.hpp"
-#include "participant/conversation_feed.hpp"
+#include "showlive/conversation_feed.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
 #include "studio/seat_state_of.hpp"

@@ -1,4 +1,4 @@
-#include "participant/conversation_feed.hpp"
+#include "showlive/conversation_feed.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "participant/remote_seat.hpp"
+#include "showlive/remote_seat.hpp"
 
 #include <algorithm>
 #include <cmath>
