@@ -62,11 +62,13 @@ target_include_directories(mesen_participant PUBLIC .)
 target_link_libraries(mesen_participant PUBLIC mesen_xr mesen_net mesen_showlive mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 
 # The show's authority: the session with the participants, the audio, the gaze, the seats' states.
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)  # the show file
 add_library(mesen_studio
   studio/studio_run.cpp
   studio/seat_state_of.cpp
   studio/address.cpp
   studio/program_frames.cpp
+  studio/show_file.cpp
 )
 
 # mesen demo: the studio and the participants as processes of their own, on one machine.
@@ -77,7 +79,7 @@ add_library(mesen_demo
 target_include_directories(mesen_demo PUBLIC .)
 target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
-target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_cli PRIVATE mesen_gazesim fmt::fmt mesen_warnings)
+target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_cli PRIVATE PkgConfig::TOMLPLUSPLUS mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen

@@ -297,6 +297,12 @@ mesen_cli_test(participant_live_mic OK ${MESEN} participant --solo --frames 20 -
                MATCH "mic: seat a from 'mesen_cli_mic' at 48000 Hz.*frames: 19 drawn of 20")
 mesen_cli_test(participant_missing_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic no_such_mic
                MATCH "mic: seat a silent \\(no device\\): .*no_such_mic.*frames: 19 drawn of 20")
+# The show file: a mistake named by file, line and column, before anything starts.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_show.toml "name = \"x\"\nrate_hz = 1\n")
+mesen_cli_test(studio_bad_show_file EXIT2 ${MESEN} studio --seconds 1 --show-file ${CMAKE_CURRENT_BINARY_DIR}/bad_show.toml
+               MATCH "bad_show.toml:2:11: 'rate_hz' must be a number from 10 to 500")
+mesen_cli_test(demo_bad_show_file EXIT2 ${MESEN} demo --show-file ${CMAKE_CURRENT_BINARY_DIR}/bad_show.toml
+               MATCH "bad_show.toml:2:11: 'rate_hz' must be a number from 10 to 500")
 # mesen studio on its own audio interface, live (the file-backed ALSA device: zeros, two channels).
 mesen_cli_test(studio_live_mics OK ${MESEN} studio --listen 127.0.0.1:0 --seconds 1 --mics mesen_cli_mic
                MATCH "mic: seat a from 'mesen_cli_mic' channel 0 at 48000 Hz\n[^\n]*mic: seat b from 'mesen_cli_mic' channel 1 at 48000 Hz")
@@ -342,3 +348,7 @@ target_compile_definitions(remote_seat_tests PRIVATE "MESEN_ASSET_DIR=\"${PROJEC
 add_test(NAME cli.installed_runs_from_another_folder
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_runs.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed)
 set_tests_properties(cli.installed_runs_from_another_folder PROPERTIES LABELS cli TIMEOUT 300)
+
+# The show file (label unit).
+mesen_test(show_file_tests unit show_file_test.cpp)
+target_link_libraries(show_file_tests PRIVATE mesen_studio)

@@ -136,7 +136,7 @@ TEST(DemoEndToEnd, TwentySecondsOfShow) {
     const double share_pct = 100.0 * at_partner / double(ticks[size_t(k)].size());
     std::smatch m;
     const std::regex line(std::string("seat ") + char('a' + k) +
-                          ":[^\\n]*looked at its partner ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
+                          "[^\\n]*looked at its partner ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
     ASSERT_TRUE(std::regex_search(run.output, m, line)) << run.output;
     EXPECT_NEAR(std::stod(m[1]), share_pct, 1.0) << "seat " << char('a' + k);
     EXPECT_LE(std::abs(std::stod(m[1]) - std::stod(m[2])), std::stod(m[3])) << "seat " << char('a' + k);

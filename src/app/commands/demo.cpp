@@ -11,6 +11,7 @@
 #include "showrender/data_dir.hpp"
 #include "showrender/render_args.hpp"
 #include "studio/address.hpp"
+#include "studio/show_file.hpp"
 
 namespace mesen::app {
 
@@ -47,12 +48,15 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--net-impair", o->net_impair,
                   "with --real-time: a bad network on purpose between the studio and the participants, e.g. "
                   "loss=0.1,jitter_ms=50 (keys loss, duplicate, delay_ms, jitter_ms)");
+  cmd->add_option("--show-file", o->show_file,
+                  "the studio's show file (mesen studio --help has its keys): preset, personalities, names, audio");
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10"});
   cmd->callback([o] {
     parse_picture_size(o->program_size, "--program-size");  // refused here, before any process starts
     if (!o->quality.empty() && o->quality != "full" && o->quality != "fast")
       throw cli::UsageError("--quality '" + o->quality + "': expected full or fast");
+    if (!o->show_file.empty()) read_show_file(o->show_file);  // refused here, before any process starts
     if (!o->net_impair.empty()) {
       if (!o->real_time)
         throw cli::UsageError("--net-impair: with --real-time only (on the virtual clock every message goes reliably, in step)");

@@ -13,6 +13,7 @@
 #include "showrender/render_args.hpp"
 #include "showrender/show_moment.hpp"
 #include "studio/address.hpp"
+#include "studio/show_file.hpp"
 #include "studio/studio_run.hpp"
 
 namespace mesen::app {
@@ -36,19 +37,26 @@ struct Args {
   double progress_every_s = 0.0;
   std::string net_impair;
   std::string mics;
+  std::string show_file;
 };
 
-void run(const Args& a) {
+// What the command line gives explicitly wins over the show file; the file over the defaults.
+void run(const Args& a, const CLI::App& cmd) {
   StudioOptions o;
+  const ShowFile file = a.show_file.empty() ? default_show() : read_show_file(a.show_file);
+  const auto given = [&cmd](const char* option) { return cmd.count(option) > 0; };
   const HostPort hp = parse_host_port("--listen", a.listen, true);
   o.listen_host = hp.host;
   o.port = hp.port;
-  o.show = check_show_name("--show", a.show);
+  o.show = given("--show") || a.show_file.empty() ? check_show_name("--show", a.show) : file.name;
   if (!a.secret_file.empty()) o.secret = read_secret_file(a.secret_file);
-  o.conversation = a.conversation;
-  o.seed = a.seed;
+  o.conversation = given("--conversation") || file.conversation.empty() ? a.conversation : file.conversation;
+  o.seed = given("--seed") || a.show_file.empty() ? a.seed : file.seed;
   o.seconds = a.seconds;
-  o.rate_hz = a.rate_hz;
+  o.rate_hz = given("--rate") || a.show_file.empty() ? a.rate_hz : file.rate_hz;
+  o.preset = file.preset;
+  o.seats = file.seats;
+  if (file.mics && !given("--conversation") && !given("--mics")) o.mics = file.mics;
   o.virtual_clock = a.virtual_clock;
   if (!a.program_dir.empty()) {
     ProgramOptions p;
@@ -67,6 +75,7 @@ void run(const Args& a) {
   o.states_csv = a.states_csv;
   o.progress_every_s = a.progress_every_s;
   if (!a.net_impair.empty()) o.impairment = parse_impairment_option(a.net_impair);
+  if (o.mics && a.virtual_clock) throw cli::UsageError("the show file's audio interface runs on the real clock, not with --virtual-clock");
   if (!a.mics.empty()) {
     if (a.virtual_clock) throw cli::UsageError("--mics: live mics run on the real clock, not with --virtual-clock");
     const bool index = a.mics.find_first_not_of("0123456789") == std::string::npos;
@@ -89,7 +98,27 @@ void add_studio_command(CLI::App& app) {
       "sits and talks as in the file. Without --secret-file it listens on this machine only; with one\n"
       "(a file holding a long random passphrase, the same on every participant's PC), a participant proves\n"
       "it knows the secret without sending it, and every packet after is authenticated. Runs until Ctrl-C\n"
-      "or --seconds, then prints what it sent, received and refused.");
+      "or --seconds, then prints what it sent, received and refused.\n"
+      "\n"
+      "The show file (--show-file, TOML; every key optional; options given on the command line win):\n"
+      "  name = \"late-night\"      # what participants join by (their --show)\n"
+      "  rate_hz = 90             # seat states a second, 10 to 500\n"
+      "  seed = 1                 # the gaze's random seed\n"
+      "  preset = \"natural\"       # the gaze preset: paper or natural\n"
+      "  [audio]\n"
+      "  source = \"file\"          # file or interface\n"
+      "  file = \"talk.flac\"       # file: channel k is seat k's mic (relative to the show file)\n"
+      "  device = \"Scarlett\"      # interface: a device's name (part of it) or index; channel k = seat k\n"
+      "  [[seats]]                # one table a seat, a then b (two for now)\n"
+      "  name = \"Host\"            # display name, 1 to 32 characters\n"
+      "  alpha = 1.0              # eye share, 0 to 1.5 (GAZE_MODEL.md section 1)\n"
+      "  beta = 1.0               # head gain, 0 to 1.5\n"
+      "  sigma = 0.0              # spread of alpha and beta per shift, 0 to 0.5\n"
+      "  host = false             # camera awareness (preset natural) applies to hosts\n"
+      "Mistakes are refused as FILE:LINE:COL: what; an unknown key is one.");
+  cmd->add_option("--show-file", args->show_file,
+                  "the show (TOML): name, rate_hz, seed, preset, [audio] source/file/device, [[seats]] name/alpha/beta/"
+                  "sigma/host; what the command line gives wins (see the footer)");
   cmd->add_option("--listen", args->listen, "HOST:PORT to listen on (127.0.0.1 without a secret; * for every address; port 0: any free one)")
       ->capture_default_str();
   cmd->add_option("--show", args->show, "the show's name, which participants join by")->capture_default_str();
@@ -123,7 +152,7 @@ void add_studio_command(CLI::App& app) {
       ->check(cli::finite_in(0.0, 3600.0));
   cli::examples(cmd, {"mesen studio --seconds 60",
                       "mesen studio --listen '*:7480' --secret-file ~/.config/mesen/show.secret"});
-  cmd->callback([args] { run(*args); });
+  cmd->callback([args, cmd] { run(*args, *cmd); });
 }
 
 }  // namespace mesen::app

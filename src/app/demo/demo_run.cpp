@@ -101,6 +101,7 @@ void run_demo(const DemoOptions& o) {
   if (!o.quality.empty()) studio_args.insert(studio_args.end(), {"--quality", o.quality});
   if (!o.real_time) studio_args.push_back("--virtual-clock");
   if (!o.net_impair.empty()) studio_args.insert(studio_args.end(), {"--net-impair", o.net_impair});
+  if (!o.show_file.empty()) studio_args.insert(studio_args.end(), {"--show-file", std::filesystem::absolute(o.show_file).string()});
 
   demo_stop = false;
   const auto previous_int = std::signal(SIGINT, on_demo_stop);

@@ -26,6 +26,7 @@ struct DemoOptions {
   std::uint64_t seed = 1;
   std::filesystem::path manifest;  // the simulated runtime's OpenXR manifest
   std::string net_impair;          // given to the studio and every participant (--real-time only)
+  std::filesystem::path show_file; // the studio's (its presets, personalities, names, audio)
 };
 
 // Exit code: 0 when every process ended well; throws cli::UsageError for options that cannot work,

@@ -56,6 +56,7 @@ struct StudioShow {
       : options(o), models(std::move(m)), session(std::move(config)) {}
 
   int seat_count() const { return int(models.avatars.size()); }
+  std::string seat_name(int k) const { return size_t(k) < options.seats.size() ? options.seats[size_t(k)].name : ""; }
   void handle(const net::Transport::Event& event, double at_s);
   bool step_ready(uint32_t tick_ticks) const;
   void leave_laggards_out(uint32_t tick_ticks, double t_s);
@@ -195,8 +196,8 @@ void StudioShow::summary() {
                                  st.time_s);
     }
     if (total_s <= 0.0) continue;
-    fmt::print("seat {}: {}; looked at its partner {:.0f}% of the time (the model: {:.0f}% ± {:.0f}% for these states)\n",
-               seat_letter(k), states_text, 100.0 * at_s / total_s, 100.0 * expected_s / total_s,
+    fmt::print("seat {} ({}): {}; looked at its partner {:.0f}% of the time (the model: {:.0f}% ± {:.0f}% for these states)\n",
+               seat_letter(k), seat_name(k), states_text, 100.0 * at_s / total_s, 100.0 * expected_s / total_s,
                400.0 * std::sqrt(variance_s2) / total_s);
   }
 }
@@ -219,6 +220,8 @@ void run_studio(const StudioOptions& options) {
   speech::AudioClip clip = read_conversation(options.conversation, size_t(seats));
   const int rate_hz = clip.sample_rate_hz;
   show::ConversationSetup setup = conversation_setup(show.models.set, show.models.avatars, seated, rate_hz, options.seed);
+  setup.preset = *gaze::preset_by_name(options.preset);  // checked where it was read
+  for (const ShowSeat& seat : options.seats) setup.personalities.push_back(seat.personality);
   show.preset = setup.preset;
   show.feed = std::make_unique<ConversationFeed>(std::move(clip), std::move(setup));
   const Clock::time_point start = Clock::now();

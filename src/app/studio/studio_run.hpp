@@ -18,6 +18,7 @@
 #include "mesen/net/impairment.hpp"
 #include "mesen/speech/capture.hpp"
 #include "studio/program_frames.hpp"
+#include "studio/show_file.hpp"
 
 namespace mesen::app {
 
@@ -41,6 +42,9 @@ struct StudioOptions {
   // The studio's own audio interface, live (as in the paper): channel k is seat k's mic; none: the
   // conversation file.
   std::optional<speech::CaptureDevice> mics;
+  // The gaze preset and each seat's display name and personality (the show file's).
+  std::string preset = "natural";
+  std::vector<ShowSeat> seats = default_show().seats;
 };
 
 // Throws cli::UsageError for options that cannot work (a secretless studio beyond loopback, an

@@ -1,0 +1,135 @@
+#include "studio/show_file.hpp"
+
+#include <cmath>
+#include <initializer_list>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "cli/usage_error.hpp"
+#include "studio/address.hpp"
+
+namespace mesen::app {
+namespace {
+
+// The set has seat anchors for two seats (more come with a set that has them).
+constexpr size_t kSeats = 2;
+
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const toml::source_region& at, const std::string& what) const {
+    throw cli::UsageError(fmt::format("{}:{}:{}: {}", file, at.begin.line, at.begin.column, what));
+  }
+  void only(const toml::table& t, std::initializer_list<std::string_view> keys, const char* where) const {
+    for (const auto& [key, node] : t) {
+      (void)node;
+      bool known = false;
+      for (const std::string_view k : keys) known = known || key.str() == k;
+      if (!known) {
+        std::string list;
+        for (const std::string_view k : keys) list += fmt::format("{}{}", list.empty() ? "" : ", ", k);
+        fail(key.source(), fmt::format("unknown key '{}' in {} (expected {})", key.str(), where, list));
+      }
+    }
+  }
+  std::optional<std::string> text(const toml::table& t, std::string_view key) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_string()) fail(n->source(), fmt::format("'{}' must be text in quotes", key));
+    return n->value<std::string>();
+  }
+  std::optional<double> number(const toml::table& t, std::string_view key, double low, double high) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return std::nullopt;
+    const std::optional<double> v = n->value<double>();
+    if (!v || !std::isfinite(*v) || *v < low || *v > high)
+      fail(n->source(), fmt::format("'{}' must be a number from {:g} to {:g}", key, low, high));
+    return v;
+  }
+  std::optional<bool> flag(const toml::table& t, std::string_view key) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_boolean()) fail(n->source(), fmt::format("'{}' must be true or false", key));
+    return n->value<bool>();
+  }
+};
+
+}  // namespace
+
+ShowFile default_show() {
+  ShowFile show;
+  show.seats = {{"Host", {}}, {"Guest", {}}};
+  return show;
+}
+
+ShowFile read_show_file(const std::filesystem::path& path) {
+  const Reader r{path.string()};
+  toml::table root;
+  try {
+    root = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    const toml::source_region& at = e.source();
+    if (at.begin.line == 0) throw cli::UsageError(fmt::format("{}: cannot read the show file ({})", path.string(), e.description()));
+    r.fail(at, std::string(e.description()));
+  }
+  r.only(root, {"name", "rate_hz", "seed", "preset", "audio", "seats"}, "the show");
+  ShowFile show = default_show();
+  if (const auto name = r.text(root, "name")) {
+    try {
+      show.name = check_show_name("name", *name);
+    } catch (const cli::UsageError& e) {
+      r.fail(root.get("name")->source(), e.what());
+    }
+  }
+  if (const auto rate = r.number(root, "rate_hz", 10.0, 500.0)) show.rate_hz = *rate;
+  if (const auto seed = r.number(root, "seed", 0.0, 9e15)) {
+    if (*seed != std::floor(*seed)) r.fail(root.get("seed")->source(), "'seed' must be a whole number");
+    show.seed = std::uint64_t(*seed);
+  }
+  if (const auto preset = r.text(root, "preset")) {
+    if (!gaze::preset_by_name(*preset)) r.fail(root.get("preset")->source(), fmt::format("preset '{}': expected paper or natural", *preset));
+    show.preset = *preset;
+  }
+  if (const toml::node* audio_node = root.get("audio")) {
+    const toml::table* audio = audio_node->as_table();
+    if (audio == nullptr) r.fail(audio_node->source(), "'audio' must be a table ([audio])");
+    r.only(*audio, {"source", "file", "device"}, "[audio]");
+    const std::string source = r.text(*audio, "source").value_or("file");
+    const auto file = r.text(*audio, "file");
+    const auto device = r.text(*audio, "device");
+    if (source == "file") {
+      if (device) r.fail(audio->get("device")->source(), "'device' is for source = \"interface\"");
+      if (file) show.conversation = (path.parent_path() / *file).lexically_normal().string();
+    } else if (source == "interface") {
+      if (file) r.fail(audio->get("file")->source(), "'file' is for source = \"file\"");
+      if (!device) r.fail(audio->source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
+      const bool index = device->find_first_not_of("0123456789") == std::string::npos && !device->empty();
+      show.mics = index ? speech::CaptureDevice::at_index(std::stoi(*device)) : speech::CaptureDevice::named(*device);
+    } else {
+      r.fail(audio->get("source")->source(), fmt::format("source '{}': expected file or interface", source));
+    }
+  }
+  if (const toml::node* seats_node = root.get("seats")) {
+    const toml::array* seats = seats_node->as_array();
+    if (seats == nullptr || !seats->is_array_of_tables()) r.fail(seats_node->source(), "'seats' must be tables ([[seats]])");
+    if (seats->size() != kSeats)
+      r.fail(seats_node->source(), fmt::format("{} seats: the set has seats for {} (more come with a set that has them)",
+                                               seats->size(), kSeats));
+    for (size_t k = 0; k < seats->size(); ++k) {
+      const toml::table& t = *(*seats)[k].as_table();
+      r.only(t, {"name", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      ShowSeat& seat = show.seats[k];
+      seat.name = r.text(t, "name").value_or(seat.name);
+      if (seat.name.empty() || seat.name.size() > 32) r.fail(t.source(), "a seat's name must be 1 to 32 characters");
+      seat.personality.alpha = r.number(t, "alpha", 0.0, 1.5).value_or(seat.personality.alpha);
+      seat.personality.beta = r.number(t, "beta", 0.0, 1.5).value_or(seat.personality.beta);
+      const double sigma = r.number(t, "sigma", 0.0, 0.5).value_or(seat.personality.sigma_alpha);
+      seat.personality.sigma_alpha = seat.personality.sigma_beta = sigma;
+      seat.personality.is_host = r.flag(t, "host").value_or(seat.personality.is_host);
+    }
+  }
+  return show;
+}
+
+}  // namespace mesen::app
