@@ -80,8 +80,8 @@ std::optional<int> studio_port(const std::filesystem::path& log) {
 
 void run_demo(const DemoOptions& o) {
   if (o.seats != 2)
-    throw cli::UsageError(fmt::format("--seats {}: the demo seats 2 for now (the bundled show has two avatars; a show "
-                                      "file with more seats is not built yet)", o.seats));
+    throw cli::UsageError(fmt::format("--seats {}: the demo seats 2 for now (the bundled set has two seat anchors; "
+                                      "shows of more seats are not built yet)", o.seats));
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   clear_frames(out / "program", "program_");
   for (int k = 0; k < o.seats; ++k) clear_frames(out / fmt::format("seat_{}", seat_letter(k)), "frame_");
