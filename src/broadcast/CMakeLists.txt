@@ -1,8 +1,13 @@
-# mesen_broadcast: camera rigs, director, recorder. For now the camera presets: the set's glTF
-# camera nodes as named broadcast shots and the render::View each gives. Links mesen_show and
-# mesen_render, the layers below it.
+# mesen_broadcast: the broadcast's cameras and its director. The camera presets (the set's glTF
+# camera nodes as named shots), the camera rigs of a show of N seats and their framing, the
+# automatic director and its cut list (CSV, CMX 3600 EDL). Links mesen_show and mesen_render,
+# the layers below it; no I/O of its own.
 add_library(mesen_broadcast
   camera_presets.cpp
+  camera_rigs.cpp
+  cut_list.cpp
+  director.cpp
+  shot.cpp
 )
 target_include_directories(mesen_broadcast PUBLIC include)
-target_link_libraries(mesen_broadcast PUBLIC mesen_show mesen_render PRIVATE mesen_warnings)
+target_link_libraries(mesen_broadcast PUBLIC mesen_show mesen_render mesen_random PRIVATE mesen_warnings)
