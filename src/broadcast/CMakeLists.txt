@@ -11,3 +11,10 @@ add_library(mesen_broadcast
 )
 target_include_directories(mesen_broadcast PUBLIC include)
 target_link_libraries(mesen_broadcast PUBLIC mesen_show mesen_render mesen_random PRIVATE mesen_warnings)
+
+# mesen_recording: the program to MP4 (H.264 by libx264 and AAC, through FFmpeg's libraries).
+# Apart from mesen_broadcast so the director's tests and users need no FFmpeg.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
+add_library(mesen_recording mp4_recorder.cpp)
+target_include_directories(mesen_recording PUBLIC include)
+target_link_libraries(mesen_recording PRIVATE PkgConfig::FFMPEG Threads::Threads mesen_warnings)
