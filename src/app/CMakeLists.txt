@@ -67,7 +67,7 @@ add_library(mesen_studio
   studio/studio_run.cpp
   studio/seat_state_of.cpp
   studio/address.cpp
-  studio/program_frames.cpp
+  studio/program.cpp
   studio/show_file.cpp
 )
 
@@ -79,7 +79,7 @@ add_library(mesen_demo
 target_include_directories(mesen_demo PUBLIC .)
 target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
-target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_cli PRIVATE PkgConfig::TOMLPLUSPLUS mesen_gazesim fmt::fmt mesen_warnings)
+target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_broadcast mesen_cli PRIVATE mesen_recording PkgConfig::TOMLPLUSPLUS mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen

@@ -303,6 +303,13 @@ mesen_cli_test(studio_bad_show_file EXIT2 ${MESEN} studio --seconds 1 --show-fil
                MATCH "bad_show.toml:2:11: 'rate_hz' must be a number from 10 to 500")
 mesen_cli_test(demo_bad_show_file EXIT2 ${MESEN} demo --show-file ${CMAKE_CURRENT_BINARY_DIR}/bad_show.toml
                MATCH "bad_show.toml:2:11: 'rate_hz' must be a number from 10 to 500")
+# The program: a camera the show lacks, a recording that cannot be written, a frame rate past the show's.
+mesen_cli_test(studio_bad_program_camera EXIT2 ${MESEN} studio --seconds 1 --program-camera crane --cut-list ${CMAKE_CURRENT_BINARY_DIR}/cuts.csv
+               MATCH "--program-camera 'crane': no such camera \\(the show has: auto, wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b\\)")
+mesen_cli_test(studio_record_unwritable EXIT2 ${MESEN} studio --seconds 1 --record /nonexistent/show.mp4
+               MATCH "--record: /nonexistent/show.mp4: cannot write the file")
+mesen_cli_test(demo_record_fps_past_the_headsets EXIT2 ${MESEN} demo --record-fps 60
+               MATCH "--record-fps 60: more frames a second than --headset-rate 30")
 # mesen studio on its own audio interface, live (the file-backed ALSA device: zeros, two channels).
 mesen_cli_test(studio_live_mics OK ${MESEN} studio --listen 127.0.0.1:0 --seconds 1 --mics mesen_cli_mic
                MATCH "mic: seat a from 'mesen_cli_mic' channel 0 at 48000 Hz\n[^\n]*mic: seat b from 'mesen_cli_mic' channel 1 at 48000 Hz")
@@ -333,7 +340,7 @@ mesen_cli_test(participant_solo_and_studio EXIT2 ${MESEN} participant --solo --s
 
 # mesen demo end to end (label e2e): studio and two participants, 20 s of show on the virtual clock.
 add_executable(demo_e2e_tests demo_test.cpp participant_run.cpp)
-target_link_libraries(demo_e2e_tests PRIVATE GTest::gmock GTest::gtest_main mesen_render mesen_speech fmt::fmt mesen_warnings)
+target_link_libraries(demo_e2e_tests PRIVATE GTest::gmock GTest::gtest_main mesen_render mesen_speech mesen_broadcast mesen_mp4_probe fmt::fmt mesen_warnings)
 target_compile_definitions(demo_e2e_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\"" "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\""
                                                   "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 add_dependencies(demo_e2e_tests mesen mesen_simxr)

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -14,8 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "mesen/broadcast/cut_list.hpp"
 #include "mesen/render/png_file.hpp"
 #include "mesen/speech/rttm.hpp"
+#include "mp4_probe.hpp"
 #include "participant_run.hpp"
 
 namespace mesen::app::test {
@@ -156,10 +159,65 @@ TEST(DemoEndToEnd, TwentySecondsOfShow) {
   std::printf("the other avatar in both eyes: seat a in %d of 20 frames, seat b in %d of 20\n", a_sees_guest, b_sees_host);
   EXPECT_GE(a_sees_guest, 15);
   EXPECT_GE(b_sees_host, 12);
-  // ... and the program shows both.
-  const render::RgbaImage program = render::read_png(frames_in(out / "program").back().string());
-  EXPECT_GT(share_per_eye(program, guest_hoodie)[1], 0.005);
-  EXPECT_GT(share_per_eye(program, host_suit)[0], 0.005);
+  // ... and the program shows each of them, in its close-ups and group shots.
+  int program_guest = 0, program_host = 0;
+  for (const auto& frame : frames_in(out / "program")) {
+    const render::RgbaImage program = render::read_png(frame.string());
+    const std::array<double, 2> guest = share_per_eye(program, guest_hoodie), host = share_per_eye(program, host_suit);
+    program_guest += guest[0] + guest[1] > 0.01 ? 1 : 0;
+    program_host += host[0] + host[1] > 0.01 ? 1 : 0;
+  }
+  std::printf("the program shows the guest in %d of 20 frames, the host in %d\n", program_guest, program_host);
+  EXPECT_GE(program_guest, 4);
+  EXPECT_GE(program_host, 4);
+
+  // The recording: the whole show at 30 fps with its sound, cut where the cut list says.
+  const broadcast::testing::Probed video = broadcast::testing::probe_mp4((out / "show.mp4").string());
+  EXPECT_EQ(video.video_codec, "h264");
+  EXPECT_EQ(video.audio_codec, "aac");
+  EXPECT_EQ(video.width_px, 640);
+  EXPECT_EQ(video.height_px, 360);
+  EXPECT_NEAR(video.fps, 30.0, 1e-6);
+  EXPECT_EQ(video.frames.size(), 600u);
+  EXPECT_NEAR(video.audio_duration_s(), 20.0, 1.0 / 30.0);
+  EXPECT_THAT(run.output, testing::HasSubstr("recorded " + (out / "show.mp4").string() + ": 600 frames at 30 fps (20.0 s)"));
+
+  const std::string csv = bytes_of(out / "cuts.csv");
+  const std::vector<broadcast::Cut> cuts = broadcast::parse_cuts_edl(bytes_of(out / "cuts.edl"), 30, 2);
+  ASSERT_GE(cuts.size(), 3u) << csv;  // the start and two cuts at least
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t(cuts.size() + 1)) << csv;
+  // The picture changes at each cut far more than from frame to frame within a shot.
+  std::vector<double> within;
+  std::vector<size_t> cut_frames;
+  for (size_t i = 1; i < cuts.size(); ++i) cut_frames.push_back(size_t(std::llround(cuts[i].time_s * 30.0)));
+  for (size_t n = 1; n < video.frames.size(); ++n)
+    if (std::find(cut_frames.begin(), cut_frames.end(), n) == cut_frames.end())
+      within.push_back(broadcast::testing::thumb_difference(video.frames[n - 1], video.frames[n]));
+  std::sort(within.begin(), within.end());
+  const double within_p95 = within[within.size() * 95 / 100];
+  for (const size_t n : cut_frames) {
+    ASSERT_LT(n, video.frames.size());
+    const double at_cut = broadcast::testing::thumb_difference(video.frames[n - 1], video.frames[n]);
+    std::printf("cut at frame %zu: the picture changes by %.1f (within shots: %.2f at the 95th percentile)\n", n, at_cut,
+                within_p95);
+    EXPECT_GT(at_cut, 4.0 * within_p95 + 2.0) << "frame " << n;
+  }
+
+  // The sound is the conversation's: where it is loud, somebody is labelled speaking (the mics'
+  // mix against the labels, 100 ms windows, the recording's clock).
+  int loud = 0, loud_and_labelled = 0;
+  const size_t window = size_t(video.audio_rate_hz) / 10;
+  for (size_t start = 0; start + window <= video.audio.size(); start += window) {
+    double energy = 0.0;
+    for (size_t i = start; i < start + window; ++i) energy += double(video.audio[i]) * video.audio[i];
+    if (std::sqrt(energy / double(window)) < 0.02) continue;
+    ++loud;
+    const double t_s = video.audio_time_s(start + window / 2) - (video.frames[1].time_s - 1.0 / 30.0);
+    loud_and_labelled += labelled(labels.per_seat[0], t_s) || labelled(labels.per_seat[1], t_s) ? 1 : 0;
+  }
+  std::printf("the recording's sound: %d loud windows of 100 ms, %d of them labelled speech\n", loud, loud_and_labelled);
+  EXPECT_GT(loud, 50);
+  EXPECT_GE(double(loud_and_labelled) / loud, 0.9);
 }
 
 TEST(DemoEndToEnd, TheSameShowGivesTheSameBytes) {

@@ -79,8 +79,19 @@ beta = 0.5
   EXPECT_EQ(read_show_file(write_show("index.toml", "[audio]\nsource = \"interface\"\ndevice = \"3\"\n")).mics->index, 3);
 }
 
+TEST(ShowFile, TheDirectorsThresholdsComeFromIt) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "director_show.toml";
+  std::ofstream(path) << "seed = 7\n[director]\nmin_shot_s = 3\nmax_shot_s = 20\nreaction_chance = 0\n";
+  const ShowFile show = read_show_file(path);
+  EXPECT_EQ(show.director.min_shot_s, 3.0);
+  EXPECT_EQ(show.director.max_shot_s, 20.0);
+  EXPECT_EQ(show.director.reaction_chance, 0.0);
+  EXPECT_EQ(show.director.turn_before_cut_s, broadcast::DirectorRules{}.turn_before_cut_s);  // what it leaves
+  EXPECT_EQ(show.director.seed, 7u);  // the show's seed
+}
+
 TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
-  EXPECT_THAT(refusal("rate = 90\n"), testing::EndsWith("bad.toml:1:1: unknown key 'rate' in the show (expected name, rate_hz, seed, preset, audio, seats)"));
+  EXPECT_THAT(refusal("rate = 90\n"), testing::EndsWith("bad.toml:1:1: unknown key 'rate' in the show (expected name, rate_hz, seed, preset, audio, seats, director)"));
   EXPECT_THAT(refusal("rate_hz = 5000\n"), testing::EndsWith("bad.toml:1:11: 'rate_hz' must be a number from 10 to 500"));
   EXPECT_THAT(refusal("name = 3\n"), testing::EndsWith("bad.toml:1:8: 'name' must be text in quotes"));
   EXPECT_THAT(refusal("preset = \"lively\"\n"), testing::EndsWith("bad.toml:1:10: preset 'lively': expected paper or natural"));
@@ -92,6 +103,11 @@ TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
   EXPECT_THAT(refusal("[[seats]]\nalpha = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'alpha' must be a number from 0 to 1.5"));
   EXPECT_THAT(refusal("[[seats]]\nmood = \"happy\"\n[[seats]]\n"), testing::HasSubstr("bad.toml:2:1: unknown key 'mood' in [[seats]]"));
   EXPECT_THAT(refusal("[[seats]]\nhost = \"yes\"\n[[seats]]\n"), testing::EndsWith("bad.toml:2:8: 'host' must be true or false"));
+  EXPECT_THAT(refusal("[director]\nmax_shot_s = 2\n"),
+              testing::EndsWith("bad.toml:1:1: director: max_shot_s must be longer than min_shot_s"));
+  EXPECT_THAT(refusal("[director]\nreaction_chance = 2\n"),
+              testing::EndsWith("bad.toml:2:19: 'reaction_chance' must be a number from 0 to 1"));
+  EXPECT_THAT(refusal("[director]\ncuts = 3\n"), testing::HasSubstr("bad.toml:2:1: unknown key 'cuts' in [director]"));
   EXPECT_THAT(refusal("name = \"unclosed\n"), testing::HasSubstr("bad.toml:1:"));  // the TOML reader's own words
   EXPECT_THAT(refusal("name = \"a-name-much-longer-than-thirty-two-characters\"\n"), testing::HasSubstr("bad.toml:1:8: "));
   try {

@@ -25,7 +25,9 @@ void add_demo_command(CLI::App& app) {
       "tick and each participant's frame go in step, as fast as the machine draws, and the same show gives\n"
       "the same pictures; --real-time runs it on the wall clock instead. Every --frames-every seconds of show\n"
       "it writes each participant's eyes (OUT/seat_a/frame_<n>.png, both eyes side by side) and the program\n"
-      "camera (OUT/program/program_<n>.png), shows the show's progress, and at the end lists what it wrote and\n"
+      "(OUT/program/program_<n>.png). The program, cut by the automatic director, is recorded whole to\n"
+      "OUT/show.mp4 (H.264 with the mixed mics as AAC) with its cuts in OUT/cuts.csv and OUT/cuts.edl (CMX\n"
+      "3600). It shows the show's progress, and at the end lists what it wrote and\n"
       "sums up: per seat the time in each speech state and the share of time it looked at its partner against\n"
       "the model's, the frames each participant drew, and what the network carried. Frames of an earlier run\n"
       "in OUT's folders are replaced; nothing else there is touched.");
@@ -42,8 +44,16 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--resolution-scale", o->resolution_scale, "the eyes' size, of the simulated headset's 1512x1680")
       ->check(cli::finite_in(0.1, 1.0))
       ->capture_default_str();
-  cmd->add_option("--program-camera", o->program_camera, "the program's camera: wide, twoshot, closeup-a, closeup-b")->capture_default_str();
-  cmd->add_option("--program-size", o->program_size, "the program frames' size WIDTHxHEIGHT [px]")->capture_default_str();
+  cmd->add_option("--program-camera", o->program_camera,
+                  "auto (the director cuts), or a camera held: wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b")
+      ->capture_default_str();
+  cmd->add_option("--program-size,--record-size", o->program_size,
+                  "the program's size WIDTHxHEIGHT [px] (default: 1920x1080, or 640x360 on a software device)");
+  cmd->add_option("--record", o->record, "record the program to this MP4 file (default: OUT/show.mp4)");
+  cmd->add_flag("--no-record", o->no_record, "no recording (the PNG frames only)");
+  cmd->add_option("--record-fps", o->record_fps, "the recording's frames a second (at most --headset-rate)")
+      ->check(CLI::Range(1, 120))
+      ->capture_default_str();
   cmd->add_option("--quality", o->quality, "full or fast for every view (default: fast on a software device)");
   cmd->add_option("--net-impair", o->net_impair,
                   "with --real-time: a bad network on purpose between the studio and the participants, e.g. "
@@ -53,7 +63,11 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10"});
   cmd->callback([o] {
-    parse_picture_size(o->program_size, "--program-size");  // refused here, before any process starts
+    if (!o->program_size.empty()) parse_picture_size(o->program_size, "--program-size");  // refused before any process starts
+    if (!o->no_record && o->record_fps > o->headset_rate_hz + 1e-9)
+      throw cli::UsageError(fmt::format("--record-fps {}: more frames a second than --headset-rate {:g}", o->record_fps,
+                                        o->headset_rate_hz));
+    if (o->no_record && !o->record.empty()) throw cli::UsageError("--record and --no-record: one or the other");
     if (!o->quality.empty() && o->quality != "full" && o->quality != "fast")
       throw cli::UsageError("--quality '" + o->quality + "': expected full or fast");
     if (!o->show_file.empty()) read_show_file(o->show_file);  // refused here, before any process starts

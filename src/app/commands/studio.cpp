@@ -29,10 +29,15 @@ struct Args {
   double rate_hz = 90.0;
   bool virtual_clock = false;
   std::string program_dir;
-  std::string program_camera = "twoshot";
-  std::string program_size = "640x360";
+  std::string program_camera = "auto";
+  std::string program_size;
   double program_every_s = 1.0;
   std::string quality;
+  std::string record;
+  int record_fps = 30;
+  int crf = 23;
+  std::string x264_preset = "veryfast";
+  std::string cut_list;
   std::string states_csv;
   double progress_every_s = 0.0;
   std::string net_impair;
@@ -58,19 +63,20 @@ void run(const Args& a, const CLI::App& cmd) {
   o.seats = file.seats;
   if (file.mics && !given("--conversation") && !given("--mics")) o.mics = file.mics;
   o.virtual_clock = a.virtual_clock;
-  if (!a.program_dir.empty()) {
+  if (!a.program_dir.empty() || !a.record.empty() || !a.cut_list.empty()) {
     ProgramOptions p;
-    p.dir = a.program_dir;
+    p.frames_dir = a.program_dir;
+    p.frames_every_s = a.program_every_s;
     p.camera = a.program_camera;
-    const PictureSize size = parse_picture_size(a.program_size, "--program-size");
-    p.width_px = size.width_px;
-    p.height_px = size.height_px;
+    if (!a.program_size.empty()) p.size = parse_picture_size(a.program_size, "--program-size");
     if (!a.quality.empty()) {
       p.quality = render::parse_quality(a.quality);
       if (!p.quality) throw cli::UsageError("--quality '" + a.quality + "': expected full or fast");
     }
+    if (!a.record.empty()) p.record = RecordSpec{a.record, a.record_fps, a.crf, a.x264_preset};
+    p.cut_list = a.cut_list;
+    p.rules = file.director;
     o.program = p;
-    o.program_every_s = a.program_every_s;
   }
   o.states_csv = a.states_csv;
   o.progress_every_s = a.progress_every_s;
@@ -115,6 +121,16 @@ void add_studio_command(CLI::App& app) {
       "  beta = 1.0               # head gain, 0 to 1.5\n"
       "  sigma = 0.0              # spread of alpha and beta per shift, 0 to 0.5\n"
       "  host = false             # camera awareness (preset natural) applies to hosts\n"
+      "  [director]               # the automatic director's thresholds, in seconds\n"
+      "  min_shot_s = 2.5         # no cut sooner after the last\n"
+      "  turn_before_cut_s = 0.8  # a new speaker's turn this old before it is cut to\n"
+      "  backchannel_s = 0.7      # speech shorter than this never cuts\n"
+      "  overlap_to_group_s = 2   # both speaking this long: the two-shot\n"
+      "  quiet_to_group_s = 2     # nobody speaking this long: the two-shot\n"
+      "  max_shot_s = 15          # a shot this long gives way to another angle\n"
+      "  reaction_after_s = 5     # a speaker's shot this long may give way to a listener's reaction\n"
+      "  reaction_chance = 0.5    # ... with this chance, 0 to 1\n"
+      "  wide_every_s = 40        # a turn after this long without a group shot opens wide\n"
       "Mistakes are refused as FILE:LINE:COL: what; an unknown key is one.");
   cmd->add_option("--show-file", args->show_file,
                   "the show (TOML): name, rate_hz, seed, preset, [audio] source/file/device, [[seats]] name/alpha/beta/"
@@ -135,14 +151,23 @@ void add_studio_command(CLI::App& app) {
   cmd->add_flag("--virtual-clock", args->virtual_clock,
                 "the show on a virtual clock: it starts when every seat has joined, and tick k (k / rate s) comes when "
                 "every participant (on --virtual-clock too) has sent its frame for it: deterministic, as fast as they draw");
-  cmd->add_option("--program-dir", args->program_dir, "write the program camera's frames there as program_<n>.png");
-  cmd->add_option("--program-camera", args->program_camera, "the set's camera for the program: wide, twoshot, closeup-a, closeup-b")
+  cmd->add_option("--record", args->record,
+                  "record the program to this MP4 file (H.264 and the mixed mics as AAC; playable however the show ends)");
+  cmd->add_option("--record-fps", args->record_fps, "the recording's frames a second")->check(CLI::Range(1, 120))->capture_default_str();
+  cmd->add_option("--crf", args->crf, "x264's constant rate factor, 0 (lossless) to 51")->check(CLI::Range(0, 51))->capture_default_str();
+  cmd->add_option("--x264-preset", args->x264_preset, "x264's speed preset (ultrafast … placebo)")->capture_default_str();
+  cmd->add_option("--program-dir", args->program_dir, "write the program's frames there as program_<n>.png");
+  cmd->add_option("--program-camera", args->program_camera,
+                  "auto (the director cuts), or a camera held: wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b")
       ->capture_default_str();
-  cmd->add_option("--program-size", args->program_size, "the program frames' size WIDTHxHEIGHT [px]")->capture_default_str();
-  cmd->add_option("--program-every", args->program_every_s, "a program frame every this much show time [s]")
+  cmd->add_option("--program-size,--record-size", args->program_size,
+                  "the program's size WIDTHxHEIGHT [px], recorded and in PNG (default: 1920x1080, or 640x360 on a software "
+                  "device)");
+  cmd->add_option("--program-every", args->program_every_s, "a PNG program frame every this much show time [s]")
       ->check(cli::finite_in(0.001, 3600.0))
       ->capture_default_str();
-  cmd->add_option("--quality", args->quality, "the program frames' quality: full or fast (default: fast on a software device)");
+  cmd->add_option("--cut-list", args->cut_list, "write the director's cuts to this CSV file, and as a CMX 3600 EDL beside it (.edl)");
+  cmd->add_option("--quality", args->quality, "the program's quality: full or fast (default: fast on a software device)");
   cmd->add_option("--states-csv", args->states_csv,
                   "write every tick's speech state, speaking flag and gaze target per seat to this CSV file");
   cmd->add_option("--net-impair", args->net_impair,

@@ -96,8 +96,13 @@ void run_demo(const DemoOptions& o) {
   std::vector<std::string> studio_args = {exe, "studio", "--listen", "127.0.0.1:0", "--show", "demo", "--rate", rate,
                                           "--seconds", fmt::format("{:g}", o.seconds), "--seed", std::to_string(o.seed),
                                           "--program-dir", (out / "program").string(), "--program-camera", o.program_camera,
-                                          "--program-size", o.program_size, "--program-every", fmt::format("{:g}", o.frames_every_s),
+                                          "--program-every", fmt::format("{:g}", o.frames_every_s),
+                                          "--cut-list", (out / "cuts.csv").string(),
                                           "--states-csv", (out / "states.csv").string(), "--progress-every", "1"};
+  if (!o.program_size.empty()) studio_args.insert(studio_args.end(), {"--program-size", o.program_size});
+  const std::filesystem::path record = o.no_record ? std::filesystem::path() : o.record.empty() ? out / "show.mp4" : std::filesystem::absolute(o.record);
+  if (!record.empty())
+    studio_args.insert(studio_args.end(), {"--record", record.string(), "--record-fps", std::to_string(o.record_fps)});
   if (!o.quality.empty()) studio_args.insert(studio_args.end(), {"--quality", o.quality});
   if (!o.real_time) studio_args.push_back("--virtual-clock");
   if (!o.net_impair.empty()) studio_args.insert(studio_args.end(), {"--net-impair", o.net_impair});
@@ -193,8 +198,16 @@ void run_demo(const DemoOptions& o) {
   const std::string studio_log = read_file(out / "studio.log");
   fmt::print("demo: {} after {:.1f} s\n", demo_stop ? "interrupted" : failure.empty() ? "done" : "failed", elapsed_s());
   fmt::print("wrote:\n");
-  fmt::print("  {}/program/program_*.png: {} frames of the program ({} camera, {})\n", out.string(),
-             count_frames(out / "program", "program_"), o.program_camera, o.program_size);
+  {
+    // The studio's own words for the recording and the cuts.
+    std::istringstream in(studio_log);
+    for (std::string line; std::getline(in, line);)
+      if (line.starts_with("studio: recorded ") || line.starts_with("studio: the director cut ") ||
+          line.starts_with("studio: program: "))
+        fmt::print("  {}\n", line.substr(8));
+  }
+  fmt::print("  {}/program/program_*.png: {} frames of the program ({})\n", out.string(),
+             count_frames(out / "program", "program_"), o.program_camera == "auto" ? "the director's cameras" : o.program_camera);
   for (int k = 0; k < o.seats; ++k)
     fmt::print("  {}/seat_{}/frame_*.png: {} frames of seat {}'s eyes (left and right)\n", out.string(), seat_letter(k),
                count_frames(out / fmt::format("seat_{}", seat_letter(k)), "frame_"), seat_letter(k));

@@ -1,9 +1,10 @@
 // `mesen demo`: a whole show on one machine with no hardware. The studio and one participant
 // per seat run as processes of their own (as on a LAN), each participant on the simulated OpenXR
 // runtime with its seat's scenario, the bundled two-mic conversation as the studio's audio, on a
-// virtual clock by default: the same show gives the same pictures. It writes each participant's
-// eye view and the program camera's frames as PNG, shows its progress, and at the end says what
-// it wrote and sums the show up.
+// virtual clock by default: the same show gives the same pictures. It records the program (the
+// director's cameras, the mixed mics) to OUT/show.mp4 with its cut list, writes each participant's
+// eye view and the program's frames as PNG now and then, shows its progress, and at the end says
+// what it wrote and sums the show up.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +21,11 @@ struct DemoOptions {
   double headset_rate_hz = 30.0;  // the simulated headsets' display rate (and the studio's)
   double frames_every_s = 1.0;    // a PNG of every view this often
   double resolution_scale = 0.2;  // of the simulated headset's 1512×1680 per eye
-  std::string program_camera = "twoshot";
-  std::string program_size = "640x360";
+  std::string program_camera = "auto";  // the director; or a camera held
+  std::string program_size;             // empty: the studio's (640x360 on a software device)
+  std::filesystem::path record;         // the program's MP4; empty: OUT/show.mp4
+  bool no_record = false;
+  int record_fps = 30;
   std::string quality;  // full | fast; empty: each process's default
   std::uint64_t seed = 1;
   std::filesystem::path manifest;  // the simulated runtime's OpenXR manifest

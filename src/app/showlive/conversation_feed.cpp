@@ -33,6 +33,7 @@ void ConversationFeed::advance_to(double time_s) {
                                                          : std::span<const float>(silence_);
     }
     driver_.push(spans_);
+    if (hop_listener_) hop_listener_(spans_);
   }
 }
 

@@ -24,6 +24,10 @@ class ConversationFeed {
   using LiveRead = std::function<bool(std::span<float>)>;
   void set_live_seat(int seat, LiveRead read);
 
+  // Told every hop as it goes in, each seat's mic (the recording's sound).
+  using HopListener = std::function<void(std::span<const std::span<const float>>)>;
+  void on_hop(HopListener listener) { hop_listener_ = std::move(listener); }
+
   // Pushes every whole hop that ends at or before time_s. Times must not go back.
   void advance_to(double time_s);
   double length_s() const { return clip_.length_s(); }
@@ -38,6 +42,7 @@ class ConversationFeed {
   std::vector<LiveRead> live_read_;          // per seat; empty: from the file
   std::vector<std::vector<float>> live_hop_;  // per seat
   std::vector<std::span<const float>> spans_;
+  HopListener hop_listener_;
   long hops_ = 0;
 };
 

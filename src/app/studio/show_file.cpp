@@ -73,7 +73,7 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     if (at.begin.line == 0) throw cli::UsageError(fmt::format("{}: cannot read the show file ({})", path.string(), e.description()));
     r.fail(at, std::string(e.description()));
   }
-  r.only(root, {"name", "rate_hz", "seed", "preset", "audio", "seats"}, "the show");
+  r.only(root, {"name", "rate_hz", "seed", "preset", "audio", "seats", "director"}, "the show");
   ShowFile show = default_show();
   if (const auto name = r.text(root, "name")) {
     try {
@@ -129,6 +129,30 @@ ShowFile read_show_file(const std::filesystem::path& path) {
       seat.personality.is_host = r.flag(t, "host").value_or(seat.personality.is_host);
     }
   }
+  if (const toml::node* director_node = root.get("director")) {
+    const toml::table* t = director_node->as_table();
+    if (t == nullptr) r.fail(director_node->source(), "'director' must be a table ([director])");
+    r.only(*t, {"min_shot_s", "turn_before_cut_s", "backchannel_s", "overlap_to_group_s", "quiet_to_group_s", "max_shot_s",
+                "reaction_after_s", "reaction_chance", "wide_every_s"},
+           "[director]");
+    broadcast::DirectorRules& d = show.director;
+    d.min_shot_s = r.number(*t, "min_shot_s", 0.1, 600.0).value_or(d.min_shot_s);
+    d.turn_before_cut_s = r.number(*t, "turn_before_cut_s", 0.0, 60.0).value_or(d.turn_before_cut_s);
+    d.backchannel_s = r.number(*t, "backchannel_s", 0.0, 60.0).value_or(d.backchannel_s);
+    d.overlap_to_group_s = r.number(*t, "overlap_to_group_s", 0.0, 600.0).value_or(d.overlap_to_group_s);
+    d.quiet_to_group_s = r.number(*t, "quiet_to_group_s", 0.0, 600.0).value_or(d.quiet_to_group_s);
+    d.max_shot_s = r.number(*t, "max_shot_s", 0.2, 3600.0).value_or(d.max_shot_s);
+    d.reaction_after_s = r.number(*t, "reaction_after_s", 0.1, 3600.0).value_or(d.reaction_after_s);
+    d.reaction_chance = r.number(*t, "reaction_chance", 0.0, 1.0).value_or(d.reaction_chance);
+    d.wide_every_s = r.number(*t, "wide_every_s", 1.0, 36000.0).value_or(d.wide_every_s);
+    d.seed = show.seed;
+    try {
+      broadcast::check_rules(d);
+    } catch (const std::invalid_argument& e) {
+      r.fail(t->source(), e.what());
+    }
+  }
+  show.director.seed = show.seed;
   return show;
 }
 

@@ -18,6 +18,16 @@
 //   beta = 1.0                 # 0…1.5
 //   sigma = 0.05               # 0…0.5
 //   host = false               # camera awareness (preset natural) applies to hosts
+//   [director]                 # the automatic director's thresholds [s] (director.hpp)
+//   min_shot_s = 2.5           # no cut sooner after the last
+//   turn_before_cut_s = 0.8    # a new speaker's turn this old before it is cut to
+//   backchannel_s = 0.7        # speech shorter than this never cuts
+//   overlap_to_group_s = 2.0   # both speaking this long: the two-shot
+//   quiet_to_group_s = 2.0     # nobody speaking this long: the two-shot
+//   max_shot_s = 15            # a shot this long gives way to another angle
+//   reaction_after_s = 5       # a speaker's shot this long may give way to a listener's reaction
+//   reaction_chance = 0.5      # … with this chance
+//   wide_every_s = 40          # a turn after this long without a group shot opens wide
 #pragma once
 
 #include <cstdint>
@@ -26,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "mesen/broadcast/director.hpp"
 #include "mesen/gaze/preset.hpp"
 #include "mesen/speech/capture.hpp"
 
@@ -44,6 +55,7 @@ struct ShowFile {
   std::string conversation;                 // audio = file (empty: the bundled conversation)
   std::optional<speech::CaptureDevice> mics;  // audio = interface
   std::vector<ShowSeat> seats;              // two
+  broadcast::DirectorRules director;        // [director]: the automatic director's thresholds
 };
 
 // The built-in show: seats "Host" and "Guest", α = β = 1, σ = 0, no camera awareness.

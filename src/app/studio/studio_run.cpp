@@ -1,5 +1,7 @@
 #include "studio/studio_run.hpp"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -44,12 +46,14 @@ struct StudioShow {
   std::vector<bool> in_step;                  // virtual clock: the seats a tick waits for
   std::vector<SeatRecorder> recorders;
   std::vector<net::SeatState> states;
-  std::unique_ptr<ProgramFrames> program;
+  std::unique_ptr<Program> program;
+  std::array<bool, net::kMaxSeats> speaking{};  // who holds a turn, for the director
+  std::vector<float> mix;                        // a hop of the mics mixed, for the recording
   std::ofstream states_csv;
   std::unique_ptr<speech::AudioCapture> mics;     // the studio's own, live; none: the file
   std::vector<std::optional<speech::SeatState>> mic_states;  // what was said of each seat's mic
-  uint64_t ticks = 0, states_sent = 0, tracking_received = 0, program_failures = 0;
-  double next_program_s = 0.0, next_progress_s = 0.0;
+  uint64_t ticks = 0, states_sent = 0, tracking_received = 0;
+  double next_progress_s = 0.0, last_tick_s = 0.0;
   Clock::time_point started_at = Clock::now();
 
   StudioShow(const StudioOptions& o, net::StudioConfig config, ShowModels m)
@@ -155,6 +159,9 @@ void StudioShow::tick(double t_s) {
   if (feed->started()) {
     const show::ConversationDriver& driver = feed->driver();
     for (int k = 0; k < seat_count(); ++k) {
+      const gaze::SpeechState state = driver.state(k);
+      speaking[size_t(k)] = state == gaze::SpeechState::SpeechStart || state == gaze::SpeechState::SpeakingShort ||
+                            state == gaze::SpeechState::SpeakingLong;
       const gaze::GazeOutput& g = driver.gaze()[size_t(k)];
       recorders[size_t(k)].add(driver.state(k), g);
       if (states_csv.is_open())
@@ -163,11 +170,12 @@ void StudioShow::tick(double t_s) {
                                   g.left_eye.yaw_deg);
     }
   }
-  if (program && t_s + 1e-9 >= next_program_s) {
-    if (!program->write(t_s, states, uint64_t(std::llround(next_program_s / options.program_every_s))) && program_failures++ == 0)
-      fmt::print("t={:.2f} s: program frame not written: {}\n", t_s, program->last_error());
-    next_program_s += options.program_every_s;
+  if (program) {
+    const uint64_t failures = program->failures();
+    program->tick(t_s, states, std::span<const bool>(speaking).first(size_t(seat_count())));
+    if (failures == 0 && program->failures() > 0) fmt::print("t={:.2f} s: program: {}\n", t_s, program->last_error());
   }
+  last_tick_s = t_s;
   if (options.progress_every_s > 0.0 && t_s + 1e-9 >= next_progress_s) {
     const double wall_s = std::chrono::duration<double>(Clock::now() - started_at).count();
     fmt::print(stderr, "show: {:.1f} s{} ({:.1f} ticks/s)\n", t_s,
@@ -242,7 +250,24 @@ void run_studio(const StudioOptions& options) {
   show.in_step.assign(size_t(seats), true);
   show.states.resize(size_t(seats));
   for (int k = 0; k < seats; ++k) show.recorders.emplace_back(show.preset, 1.0 / options.rate_hz);
-  if (options.program) show.program = std::make_unique<ProgramFrames>(show.models, *options.program);
+  if (options.program) {
+    ProgramOptions program = *options.program;
+    program.real_clock = !options.virtual_clock;
+    if (program.record && program.record->fps > options.rate_hz + 1e-9)
+      throw cli::UsageError(fmt::format("--record-fps {}: more frames a second than the show's --rate {:g}", program.record->fps,
+                                        options.rate_hz));
+    show.program = std::make_unique<Program>(show.models, program, rate_hz);
+    // The recording's sound: the seats' mics mixed, hop by hop as they go into the speech pipeline.
+    show.feed->on_hop([&show](std::span<const std::span<const float>> mics) {
+      if (mics.empty()) return;
+      show.mix.assign(mics[0].size(), 0.0f);
+      const float gain = 1.0f / std::sqrt(float(mics.size()));
+      for (const std::span<const float> mic : mics)
+        for (size_t i = 0; i < mic.size() && i < show.mix.size(); ++i) show.mix[i] += gain * mic[i];
+      for (float& x : show.mix) x = std::clamp(x, -1.0f, 1.0f);
+      show.program->add_audio(show.mix);
+    });
+  }
   if (!options.states_csv.empty()) {
     show.states_csv.open(options.states_csv);
     if (!show.states_csv) throw cli::UsageError(fmt::format("{}: cannot write the states file", options.states_csv.string()));
@@ -260,10 +285,7 @@ void run_studio(const StudioOptions& options) {
   fmt::print("studio: show '{}' with {} seats on {}:{}{}{}\n", options.show, seats, options.listen_host, show.transport->port(),
              options.secret.empty() ? " (no secret: this machine only)" : "",
              options.virtual_clock ? fmt::format(", virtual clock at {:g} Hz", options.rate_hz) : std::string());
-  if (show.program)
-    fmt::print("studio: program camera {} at {}x{} on {}, a frame every {:g} s into {}\n", options.program->camera,
-               options.program->width_px, options.program->height_px, show.program->device_name(), options.program_every_s,
-               options.program->dir.string());
+  if (show.program) fmt::print("studio: {}\n", show.program->describe());
   std::fflush(stdout);
 
   studio_stop = false;
@@ -325,7 +347,11 @@ void run_studio(const StudioOptions& options) {
   std::signal(SIGTERM, previous_term);
   fmt::print("studio: {} ticks, {} seat states sent, {} tracking messages received, {} packets rejected, {} joins refused\n",
              show.ticks, show.states_sent, show.tracking_received, show.session.rejects().total(), show.session.refused_joins());
-  if (show.program) fmt::print("studio: {} program frames in {}\n", show.program->written(), options.program->dir.string());
+  if (show.program) {
+    const std::string trouble = show.program->finish(show.last_tick_s + 1.0 / options.rate_hz);
+    for (const std::string& line : show.program->summary()) fmt::print("studio: {}\n", line);
+    if (!trouble.empty()) fmt::print("studio: program: {} ({} times)\n", trouble, show.program->failures());
+  }
   if (const net::Impairment* bad = show.transport->impairment())
     fmt::print("studio: impaired on purpose: {} dropped, {} duplicated\n", bad->dropped(), bad->duplicated());
   show.summary();

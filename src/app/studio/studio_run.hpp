@@ -17,7 +17,7 @@
 
 #include "mesen/net/impairment.hpp"
 #include "mesen/speech/capture.hpp"
-#include "studio/program_frames.hpp"
+#include "studio/program.hpp"
 #include "studio/show_file.hpp"
 
 namespace mesen::app {
@@ -33,9 +33,8 @@ struct StudioOptions {
   double rate_hz = 90.0;
   bool virtual_clock = false;
   double join_limit_s = 60.0;  // virtual clock: how long every seat has to join before the show
-  // The program camera's frames, one every program_every_s of show time.
+  // The broadcast program: the director's cameras to a recording, PNG frames, a cut list.
   std::optional<ProgramOptions> program;
-  double program_every_s = 1.0;
   std::filesystem::path states_csv;  // every tick's speech states and gaze targets, if named
   double progress_every_s = 0.0;     // a progress line every this much show time (0: none)
   std::optional<net::ImpairmentSpec> impairment;  // a bad network on purpose (fault tests)

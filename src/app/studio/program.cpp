@@ -1,0 +1,271 @@
+#include "studio/program.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "cli/usage_error.hpp"
+#include "mesen/broadcast/cut_list.hpp"
+#include "mesen/broadcast/mp4_recorder.hpp"
+#include "mesen/render/device.hpp"
+#include "mesen/render/frame_readback.hpp"
+#include "mesen/render/offscreen_target.hpp"
+#include "mesen/render/png_file.hpp"
+#include "mesen/render/renderer.hpp"
+
+namespace mesen::app {
+namespace {
+
+// What a software device draws by default: lavapipe keeps 640x360 near the show's rate.
+constexpr PictureSize kGpuSize{1920, 1080}, kSoftwareSize{640, 360};
+constexpr uint32_t kReadbackSlots = 3;
+constexpr float kEyesAboveHeadM = 0.08f;  // an avatar without eye bones: its eyes above the head bone
+
+std::string known_shots(const std::vector<broadcast::CameraRig>& rigs) {
+  std::string names = "auto";
+  for (const broadcast::CameraRig& rig : rigs) names += ", " + broadcast::shot_name(rig.shot);
+  return names;
+}
+
+std::filesystem::path edl_beside(const std::filesystem::path& csv) {
+  std::filesystem::path edl = csv;
+  return edl.replace_extension(".edl");
+}
+
+}  // namespace
+
+Program::Program(const ShowModels& models, ProgramOptions options, int audio_rate_hz)
+    : models_(models), options_(std::move(options)) {
+  const int seat_count = int(models_.avatars.size());
+  // The rigs from the seats' heads as the avatars sit at rest.
+  const std::vector<avatar::AvatarPose> seated = seated_poses(models_, {});
+  for (size_t k = 0; k < models_.avatars.size(); ++k) {
+    render::AvatarInstance instance;
+    instance.pose = seated[k];
+    instances_.push_back(instance);
+  }
+  std::vector<glm::vec3> heads;
+  for (size_t k = 0; k < models_.avatars.size(); ++k) heads.push_back(head_of(k));
+  instances_.clear();
+  try {
+    rigs_ = broadcast::camera_rigs(models_.cameras, heads);
+  } catch (const std::runtime_error& e) {
+    throw cli::UsageError(e.what());
+  }
+  if (options_.camera == "auto") {
+    try {
+      director_.emplace(seat_count, options_.rules);
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(e.what());
+    }
+    shot_ = director_->program();
+  } else {
+    const std::optional<broadcast::Shot> shot = broadcast::parse_shot(options_.camera, seat_count);
+    bool known = false;
+    for (const broadcast::CameraRig& rig : rigs_) known = known || (shot && rig.shot == *shot);
+    if (!known)
+      throw cli::UsageError(fmt::format("--program-camera '{}': no such camera (the show has: {})", options_.camera, known_shots(rigs_)));
+    shot_ = *shot;
+    fixed_cuts_.push_back(broadcast::Cut{0.0, shot_, "fixed camera"});
+  }
+  if (!options_.frames_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options_.frames_dir, ec);
+    if (ec) throw cli::UsageError(fmt::format("{}: cannot make the program's folder: {}", options_.frames_dir.string(), ec.message()));
+  }
+  if (!options_.cut_list.empty()) {
+    for (const std::filesystem::path& path : {options_.cut_list, edl_beside(options_.cut_list)})
+      if (!std::ofstream(path)) throw cli::UsageError(fmt::format("{}: cannot write the cut list", path.string()));
+  }
+
+  device_ = std::make_unique<render::Device>(render::DeviceOptions{});
+  const PictureSize size = options_.size.value_or(device_->is_software() ? kSoftwareSize : kGpuSize);
+  width_px_ = size.width_px;
+  height_px_ = size.height_px;
+  if (options_.record) {
+    broadcast::RecordingOptions r;
+    r.path = options_.record->path;
+    r.width_px = width_px_;
+    r.height_px = height_px_;
+    r.fps = options_.record->fps;
+    r.crf = options_.record->crf;
+    r.preset = options_.record->preset;
+    r.audio_rate_hz = audio_rate_hz;
+    r.drop_when_busy = options_.real_clock;
+    try {
+      recorder_ = std::make_unique<broadcast::Mp4Recorder>(r);
+    } catch (const broadcast::RecordingError& e) {
+      throw cli::UsageError(fmt::format("--record: {}", e.what()));
+    }
+  }
+  const render::Quality quality = render::choose_quality(options_.quality, device_->is_software());
+  renderer_ = std::make_unique<render::Renderer>(*device_, quality);
+  renderer_->set_frame_timeout_ms(60'000);
+  const render::Scene scene = upload_show(*renderer_, models_, seated);
+  renderer_->set_scene(scene);
+  instances_ = scene.avatars;
+  for (size_t k = 0; k < models_.avatars.size(); ++k) seats_.emplace_back(models_.avatars[k], models_.set.world_from_seat_hips[k]);
+  target_ = std::make_unique<render::OffscreenTarget>(
+      *device_, render::TargetDesc{width_px_, height_px_, render::quality_settings(quality).samples});
+  readback_ = std::make_unique<render::FrameReadback>(*device_, *target_, kReadbackSlots);
+  pending_.reserve(kReadbackSlots + render::Renderer::frames_in_flight + 1);
+}
+
+Program::~Program() { finish(last_time_s_); }
+
+const std::vector<broadcast::Cut>& Program::cuts() const { return director_ ? director_->cuts() : fixed_cuts_; }
+
+std::string Program::describe() const {
+  std::string writes;
+  if (options_.record)
+    writes += fmt::format("recording {} at {} fps (x264 {}, CRF {})", options_.record->path.string(), options_.record->fps,
+                          options_.record->preset, options_.record->crf);
+  if (!options_.frames_dir.empty())
+    writes += fmt::format("{}a frame every {:g} s into {}", writes.empty() ? "" : "; ", options_.frames_every_s,
+                          options_.frames_dir.string());
+  return fmt::format("program: {} at {}x{} ({}) on {}{}{}", director_ ? "the director's cameras" : "camera " + options_.camera,
+                     width_px_, height_px_, render::quality_name(renderer_->quality()), device_->name(),
+                     options_.size ? "" : device_->is_software() ? " (its size for a software device; --program-size for more)" : "",
+                     writes.empty() ? "" : "; " + writes);
+}
+
+glm::vec3 Program::head_of(size_t seat) {
+  const avatar::AvatarModel& model = models_.avatars[seat];
+  const render::AvatarInstance& instance = instances_[instances_.size() - models_.avatars.size() + seat];
+  avatar::evaluate_pose(model, instance.pose, evaluated_, scratch_);
+  // The eyes are what a close-up puts on the third line; the head bone sits at the neck's top.
+  const auto at = [&](avatar::HumanoidBone bone) {
+    const int node = model.humanoid.node(bone);
+    return glm::vec3(instance.pose.world_from_model * evaluated_.model_from_node[size_t(node)][3]);
+  };
+  if (model.humanoid.has_eyes()) return 0.5f * (at(avatar::HumanoidBone::leftEye) + at(avatar::HumanoidBone::rightEye));
+  if (model.humanoid.has(avatar::HumanoidBone::head)) return at(avatar::HumanoidBone::head) + glm::vec3(0.0f, kEyesAboveHeadM, 0.0f);
+  return glm::vec3(instance.pose.world_from_model[3]);
+}
+
+render::View Program::view_now(double time_s) {
+  const broadcast::CameraRig& rig = broadcast::rig_of(rigs_, shot_);
+  render::View view;
+  view.world_from_view.position_m = rig.position_m;
+  if (rig.fixed_orientation) {
+    view.world_from_view.orientation = *rig.fixed_orientation;
+  } else {
+    const glm::vec3 head = head_of(size_t(rig.follows_seat));
+    if (framed_ != shot_) {  // a cut: the new shot starts framed
+      follow_.reset(head);
+      framed_ = shot_;
+    }
+    const glm::vec3 aim = follow_.follow(head, std::max(0.0, time_s - last_draw_s_));
+    view.world_from_view.orientation = broadcast::aim_at_upper_third(rig.position_m, aim, rig.yfov_rad);
+  }
+  view.fov = render::symmetric_fov(rig.yfov_rad, float(width_px_) / float(height_px_));
+  last_draw_s_ = time_s;
+  return view;
+}
+
+void Program::failed(const std::string& what) {
+  if (failures_++ == 0) error_ = what;
+}
+
+void Program::tick(double time_s, const std::vector<net::SeatState>& states, std::span<const bool> speaking) {
+  if (finished_) return;
+  if (director_) shot_ = director_->update(time_s, speaking);
+  std::optional<uint64_t> video, png;
+  if (recorder_ && time_s * options_.record->fps + 1e-6 >= double(next_video_)) {
+    video = next_video_;
+    // On the real clock a late tick skips the frames it missed rather than bunching them.
+    next_video_ = uint64_t(std::floor(time_s * options_.record->fps + 1e-6)) + 1;
+  }
+  if (!options_.frames_dir.empty() && time_s + 1e-9 >= next_png_s_) {
+    png = uint64_t(std::llround(next_png_s_ / options_.frames_every_s));
+    next_png_s_ += options_.frames_every_s;
+  }
+  if (video || png) draw(time_s, states, video, png);
+  take_finished();
+  last_time_s_ = time_s;
+}
+
+void Program::draw(double time_s, const std::vector<net::SeatState>& states, std::optional<uint64_t> video,
+                   std::optional<uint64_t> png) {
+  const size_t first_seat = instances_.size() - seats_.size();
+  for (size_t k = 0; k < states.size() && k < seats_.size(); ++k) seats_[k].pose(states[k], time_s, instances_[first_seat + k].pose);
+  const render::View view = view_now(time_s);
+  if (!renderer_->set_avatars(instances_)) return failed(renderer_->last_error());
+  const render::ViewTarget target{view, target_.get()};
+  render::FrameReadback* const readbacks[] = {readback_.get()};
+  if (renderer_->render({&target, 1}, readbacks) != VK_SUCCESS) return failed(renderer_->last_error());
+  if (pending_.size() < pending_.capacity()) pending_.push_back(Pending{renderer_->submitted_frame(), video, png});
+  // On the virtual clock every frame goes in: wait for this one now (the show waits anyway).
+  if (!options_.real_clock && renderer_->finish() != VK_SUCCESS) failed(renderer_->last_error());
+}
+
+void Program::take_finished() {
+  const uint64_t completed = renderer_->completed_frame();
+  while (const std::optional<render::FrameReadback::Picture> picture = readback_->take(completed)) {
+    for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+      if (it->render_frame != picture->frame) continue;
+      if (it->video_index && !recorder_->add_video(picture->rgba, *it->video_index) && !recorder_->error().empty())
+        failed(recorder_->error());
+      if (it->png_index) {
+        char name[40];
+        std::snprintf(name, sizeof name, "program_%06llu.png", static_cast<unsigned long long>(*it->png_index));
+        try {
+          render::RgbaImage image{width_px_, height_px_, std::vector<uint8_t>(picture->rgba.begin(), picture->rgba.end())};
+          render::write_png((options_.frames_dir / name).string(), image);
+          ++pngs_;
+        } catch (const std::exception& e) {
+          failed(e.what());
+        }
+      }
+      pending_.erase(it);
+      break;
+    }
+    readback_->release();
+  }
+  // Frames the ring had no room for never come back: they are counted by the ring (dropped()).
+  std::erase_if(pending_, [&](const Pending& p) { return p.render_frame <= completed; });
+}
+
+void Program::add_audio(std::span<const float> mono) {
+  if (recorder_ && !finished_) recorder_->add_audio(mono);
+}
+
+std::string Program::finish(double end_s) {
+  if (finished_) return error_;
+  if (renderer_ && renderer_->finish() == VK_SUCCESS) take_finished();
+  finished_ = true;
+  if (recorder_) {
+    const std::string said = recorder_->finish();
+    if (!said.empty()) failed(said);
+  }
+  if (!options_.cut_list.empty()) {
+    const int fps = options_.record ? options_.record->fps : 30;
+    std::ofstream csv(options_.cut_list), edl(edl_beside(options_.cut_list));
+    csv << broadcast::cuts_csv(cuts());
+    edl << broadcast::cuts_edl(cuts(), end_s, fps, "mesen show");
+    if (!csv || !edl) failed(fmt::format("{}: the cut list could not be written", options_.cut_list.string()));
+  }
+  return error_;
+}
+
+std::vector<std::string> Program::summary() const {
+  std::vector<std::string> lines;
+  if (!options_.frames_dir.empty()) lines.push_back(fmt::format("{} program frames in {}", pngs_, options_.frames_dir.string()));
+  if (recorder_) {
+    const broadcast::Mp4Recorder::Stats s = recorder_->stats();
+    lines.push_back(fmt::format("recorded {}: {} frames at {} fps ({:.1f} s), {:.1f} MB, {} dropped", options_.record->path.string(),
+                                s.frames_encoded, options_.record->fps, double(s.frames_encoded) / options_.record->fps,
+                                double(s.bytes) / 1e6, s.frames_dropped + readback_->dropped()));
+  }
+  if (director_)
+    lines.push_back(fmt::format("the director cut {} times{}", cuts().size() - 1,
+                                options_.cut_list.empty() ? std::string()
+                                                          : fmt::format(": {} and {}", options_.cut_list.string(),
+                                                                        edl_beside(options_.cut_list).string())));
+  return lines;
+}
+
+}  // namespace mesen::app

@@ -1,0 +1,122 @@
+// The studio's broadcast program: the director picks a camera every tick from the speech states,
+// the camera rigs frame the seats (the followed heads at the upper third line), and the picture
+// is drawn on the studio's own Vulkan device from every seat's state as the participants draw it
+// (RemoteSeat). It goes to an MP4 recording (H.264 and the mixed mics as AAC, every frame on the
+// virtual clock, dropped and counted on the real one when the encoder is behind), to PNG frames
+// now and then, or both; the director's cuts to a CSV and a CMX 3600 EDL.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mesen/avatar/pose.hpp"
+#include "mesen/broadcast/camera_rigs.hpp"
+#include "mesen/broadcast/director.hpp"
+#include "mesen/net/messages.hpp"
+#include "mesen/render/quality.hpp"
+#include "showlive/remote_seat.hpp"
+#include "showrender/render_args.hpp"
+#include "showrender/show_scene.hpp"
+
+namespace mesen::render {
+class Device;
+class Renderer;
+class OffscreenTarget;
+class FrameReadback;
+}  // namespace mesen::render
+namespace mesen::broadcast {
+class Mp4Recorder;
+}
+
+namespace mesen::app {
+
+struct RecordSpec {
+  std::filesystem::path path;
+  int fps = 30;
+  int crf = 23;
+  std::string preset = "veryfast";
+};
+
+struct ProgramOptions {
+  std::filesystem::path frames_dir;  // PNG frames program_<n>.png there (made if missing); empty: none
+  double frames_every_s = 1.0;
+  std::string camera = "auto";  // auto: the director; a shot's name: that camera, fixed
+  std::optional<PictureSize> size;  // none: 1920x1080 on a GPU, 640x360 on a software device
+  std::optional<render::Quality> quality;  // none: fast on a software device
+  std::optional<RecordSpec> record;
+  std::filesystem::path cut_list;  // the director's cuts as CSV; the EDL beside it (.edl); empty: none
+  broadcast::DirectorRules rules;
+  bool real_clock = false;  // the encoder is never waited for: a frame it cannot take is dropped
+};
+
+class Program {
+ public:
+  // Setup: throws cli::UsageError for a camera the rigs lack, a folder or file that cannot be
+  // made, a size H.264 cannot take. audio_rate_hz: the mixed mics' (the recording's sound).
+  Program(const ShowModels& models, ProgramOptions options, int audio_rate_hz);
+  ~Program();
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  // Per studio tick: the director takes who speaks (speaking[k]: seat k holds a turn), and when
+  // a recorded frame or a PNG is due the program is drawn from the seats' states. Never throws:
+  // a failure is counted and said once (last_error()), and the show goes on.
+  void tick(double time_s, const std::vector<net::SeatState>& states, std::span<const bool> speaking);
+  // The studio's mixed mics, following what came before (the recording's sound).
+  void add_audio(std::span<const float> mono);
+  // Takes the frames still on the GPU, closes the recording (playable) and writes the cut list.
+  // Returns what went wrong (empty: nothing). Idempotent.
+  std::string finish(double end_s);
+
+  std::string describe() const;  // one line: camera, size, device, what it writes
+  std::vector<std::string> summary() const;  // the end's lines: what was written
+  const std::string& last_error() const { return error_; }
+  uint64_t failures() const { return failures_; }
+  uint64_t pngs_written() const { return pngs_; }
+  const broadcast::Director* director() const { return director_ ? &*director_ : nullptr; }
+  const std::vector<broadcast::Cut>& cuts() const;
+
+ private:
+  struct Pending {  // a drawn frame on its way back from the GPU
+    uint64_t render_frame = 0;
+    std::optional<uint64_t> video_index, png_index;
+  };
+  void draw(double time_s, const std::vector<net::SeatState>& states, std::optional<uint64_t> video_index,
+            std::optional<uint64_t> png_index);
+  void take_finished();
+  void failed(const std::string& what);
+  glm::vec3 head_of(size_t seat);
+  render::View view_now(double time_s);
+
+  const ShowModels& models_;
+  ProgramOptions options_;
+  uint32_t width_px_ = 0, height_px_ = 0;
+  std::unique_ptr<render::Device> device_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::OffscreenTarget> target_;
+  std::unique_ptr<render::FrameReadback> readback_;
+  std::unique_ptr<broadcast::Mp4Recorder> recorder_;
+  std::vector<render::AvatarInstance> instances_;
+  std::vector<RemoteSeat> seats_;
+  std::vector<broadcast::CameraRig> rigs_;
+  std::optional<broadcast::Director> director_;  // none: a fixed camera
+  broadcast::Shot shot_;                         // on program now
+  broadcast::HeadFollow follow_;
+  std::optional<broadcast::Shot> framed_;  // the shot follow_ frames
+  double last_time_s_ = 0.0, last_draw_s_ = 0.0;
+  std::vector<broadcast::Cut> fixed_cuts_;  // a fixed camera's one shot
+  avatar::EvaluatedPose evaluated_;
+  avatar::PoseScratch scratch_;
+  std::vector<Pending> pending_;
+  double next_png_s_ = 0.0;
+  uint64_t next_video_ = 0, pngs_ = 0, failures_ = 0;
+  std::string error_;
+  bool finished_ = false;
+};
+
+}  // namespace mesen::app
