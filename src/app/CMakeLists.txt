@@ -86,6 +86,7 @@ add_executable(mesen
   main.cpp
   commands/participant.cpp
   commands/studio.cpp
+  commands/record_bench.cpp
   commands/demo.cpp
   commands/gaze_split.cpp
   commands/gaze_sim.cpp
@@ -97,7 +98,7 @@ add_executable(mesen
   commands/render.cpp
   commands/render_bench.cpp
 )
-target_link_libraries(mesen PRIVATE mesen_cli mesen_demo mesen_studio mesen_participant mesen_gazesim mesen_avatar mesen_showrender CLI11::CLI11 fmt::fmt mesen_warnings)
+target_link_libraries(mesen PRIVATE mesen_cli mesen_demo mesen_studio mesen_participant mesen_gazesim mesen_avatar mesen_showrender mesen_recording CLI11::CLI11 fmt::fmt mesen_warnings)
 set_target_properties(mesen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sim-runtime prints the manifest path (found beside the program, showrender/data_dir.hpp); the
 # runtime is built with mesen, never linked into it.

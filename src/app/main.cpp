@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   mesen::app::add_avatar_info_command(app);
   mesen::app::add_render_command(app);
   mesen::app::add_render_bench_command(app);
+  mesen::app::add_record_bench_command(app);
   mesen::app::add_participant_command(app);
   mesen::app::add_studio_command(app);
   mesen::app::add_demo_command(app);

@@ -310,6 +310,9 @@ mesen_cli_test(studio_record_unwritable EXIT2 ${MESEN} studio --seconds 1 --reco
                MATCH "--record: /nonexistent/show.mp4: cannot write the file")
 mesen_cli_test(demo_record_fps_past_the_headsets EXIT2 ${MESEN} demo --record-fps 60
                MATCH "--record-fps 60: more frames a second than --headset-rate 30")
+# The recording benchmark runs and prints its table (figures are not asserted: a benchmark).
+mesen_cli_test(record_bench_runs OK ${MESEN} record-bench --software --frames 2 --size 64x36 --out-dir ${CMAKE_CURRENT_BINARY_DIR}
+               MATCH "64x36 +fast +[0-9.]+ +[0-9.]+  llvmpipe")
 # mesen studio on its own audio interface, live (the file-backed ALSA device: zeros, two channels).
 mesen_cli_test(studio_live_mics OK ${MESEN} studio --listen 127.0.0.1:0 --seconds 1 --mics mesen_cli_mic
                MATCH "mic: seat a from 'mesen_cli_mic' channel 0 at 48000 Hz\n[^\n]*mic: seat b from 'mesen_cli_mic' channel 1 at 48000 Hz")

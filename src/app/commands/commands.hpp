@@ -14,6 +14,7 @@ void add_sim_runtime_command(CLI::App& app);
 void add_avatar_info_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_render_bench_command(CLI::App& app);
+void add_record_bench_command(CLI::App& app);
 void add_participant_command(CLI::App& app);
 void add_studio_command(CLI::App& app);
 void add_demo_command(CLI::App& app);

@@ -81,7 +81,9 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
       if (!std::ofstream(path)) throw cli::UsageError(fmt::format("{}: cannot write the cut list", path.string()));
   }
 
-  device_ = std::make_unique<render::Device>(render::DeviceOptions{});
+  render::DeviceOptions device_options;
+  if (options_.software_device) device_options.preference = render::DevicePreference::software_only;
+  device_ = std::make_unique<render::Device>(device_options);
   const PictureSize size = options_.size.value_or(device_->is_software() ? kSoftwareSize : kGpuSize);
   width_px_ = size.width_px;
   height_px_ = size.height_px;
@@ -183,6 +185,14 @@ void Program::tick(double time_s, const std::vector<net::SeatState>& states, std
     png = uint64_t(std::llround(next_png_s_ / options_.frames_every_s));
     next_png_s_ += options_.frames_every_s;
   }
+  // On the real clock a frame the GPU is not ready for is not drawn (the show's tick never waits
+  // for it): counted with the recording's dropped frames.
+  if ((video || png) && options_.real_clock &&
+      renderer_->submitted_frame() >= renderer_->completed_frame() + render::Renderer::frames_in_flight) {
+    ++gpu_behind_;
+    video.reset();
+    png.reset();
+  }
   if (video || png) draw(time_s, states, video, png);
   take_finished();
   last_time_s_ = time_s;
@@ -207,8 +217,10 @@ void Program::take_finished() {
   while (const std::optional<render::FrameReadback::Picture> picture = readback_->take(completed)) {
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
       if (it->render_frame != picture->frame) continue;
-      if (it->video_index && !recorder_->add_video(picture->rgba, *it->video_index) && !recorder_->error().empty())
-        failed(recorder_->error());
+      if (it->video_index) {
+        if (recorder_->add_video(picture->rgba, *it->video_index)) recorded_until_ = *it->video_index + 1;
+        else if (!recorder_->error().empty()) failed(recorder_->error());
+      }
       if (it->png_index) {
         char name[40];
         std::snprintf(name, sizeof name, "program_%06llu.png", static_cast<unsigned long long>(*it->png_index));
@@ -257,8 +269,8 @@ std::vector<std::string> Program::summary() const {
   if (recorder_) {
     const broadcast::Mp4Recorder::Stats s = recorder_->stats();
     lines.push_back(fmt::format("recorded {}: {} frames at {} fps ({:.1f} s), {:.1f} MB, {} dropped", options_.record->path.string(),
-                                s.frames_encoded, options_.record->fps, double(s.frames_encoded) / options_.record->fps,
-                                double(s.bytes) / 1e6, s.frames_dropped + readback_->dropped()));
+                                s.frames_encoded, options_.record->fps, double(recorded_until_) / options_.record->fps,
+                                double(s.bytes) / 1e6, s.frames_dropped + readback_->dropped() + gpu_behind_));
   }
   if (director_)
     lines.push_back(fmt::format("the director cut {} times{}", cuts().size() - 1,

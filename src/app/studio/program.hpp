@@ -52,6 +52,7 @@ struct ProgramOptions {
   std::filesystem::path cut_list;  // the director's cuts as CSV; the EDL beside it (.edl); empty: none
   broadcast::DirectorRules rules;
   bool real_clock = false;  // the encoder is never waited for: a frame it cannot take is dropped
+  bool software_device = false;  // lavapipe even where a GPU is found (benchmarks)
 };
 
 class Program {
@@ -115,6 +116,8 @@ class Program {
   std::vector<Pending> pending_;
   double next_png_s_ = 0.0;
   uint64_t next_video_ = 0, pngs_ = 0, failures_ = 0;
+  uint64_t gpu_behind_ = 0;
+  uint64_t recorded_until_ = 0;  // the frame after the last one handed to the recorder  // the real clock's frames not drawn: the GPU still had two on the way
   std::string error_;
   bool finished_ = false;
 };
