@@ -79,7 +79,7 @@ add_library(mesen_demo
 target_include_directories(mesen_demo PUBLIC .)
 target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
-target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_broadcast mesen_cli PRIVATE mesen_recording PkgConfig::TOMLPLUSPLUS mesen_gazesim fmt::fmt mesen_warnings)
+target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_broadcast mesen_cli PRIVATE mesen_recording mesen_ui PkgConfig::TOMLPLUSPLUS mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen

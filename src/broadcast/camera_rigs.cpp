@@ -14,8 +14,10 @@ constexpr float kRadPerDeg = 0.017453293f;
 constexpr float kCloseupDistanceM = 1.5f, kCloseupFovDeg = 24.0f;
 // Over the shoulder: behind and beside the partner's head, toward the audience, a little high.
 constexpr float kBehindM = 0.55f, kBesideM = 0.45f, kAboveM = 0.12f, kShoulderFovDeg = 32.0f;
-// The audience's view when the set has none: 1.5 m behind the wide camera, at seated eye height.
-constexpr float kAudienceBackM = 1.5f, kAudienceEyeM = 1.15f, kAudienceFovDeg = 50.0f;
+// The audience's view when the set has none: a front-row spectator's, at 60% of the wide camera's
+// distance from the performers, at seated eye height (further back, the set's audience seats
+// stand in the way).
+constexpr float kAudienceDistanceShare = 0.6f, kAudienceEyeM = 1.15f, kAudienceFovDeg = 50.0f;
 
 glm::vec3 flat(glm::vec3 v) {
   v.y = 0.0f;
@@ -69,7 +71,9 @@ std::vector<CameraRig> camera_rigs(const std::vector<CameraPreset>& presets, std
   if (const CameraPreset* seen = preset_named(presets, "audience")) {
     group(ShotKind::audience, *seen);
   } else {
-    glm::vec3 at = wide->world_from_camera.position_m + kAudienceBackM * flat(wide->world_from_camera.position_m - centre);
+    glm::vec3 from_centre = wide->world_from_camera.position_m - centre;
+    from_centre.y = 0.0f;
+    glm::vec3 at = centre + kAudienceDistanceShare * from_centre;
     at.y = kAudienceEyeM;
     rigs.push_back(CameraRig{Shot{ShotKind::audience}, at, look_along(centre - at), kAudienceFovDeg * kRadPerDeg});
   }

@@ -310,6 +310,9 @@ mesen_cli_test(studio_record_unwritable EXIT2 ${MESEN} studio --seconds 1 --reco
                MATCH "--record: /nonexistent/show.mp4: cannot write the file")
 mesen_cli_test(demo_record_fps_past_the_headsets EXIT2 ${MESEN} demo --record-fps 60
                MATCH "--record-fps 60: more frames a second than --headset-rate 30")
+# The console without a display: refused by name, before the show starts.
+mesen_cli_test(studio_console_without_display EXIT2 env -u DISPLAY -u WAYLAND_DISPLAY ${MESEN} studio --seconds 1 --console
+               MATCH "--console: no window: GLFW could not start \\(X11: The DISPLAY environment variable is missing\\)")
 # The recording benchmark runs and prints its table (figures are not asserted: a benchmark).
 mesen_cli_test(record_bench_runs OK ${MESEN} record-bench --software --frames 2 --size 64x36 --out-dir ${CMAKE_CURRENT_BINARY_DIR}
                MATCH "64x36 +fast +[0-9.]+ +[0-9.]+  llvmpipe")

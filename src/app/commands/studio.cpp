@@ -43,6 +43,7 @@ struct Args {
   std::string net_impair;
   std::string mics;
   std::string show_file;
+  bool console = false;
 };
 
 // What the command line gives explicitly wins over the show file; the file over the defaults.
@@ -63,7 +64,7 @@ void run(const Args& a, const CLI::App& cmd) {
   o.seats = file.seats;
   if (file.mics && !given("--conversation") && !given("--mics")) o.mics = file.mics;
   o.virtual_clock = a.virtual_clock;
-  if (!a.program_dir.empty() || !a.record.empty() || !a.cut_list.empty()) {
+  if (!a.program_dir.empty() || !a.record.empty() || !a.cut_list.empty() || a.console) {
     ProgramOptions p;
     p.frames_dir = a.program_dir;
     p.frames_every_s = a.program_every_s;
@@ -76,6 +77,7 @@ void run(const Args& a, const CLI::App& cmd) {
     if (!a.record.empty()) p.record = RecordSpec{a.record, a.record_fps, a.crf, a.x264_preset};
     p.cut_list = a.cut_list;
     p.rules = file.director;
+    p.console = a.console;
     o.program = p;
   }
   o.states_csv = a.states_csv;
@@ -166,6 +168,9 @@ void add_studio_command(CLI::App& app) {
   cmd->add_option("--program-every", args->program_every_s, "a PNG program frame every this much show time [s]")
       ->check(cli::finite_in(0.001, 3600.0))
       ->capture_default_str();
+  cmd->add_flag("--console", args->console,
+                "the operator console: a window with the program, every camera's preview and the seats' meters (keys 1-9 "
+                "preview, Space cut, A back to the director; needs a display)");
   cmd->add_option("--cut-list", args->cut_list, "write the director's cuts to this CSV file, and as a CMX 3600 EDL beside it (.edl)");
   cmd->add_option("--quality", args->quality, "the program's quality: full or fast (default: fast on a software device)");
   cmd->add_option("--states-csv", args->states_csv,

@@ -101,6 +101,7 @@ void run_demo(const DemoOptions& o) {
                                           "--states-csv", (out / "states.csv").string(), "--progress-every", "1"};
   if (!o.program_size.empty()) studio_args.insert(studio_args.end(), {"--program-size", o.program_size});
   const std::filesystem::path record = o.no_record ? std::filesystem::path() : o.record.empty() ? out / "show.mp4" : std::filesystem::absolute(o.record);
+  if (o.console) studio_args.push_back("--console");
   if (!record.empty())
     studio_args.insert(studio_args.end(), {"--record", record.string(), "--record-fps", std::to_string(o.record_fps)});
   if (!o.quality.empty()) studio_args.insert(studio_args.end(), {"--quality", o.quality});

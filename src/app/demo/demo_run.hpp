@@ -26,6 +26,7 @@ struct DemoOptions {
   std::filesystem::path record;         // the program's MP4; empty: OUT/show.mp4
   bool no_record = false;
   int record_fps = 30;
+  bool console = false;  // the studio's operator console (a display is needed)
   std::string quality;  // full | fast; empty: each process's default
   std::uint64_t seed = 1;
   std::filesystem::path manifest;  // the simulated runtime's OpenXR manifest

@@ -15,6 +15,7 @@
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/png_file.hpp"
 #include "mesen/render/renderer.hpp"
+#include "mesen/ui/console.hpp"
 
 namespace mesen::app {
 namespace {
@@ -83,6 +84,14 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
 
   render::DeviceOptions device_options;
   if (options_.software_device) device_options.preference = render::DevicePreference::software_only;
+  if (options_.console) {
+    try {
+      device_options.instance_extensions = ui::console_instance_extensions();
+    } catch (const std::runtime_error& e) {
+      throw cli::UsageError(fmt::format("--console: {}", e.what()));
+    }
+    device_options.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  }
   device_ = std::make_unique<render::Device>(device_options);
   const PictureSize size = options_.size.value_or(device_->is_software() ? kSoftwareSize : kGpuSize);
   width_px_ = size.width_px;
@@ -113,6 +122,17 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
   target_ = std::make_unique<render::OffscreenTarget>(
       *device_, render::TargetDesc{width_px_, height_px_, render::quality_settings(quality).samples});
   readback_ = std::make_unique<render::FrameReadback>(*device_, *target_, kReadbackSlots);
+  if (options_.console) {
+    try {
+      console_ = std::make_unique<ui::Console>(*device_, ui::ConsoleOptions{});
+    } catch (const std::runtime_error& e) {
+      throw cli::UsageError(fmt::format("--console: {}", e.what()));
+    }
+    console_every_s_ = options_.console_every_s.value_or(device_->is_software() ? 0.2 : 1.0 / 30.0);
+    for (size_t k = 0; k < rigs_.size(); ++k)
+      previews_.push_back(std::make_unique<render::OffscreenTarget>(
+          *device_, render::TargetDesc{console_->preview_width_px(), console_->preview_height_px(), render::quality_settings(quality).samples}));
+  }
   pending_.reserve(kReadbackSlots + render::Renderer::frames_in_flight + 1);
 }
 
@@ -148,24 +168,28 @@ glm::vec3 Program::head_of(size_t seat) {
   return glm::vec3(instance.pose.world_from_model[3]);
 }
 
-render::View Program::view_now(double time_s) {
-  const broadcast::CameraRig& rig = broadcast::rig_of(rigs_, shot_);
+render::View Program::view_of(const broadcast::CameraRig& rig, const glm::vec3& aim) const {
   render::View view;
   view.world_from_view.position_m = rig.position_m;
-  if (rig.fixed_orientation) {
-    view.world_from_view.orientation = *rig.fixed_orientation;
-  } else {
+  view.world_from_view.orientation =
+      rig.fixed_orientation ? *rig.fixed_orientation : broadcast::aim_at_upper_third(rig.position_m, aim, rig.yfov_rad);
+  view.fov = render::symmetric_fov(rig.yfov_rad, float(width_px_) / float(height_px_));
+  return view;
+}
+
+render::View Program::view_now(double time_s) {
+  const broadcast::CameraRig& rig = broadcast::rig_of(rigs_, shot_);
+  glm::vec3 aim(0.0f);
+  if (!rig.fixed_orientation) {
     const glm::vec3 head = head_of(size_t(rig.follows_seat));
     if (framed_ != shot_) {  // a cut: the new shot starts framed
       follow_.reset(head);
       framed_ = shot_;
     }
-    const glm::vec3 aim = follow_.follow(head, std::max(0.0, time_s - last_draw_s_));
-    view.world_from_view.orientation = broadcast::aim_at_upper_third(rig.position_m, aim, rig.yfov_rad);
+    aim = follow_.follow(head, std::max(0.0, time_s - last_draw_s_));
   }
-  view.fov = render::symmetric_fov(rig.yfov_rad, float(width_px_) / float(height_px_));
   last_draw_s_ = time_s;
-  return view;
+  return view_of(rig, aim);
 }
 
 void Program::failed(const std::string& what) {
@@ -193,21 +217,82 @@ void Program::tick(double time_s, const std::vector<net::SeatState>& states, std
     video.reset();
     png.reset();
   }
-  if (video || png) draw(time_s, states, video, png);
+  // The console: a frame when it is due and the last one has been taken by the window.
+  const bool console_due = console_ && !console_->closed() && time_s + 1e-9 >= next_console_s_;
+  if (console_due) next_console_s_ = time_s + console_every_s_;
+  if (video || png || console_due) draw(time_s, states, video, png, console_due);
+  if (console_due) show_console(time_s);
   take_finished();
   last_time_s_ = time_s;
 }
 
+void Program::set_console_seats(std::vector<ui::ConsoleSeat> seats) { console_seats_ = std::move(seats); }
+
+void Program::show_console(double time_s) {
+  std::vector<ui::ConsolePreview> previews;
+  for (size_t k = 0; k < rigs_.size(); ++k) previews.push_back({previews_[k].get(), broadcast::shot_name(rigs_[k].shot)});
+  ui::ConsoleStatus status;
+  status.time_s = time_s;
+  status.seats = console_seats_;
+  status.program = broadcast::shot_name(shot_);
+  status.director_on = director_ && director_->automatic();
+  if (director_)
+    if (const std::optional<broadcast::Cut> next = director_->next(time_s)) status.director_next = broadcast::shot_name(next->shot) + " (" + next->reason + ")";
+  if (recorder_) {
+    const broadcast::Mp4Recorder::Stats s = recorder_->stats();
+    const double length_s = double(recorded_until_) / options_.record->fps;
+    status.recording = fmt::format("{}: {:02d}:{:04.1f}, {:.1f} MB", options_.record->path.filename().string(), int(length_s) / 60,
+                                   std::fmod(length_s, 60.0), double(s.bytes) / 1e6);
+  }
+  const uint64_t shown = console_->frames_shown();
+  for (const ui::ConsoleAction& action : console_->frame(*target_, previews, selected_preview_, status)) {
+    if (action.preview >= int(rigs_.size())) continue;
+    switch (action.kind) {
+      case ui::ConsoleAction::Kind::select:
+        selected_preview_ = action.preview;
+        fmt::print("console: preview {}\n", broadcast::shot_name(rigs_[size_t(action.preview)].shot));
+        break;
+      case ui::ConsoleAction::Kind::take:
+        shot_ = rigs_[size_t(action.preview)].shot;
+        if (director_) director_->take(time_s, shot_);
+        else fixed_cuts_.push_back(broadcast::Cut{time_s, shot_, "operator"});
+        fmt::print("console: t={:.2f} s: cut to {} (the operator's; the director pauses)\n", time_s, broadcast::shot_name(shot_));
+        break;
+      case ui::ConsoleAction::Kind::director_on:
+        if (director_ && !director_->automatic()) {
+          director_->resume();
+          fmt::print("console: t={:.2f} s: the director has the program again\n", time_s);
+        }
+        break;
+    }
+    std::fflush(stdout);
+  }
+  if (!console_ready_said_ && console_->frames_shown() > shown) {
+    console_ready_said_ = true;
+    fmt::print("console: showing the program and {} previews\n", rigs_.size());
+    std::fflush(stdout);
+  }
+  if (!console_->last_error().empty()) failed(console_->last_error());
+}
+
 void Program::draw(double time_s, const std::vector<net::SeatState>& states, std::optional<uint64_t> video,
-                   std::optional<uint64_t> png) {
+                   std::optional<uint64_t> png, bool with_previews) {
   const size_t first_seat = instances_.size() - seats_.size();
   for (size_t k = 0; k < states.size() && k < seats_.size(); ++k) seats_[k].pose(states[k], time_s, instances_[first_seat + k].pose);
-  const render::View view = view_now(time_s);
   if (!renderer_->set_avatars(instances_)) return failed(renderer_->last_error());
-  const render::ViewTarget target{view, target_.get()};
+  // The program, and with the console every camera's preview, from the one prepared world.
+  views_.clear();
+  views_.push_back(render::ViewTarget{view_now(time_s), target_.get()});
+  if (with_previews)
+    for (size_t k = 0; k < rigs_.size(); ++k)
+      views_.push_back(render::ViewTarget{
+          view_of(rigs_[k], rigs_[k].fixed_orientation ? glm::vec3(0.0f) : head_of(size_t(rigs_[k].follows_seat))), previews_[k].get()});
   render::FrameReadback* const readbacks[] = {readback_.get()};
-  if (renderer_->render({&target, 1}, readbacks) != VK_SUCCESS) return failed(renderer_->last_error());
-  if (pending_.size() < pending_.capacity()) pending_.push_back(Pending{renderer_->submitted_frame(), video, png});
+  const bool read_back = video || png;
+  if (renderer_->render(views_, read_back ? std::span<render::FrameReadback* const>(readbacks) : std::span<render::FrameReadback* const>()) !=
+      VK_SUCCESS)
+    return failed(renderer_->last_error());
+  if (read_back && pending_.size() < pending_.capacity()) pending_.push_back(Pending{renderer_->submitted_frame(), video, png});
   // On the virtual clock every frame goes in: wait for this one now (the show waits anyway).
   if (!options_.real_clock && renderer_->finish() != VK_SUCCESS) failed(renderer_->last_error());
 }

@@ -19,19 +19,23 @@
 #include "mesen/broadcast/director.hpp"
 #include "mesen/net/messages.hpp"
 #include "mesen/render/quality.hpp"
+#include "mesen/render/renderer.hpp"
 #include "showlive/remote_seat.hpp"
 #include "showrender/render_args.hpp"
 #include "showrender/show_scene.hpp"
 
 namespace mesen::render {
 class Device;
-class Renderer;
 class OffscreenTarget;
 class FrameReadback;
 }  // namespace mesen::render
 namespace mesen::broadcast {
 class Mp4Recorder;
 }
+namespace mesen::ui {
+class Console;
+struct ConsoleSeat;
+}  // namespace mesen::ui
 
 namespace mesen::app {
 
@@ -53,6 +57,10 @@ struct ProgramOptions {
   broadcast::DirectorRules rules;
   bool real_clock = false;  // the encoder is never waited for: a frame it cannot take is dropped
   bool software_device = false;  // lavapipe even where a GPU is found (benchmarks)
+  bool console = false;          // the operator console's window (a display is needed)
+  // A console frame at most this often of show time; none: 1/30 s on a GPU, 1/5 s on a
+  // software device (lavapipe takes about 0.2 s for the program and seven previews).
+  std::optional<double> console_every_s;
 };
 
 class Program {
@@ -68,6 +76,9 @@ class Program {
   // a recorded frame or a PNG is due the program is drawn from the seats' states. Never throws:
   // a failure is counted and said once (last_error()), and the show goes on.
   void tick(double time_s, const std::vector<net::SeatState>& states, std::span<const bool> speaking);
+  // With the console: what its seat panels show, for the next console frame.
+  bool has_console() const { return console_ != nullptr; }
+  void set_console_seats(std::vector<ui::ConsoleSeat> seats);
   // The studio's mixed mics, following what came before (the recording's sound).
   void add_audio(std::span<const float> mono);
   // Takes the frames still on the GPU, closes the recording (playable) and writes the cut list.
@@ -88,8 +99,10 @@ class Program {
     std::optional<uint64_t> video_index, png_index;
   };
   void draw(double time_s, const std::vector<net::SeatState>& states, std::optional<uint64_t> video_index,
-            std::optional<uint64_t> png_index);
+            std::optional<uint64_t> png_index, bool with_previews);
   void take_finished();
+  void show_console(double time_s);
+  render::View view_of(const broadcast::CameraRig& rig, const glm::vec3& aim) const;
   void failed(const std::string& what);
   glm::vec3 head_of(size_t seat);
   render::View view_now(double time_s);
@@ -111,9 +124,16 @@ class Program {
   std::optional<broadcast::Shot> framed_;  // the shot follow_ frames
   double last_time_s_ = 0.0, last_draw_s_ = 0.0;
   std::vector<broadcast::Cut> fixed_cuts_;  // a fixed camera's one shot
+  std::unique_ptr<ui::Console> console_;
+  std::vector<std::unique_ptr<render::OffscreenTarget>> previews_;  // one per rig, the console's
+  std::vector<ui::ConsoleSeat> console_seats_;
+  int selected_preview_ = -1;
+  double next_console_s_ = 0.0, console_every_s_ = 0.2;
+  bool console_ready_said_ = false;
   avatar::EvaluatedPose evaluated_;
   avatar::PoseScratch scratch_;
   std::vector<Pending> pending_;
+  std::vector<render::ViewTarget> views_;
   double next_png_s_ = 0.0;
   uint64_t next_video_ = 0, pngs_ = 0, failures_ = 0;
   uint64_t gpu_behind_ = 0;

@@ -14,6 +14,7 @@
 #include "cli/usage_error.hpp"
 #include "gazesim/statistics.hpp"
 #include "mesen/net/enet_transport.hpp"
+#include "mesen/ui/console.hpp"
 #include "showlive/conversation_feed.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
@@ -169,6 +170,25 @@ void StudioShow::tick(double t_s) {
                                   driver.voice()[size_t(k)].speaking ? 1 : 0, target_name(g.target), g.head_yaw_deg,
                                   g.left_eye.yaw_deg);
     }
+  }
+  if (program && program->has_console()) {
+    std::vector<ui::ConsoleSeat> panels;
+    for (int k = 0; k < seat_count(); ++k) {
+      ui::ConsoleSeat panel;
+      panel.name = fmt::format("{} ({})", seat_letter(k), seat_name(k));
+      if (feed->started()) {
+        const show::ConversationDriver& driver = feed->driver();
+        const speech::VoiceFrame& voice = driver.voice()[size_t(k)];
+        panel.level_dbfs = float(voice.level_dbfs);
+        panel.noise_floor_dbfs = float(voice.noise_floor_dbfs);
+        panel.speaking = voice.speaking;
+        panel.state = gaze::speech_state_name(driver.state(k));
+        panel.target = target_name(driver.gaze()[size_t(k)].target);
+      }
+      panel.connection = seen[size_t(k)] ? fmt::format("joined by '{}'", session.performer_in_seat(k)) : "nobody joined: seated, from the audio";
+      panels.push_back(std::move(panel));
+    }
+    program->set_console_seats(std::move(panels));
   }
   if (program) {
     const uint64_t failures = program->failures();

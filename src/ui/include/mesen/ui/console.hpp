@@ -1,0 +1,90 @@
+// The operator console: a window (GLFW) on the studio's own Vulkan device showing the program
+// large and a preview of every camera, drawn from the same prepared world, with Dear ImGui's
+// panels over them: per seat the mic's level against its noise floor, the speaking flag, the
+// speech state, the gaze target and the connection; the director's state and its next choice;
+// the recording's length and size. Keys: 1-9 or a click on a preview select it, Space cuts it to
+// program (the director pauses), A hands the program back to the director.
+//
+// The pictures are blitted into the window's image (sRGB to sRGB, scaled) and ImGui draws over
+// them, so the packaged 1.86 Vulkan backend needs no texture of ours.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mesen::render {
+class Device;
+class OffscreenTarget;
+}  // namespace mesen::render
+
+namespace mesen::ui {
+
+struct ConsoleSeat {
+  std::string name;  // "a (Host)"
+  float level_dbfs = -120.0f, noise_floor_dbfs = -120.0f;
+  bool speaking = false;
+  std::string state, target, connection;
+};
+
+struct ConsoleStatus {
+  double time_s = 0.0;
+  std::vector<ConsoleSeat> seats;
+  std::string program;        // the camera on program
+  bool director_on = true;
+  std::string director_next;  // what it would take now ("" for nothing)
+  std::string recording;      // "show.mp4: 00:01:23, 12.3 MB"; empty: not recording
+};
+
+struct ConsolePreview {
+  const render::OffscreenTarget* target = nullptr;
+  std::string name;  // "closeup-a"
+};
+
+struct ConsoleAction {
+  enum class Kind { select, take, director_on } kind = Kind::select;
+  int preview = -1;  // select and take
+};
+
+struct ConsoleOptions {
+  uint32_t width_px = 1280, height_px = 800;
+  std::string title = "mesen console";
+};
+
+// What the window needs of the Vulkan instance (GLFW's surface extensions). Throws
+// std::runtime_error saying why there is no window (no display: DISPLAY unset, GLFW's words).
+std::vector<std::string> console_instance_extensions();
+
+class Console {
+ public:
+  // Setup: the window, its surface and swapchain on the device's queue, ImGui. Throws
+  // std::runtime_error naming what failed. The device was made with console_instance_extensions()
+  // and VK_KHR_swapchain.
+  Console(render::Device& device, ConsoleOptions options);
+  ~Console();
+  Console(const Console&) = delete;
+  Console& operator=(const Console&) = delete;
+
+  // The size the program and the previews are best drawn at for this window.
+  uint32_t program_width_px() const;
+  uint32_t program_height_px() const;
+  uint32_t preview_width_px() const;
+  uint32_t preview_height_px() const;
+
+  // One frame: input polled, the program and previews (rendered and submitted before, on the same
+  // queue) shown, the panels over them, presented. Never throws, never waits past ~100 ms for the
+  // window: a frame the window cannot take is skipped. The operator's actions since the last frame.
+  std::vector<ConsoleAction> frame(const render::OffscreenTarget& program, std::span<const ConsolePreview> previews,
+                                   int selected_preview, const ConsoleStatus& status);
+  bool closed() const;          // the operator closed the window
+  uint64_t frames_shown() const;
+  const std::string& last_error() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mesen::ui

@@ -1,0 +1,215 @@
+// The operator console under Xvfb on lavapipe (label e2e): `mesen studio --console` on a display
+// of its own, a screenshot taken through X shows the program (the set and both avatars) and seven
+// previews that differ from one another; the keys 4 and Space, pressed through XTEST, cut the
+// close-up of seat a to program, and the program then shows what that preview showed.
+#include <gtest/gtest.h>
+
+#include "mesen/render/png_file.hpp"
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mesen/render/png_file.hpp"
+
+extern char** environ;
+
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 800;
+// The console's layout for 1280×800 (src/ui/console.cpp, Layout): the program at (8, 8), 828×465;
+// seven previews of 173×97 from (8, 481), 8 px apart.
+constexpr int kGap = 8, kProgramW = 828, kProgramH = 465, kPreviewsY = 481, kPreviewW = 173, kPreviewH = 97, kPreviews = 7;
+
+using Clock = std::chrono::steady_clock;
+
+pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env_extra, const std::string& log) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
+  for (const std::string& e : env_extra) env_strings.push_back(e);
+  std::vector<char*> envp;
+  for (std::string& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  pid_t pid = -1;
+  const int r = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&files);
+  return r == 0 ? pid : -1;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Polls until `done` or the time runs out (the console draws a frame every 0.2 s on lavapipe).
+template <typename F>
+bool wait_for(F done, double seconds) {
+  const auto until = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < until) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling, not waiting for a guess
+  }
+  return done();
+}
+
+struct Screen {
+  std::vector<std::array<uint8_t, 3>> rgb;  // kWidth × kHeight
+  const std::array<uint8_t, 3>& at(int x, int y) const { return rgb[size_t(y) * kWidth + size_t(x)]; }
+};
+
+Screen screenshot(Display* display) {
+  XImage* image = XGetImage(display, DefaultRootWindow(display), 0, 0, kWidth, kHeight, AllPlanes, ZPixmap);
+  Screen s;
+  s.rgb.resize(size_t(kWidth) * kHeight);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const unsigned long p = XGetPixel(image, x, y);
+      s.rgb[size_t(y) * kWidth + size_t(x)] = {uint8_t((p >> 16) & 0xff), uint8_t((p >> 8) & 0xff), uint8_t(p & 0xff)};
+    }
+  XDestroyImage(image);
+  return s;
+}
+
+// A region averaged down to 16 × 9 cells (so pictures of different sizes compare).
+std::vector<double> cells(const Screen& s, int x0, int y0, int w, int h) {
+  std::vector<double> out(16 * 9 * 3, 0.0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t cell = size_t(y * 9 / h) * 16 + size_t(x * 16 / w);
+      for (int c = 0; c < 3; ++c) out[cell * 3 + size_t(c)] += s.at(x0 + x, y0 + y)[size_t(c)];
+    }
+  const double per_cell = double(w) * h / (16.0 * 9.0);
+  for (double& v : out) v /= per_cell;
+  return out;
+}
+double difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) d += std::abs(a[i] - b[i]);
+  return d / double(a.size());
+}
+std::vector<double> program_cells(const Screen& s) { return cells(s, kGap, kGap, kProgramW, kProgramH); }
+std::vector<double> preview_cells(const Screen& s, int i) {
+  return cells(s, kGap + i * (kPreviewW + kGap), kPreviewsY, kPreviewW, kPreviewH);
+}
+
+// The guest's yellow hoodie and the host's navy suit (as the demo's tests find them).
+double share(const Screen& s, int x0, int y0, int w, int h, bool (*is_it)(const std::array<uint8_t, 3>&)) {
+  int n = 0;
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x) n += is_it(s.at(x, y)) ? 1 : 0;
+  return double(n) / (double(w) * h);
+}
+bool hoodie(const std::array<uint8_t, 3>& p) { return p[0] > 180 && p[1] > 100 && p[1] < 200 && p[2] < 90 && p[0] - p[1] > 30; }
+bool suit(const std::array<uint8_t, 3>& p) { return p[0] < 64 && p[1] >= 32 && p[1] < 72 && p[2] >= 80 && p[2] < 130; }
+
+void press(Display* display, KeySym key) {
+  const KeyCode code = XKeysymToKeycode(display, key);
+  XTestFakeKeyEvent(display, code, True, 0);
+  XTestFakeKeyEvent(display, code, False, 0);
+  XFlush(display);
+}
+
+TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
+  const std::string display_name = ":" + std::to_string(90 + getpid() % 100);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mesen_console_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const pid_t xvfb = spawn({XVFB, display_name, "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, {}, (dir / "xvfb.log").string());
+  ASSERT_GT(xvfb, 0);
+  Display* display = nullptr;
+  wait_for([&] { return (display = XOpenDisplay(display_name.c_str())) != nullptr; }, 15.0);
+  ASSERT_NE(display, nullptr) << "Xvfb did not start: " << read_file((dir / "xvfb.log").string());
+
+  const std::string log = (dir / "studio.log").string();
+  const pid_t studio = spawn({MESEN_EXE, "studio", "--listen", "127.0.0.1:0", "--seconds", "120", "--console", "--rate", "30"},
+                             {"DISPLAY=" + display_name}, log);
+  ASSERT_GT(studio, 0);
+  const auto cleanup = [&] {
+    kill(studio, SIGTERM);
+    int status = 0;
+    waitpid(studio, &status, 0);
+    XCloseDisplay(display);
+    kill(xvfb, SIGTERM);
+    waitpid(xvfb, &status, 0);
+  };
+  if (!wait_for([&] { return read_file(log).find("console: showing the program") != std::string::npos; }, 60.0)) {
+    cleanup();
+    FAIL() << "the console never showed a frame: " << read_file(log);
+  }
+  // The first frames have the program and every preview drawn once they have all come back.
+  Screen before;
+  wait_for([&] {
+    before = screenshot(display);
+    return share(before, kGap, kGap, kProgramW, kProgramH, hoodie) > 0.005;
+  }, 20.0);
+
+  // The program (the director's first shot, the two-shot) shows both performers.
+  const double guest = share(before, kGap, kGap, kProgramW, kProgramH, hoodie), host = share(before, kGap, kGap, kProgramW, kProgramH, suit);
+  std::printf("program: the guest's hoodie on %.1f%%, the host's suit on %.1f%% of it\n", 100 * guest, 100 * host);
+  EXPECT_GT(guest, 0.005);
+  EXPECT_GT(host, 0.005);
+  // Seven previews, each unlike the others.
+  double least = 1e9;
+  for (int i = 0; i < kPreviews; ++i)
+    for (int j = i + 1; j < kPreviews; ++j) least = std::min(least, difference(preview_cells(before, i), preview_cells(before, j)));
+  std::printf("the two most alike previews differ by %.1f (of 255) on average\n", least);
+  EXPECT_GT(least, 3.0);
+
+  // 4 previews closeup-a, Space cuts it: the program turns into what that preview shows.
+  XTestFakeMotionEvent(display, -1, 400, 300, 0);
+  press(display, XK_4);
+  press(display, XK_space);
+  const bool said = wait_for([&] { return read_file(log).find("cut to closeup-a (the operator's") != std::string::npos; }, 20.0);
+  Screen after;
+  const bool changed = wait_for([&] {
+    after = screenshot(display);
+    return difference(program_cells(after), program_cells(before)) > 10.0;
+  }, 20.0);
+  cleanup();
+  // Kept for a look (the README's picture of the console comes from here).
+  mesen::render::RgbaImage picture{kWidth, kHeight, std::vector<uint8_t>(size_t(kWidth) * kHeight * 4, 255)};
+  for (size_t i = 0; i < after.rgb.size(); ++i)
+    for (size_t c = 0; c < 3; ++c) picture.rgba[i * 4 + c] = after.rgb[i][c];
+  mesen::render::write_png((dir / "console.png").string(), picture);
+  std::printf("the console's screenshot: %s\n", (dir / "console.png").c_str());
+  ASSERT_TRUE(said) << read_file(log);
+  ASSERT_TRUE(changed) << "the program did not change after the cut";
+  const std::vector<double> program = program_cells(after);
+  int nearest = -1;
+  double nearest_difference = 1e9;
+  for (int i = 0; i < kPreviews; ++i) {
+    const double d = difference(program, preview_cells(after, i));
+    if (d < nearest_difference) {
+      nearest_difference = d;
+      nearest = i;
+    }
+  }
+  std::printf("after 4 and Space the program is most like preview %d (difference %.1f)\n", nearest + 1, nearest_difference);
+  EXPECT_EQ(nearest, 3);  // closeup-a, the fourth camera
+}
+
+}  // namespace
