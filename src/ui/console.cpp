@@ -15,26 +15,13 @@
 #include "mesen/render/device.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
+#include "console_panels.hpp"
 
 namespace mesen::ui {
 namespace {
 
 constexpr uint64_t kWaitNs = 100'000'000;  // the longest a frame waits for the window (100 ms)
 constexpr int kFramesInFlight = 2;
-constexpr float kGap = 8.0f;
-
-// The layout of a console of w × h: the program top left at 16:9, a panel beside it, a row of
-// previews under them, the seats' panels at the bottom.
-struct Layout {
-  float w, h;
-  float program_w() const { return std::floor((w - 3 * kGap) * 0.66f); }
-  float program_h() const { return std::floor(program_w() * 9.0f / 16.0f); }
-  float side_x() const { return 2 * kGap + program_w(); }
-  float previews_y() const { return 2 * kGap + program_h(); }
-  float preview_w(int count) const { return std::floor((w - kGap * float(count + 1)) / float(std::max(count, 1))); }
-  float preview_h(int count) const { return std::floor(preview_w(count) * 9.0f / 16.0f); }
-};
-
 float linear_of_srgb(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 void check_imgui_vk(VkResult result) {
@@ -369,98 +356,6 @@ void image_barrier(VkCommandBuffer cb, VkImage image, VkImageLayout from, VkImag
   dependency.imageMemoryBarrierCount = 1;
   dependency.pImageMemoryBarriers = &barrier;
   vkCmdPipelineBarrier2(cb, &dependency);
-}
-
-// The panels: where they go and what they say; the operator's keys and clicks as actions.
-void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews, int selected, const ConsoleStatus& status,
-                 std::span<const int> keys, std::vector<ConsoleAction>& actions) {
-  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
-  ImDrawList* over = ImGui::GetForegroundDrawList();
-  const ImU32 red = IM_COL32(230, 40, 40, 255), green = IM_COL32(40, 200, 60, 255), white = IM_COL32(255, 255, 255, 255);
-  // The program, framed red as a switcher's tally.
-  over->AddRect(ImVec2(kGap - 2, kGap - 2), ImVec2(kGap + layout.program_w() + 2, kGap + layout.program_h() + 2), red, 0.0f, 0, 3.0f);
-  const auto label = [&](ImVec2 at, const std::string& text) {  // light text on a dark band, over any picture
-    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-    over->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + size.x + 3, at.y + size.y + 1), IM_COL32(0, 0, 0, 170));
-    over->AddText(at, white, text.c_str());
-  };
-  label(ImVec2(kGap + 6, kGap + 4), "PROGRAM  " + status.program);
-  const int count = int(previews.size());
-  const float pw = layout.preview_w(count), ph = layout.preview_h(count), py = layout.previews_y();
-  for (int i = 0; i < count; ++i) {
-    const float px = kGap + float(i) * (pw + kGap);
-    const bool on_program = previews[size_t(i)].name == status.program;
-    over->AddRect(ImVec2(px - 2, py - 2), ImVec2(px + pw + 2, py + ph + 2), on_program ? red : i == selected ? green : IM_COL32(90, 90, 90, 255),
-                  0.0f, 0, i == selected || on_program ? 3.0f : 1.0f);
-    label(ImVec2(px + 4, py + 2), std::to_string(i + 1) + " " + previews[size_t(i)].name);
-  }
-  // Clicks on previews select them.
-  ImGui::SetNextWindowPos(ImVec2(0, py));
-  ImGui::SetNextWindowSize(ImVec2(layout.w, ph));
-  ImGui::SetNextWindowBgAlpha(0.0f);
-  ImGui::Begin("previews", nullptr, fixed | ImGuiWindowFlags_NoBackground);
-  for (int i = 0; i < count; ++i) {
-    ImGui::SetCursorScreenPos(ImVec2(kGap + float(i) * (pw + kGap), py));
-    ImGui::PushID(i);
-    if (ImGui::InvisibleButton("preview", ImVec2(pw, ph))) actions.push_back({ConsoleAction::Kind::select, i});
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) actions.push_back({ConsoleAction::Kind::take, i});
-    ImGui::PopID();
-  }
-  ImGui::End();
-
-  // Beside the program: the director, the recording, the keys.
-  ImGui::SetNextWindowPos(ImVec2(layout.side_x(), kGap));
-  ImGui::SetNextWindowSize(ImVec2(layout.w - layout.side_x() - kGap, layout.program_h()));
-  ImGui::Begin("show", nullptr, fixed);
-  ImGui::Text("show time %02d:%05.2f", int(status.time_s) / 60, std::fmod(status.time_s, 60.0));
-  ImGui::Separator();
-  ImGui::Text("program: %s", status.program.c_str());
-  ImGui::Text("director: %s", status.director_on ? "on" : "paused (the operator's cut)");
-  ImGui::Text("it would take: %s", status.director_next.empty() ? "(stays)" : status.director_next.c_str());
-  ImGui::Text("preview: %s", selected >= 0 && selected < count ? previews[size_t(selected)].name.c_str() : "-");
-  ImGui::Separator();
-  ImGui::Text("recording: %s", status.recording.empty() ? "off" : status.recording.c_str());
-  ImGui::Separator();
-  ImGui::TextUnformatted("keys: 1-9 (or a click) preview a camera");
-  ImGui::TextUnformatted("      Space cut the preview to program");
-  ImGui::TextUnformatted("      A hand the program back to the director");
-  ImGui::TextUnformatted("      a double click cuts that camera at once");
-  ImGui::End();
-
-  // The seats, side by side under the previews.
-  const float seats_y = py + ph + kGap;
-  const int seats = int(status.seats.size());
-  const float sw = (layout.w - kGap * float(seats + 1)) / float(std::max(seats, 1));
-  for (int k = 0; k < seats; ++k) {
-    const ConsoleSeat& seat = status.seats[size_t(k)];
-    ImGui::SetNextWindowPos(ImVec2(kGap + float(k) * (sw + kGap), seats_y));
-    ImGui::SetNextWindowSize(ImVec2(sw, layout.h - seats_y - kGap));
-    ImGui::Begin(("seat " + std::to_string(k)).c_str(), nullptr, fixed);
-    ImGui::Text("seat %s", seat.name.c_str());
-    // The level from -80 to 0 dBFS, the noise floor marked.
-    const float fill = std::clamp((seat.level_dbfs + 80.0f) / 80.0f, 0.0f, 1.0f);
-    ImGui::ProgressBar(fill, ImVec2(-1, 0), (std::to_string(int(std::lround(seat.level_dbfs))) + " dBFS").c_str());
-    const ImVec2 bar_min = ImGui::GetItemRectMin(), bar_max = ImGui::GetItemRectMax();
-    const float floor_x = bar_min.x + (bar_max.x - bar_min.x) * std::clamp((seat.noise_floor_dbfs + 80.0f) / 80.0f, 0.0f, 1.0f);
-    ImGui::GetWindowDrawList()->AddLine(ImVec2(floor_x, bar_min.y), ImVec2(floor_x, bar_max.y), IM_COL32(255, 200, 0, 255), 2.0f);
-    ImGui::TextColored(seat.speaking ? ImVec4(0.1f, 0.8f, 0.1f, 1) : ImVec4(0.4f, 0.4f, 0.4f, 1), seat.speaking ? "SPEAKING" : "silent");
-    ImGui::Text("state: %s", seat.state.c_str());
-    ImGui::Text("looks at: %s", seat.target.c_str());
-    ImGui::Text("%s", seat.connection.c_str());
-    ImGui::End();
-  }
-
-  // The keys in the order pressed: "4, Space" previews the fourth camera, then cuts to it.
-  for (const int key : keys) {
-    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && key - GLFW_KEY_1 < count) {
-      selected = key - GLFW_KEY_1;
-      actions.push_back({ConsoleAction::Kind::select, selected});
-    } else if (key == GLFW_KEY_SPACE && selected >= 0) {
-      actions.push_back({ConsoleAction::Kind::take, selected});
-    } else if (key == GLFW_KEY_A) {
-      actions.push_back({ConsoleAction::Kind::director_on});
-    }
-  }
 }
 
 }  // namespace
