@@ -94,6 +94,43 @@ TEST(Mp4Recorder, WritesH264AndAacThatReadBackFrameForFrame) {
   EXPECT_NEAR(probed.audio_time_s(loudest) - start_s, 1.5, 1.0 / kFps);
 }
 
+TEST(Mp4Recorder, PictureAndSoundStayTogetherOverTenMinutes) {
+  // Ten minutes and a second at 30 fps: the picture turns white and a click sounds at 1 s and at
+  // 600 s; both come back where they were put against each other, to within a video frame.
+  RecordingOptions o = small(scratch("ten_minutes.mp4"));
+  o.width_px = 32;
+  o.height_px = 18;
+  o.preset = "ultrafast";
+  Mp4Recorder recorder(o);
+  const std::vector<uint8_t> black(32 * 18 * 4, 0), white(32 * 18 * 4, 255);
+  std::vector<float> hop(kRate / kFps);
+  const auto marked = [](long frame) { return frame == 30 || frame == 600 * 30; };
+  for (long k = 0; k < 601 * kFps; ++k) {
+    ASSERT_TRUE(recorder.add_video(marked(k) ? white : black, uint64_t(k)));
+    for (size_t i = 0; i < hop.size(); ++i) hop[i] = marked(k) && i < 48 ? 0.9f : 0.0f;
+    recorder.add_audio(hop);
+  }
+  ASSERT_EQ(recorder.finish(), "");
+  const testing::Probed probed = testing::probe_mp4(o.path.string());
+  ASSERT_EQ(probed.frames.size(), size_t(601 * kFps));
+  EXPECT_NEAR(probed.audio_duration_s(), 601.0, 1.0 / kFps);
+  std::vector<double> flashes, clicks;
+  for (const testing::ProbedFrame& f : probed.frames)
+    if (f.thumb_rgb[0] > 128) flashes.push_back(f.time_s);
+  for (size_t i = 1; i < probed.audio.size(); ++i)
+    if (std::abs(probed.audio[i]) > 0.3f && std::abs(probed.audio[i - 1]) <= 0.3f &&
+        (clicks.empty() || probed.audio_time_s(i) - clicks.back() > 1.0))
+      clicks.push_back(probed.audio_time_s(i));
+  ASSERT_EQ(flashes.size(), 2u);
+  ASSERT_EQ(clicks.size(), 2u);
+  for (size_t m = 0; m < 2; ++m) {
+    std::printf("mark %zu: picture at %.4f s, sound at %.4f s\n", m, flashes[m], clicks[m]);
+    EXPECT_NEAR(clicks[m], flashes[m], 1.0 / kFps);
+  }
+  EXPECT_NEAR(flashes[1] - flashes[0], 599.0, 1e-3);
+  EXPECT_NEAR(clicks[1] - clicks[0], 599.0, 1.0 / kRate * 48);
+}
+
 TEST(Mp4Recorder, AFileCutOffBeforeTheEndStillPlaysUpToItsLastFragment) {
   const std::filesystem::path path = scratch("cut_off.mp4");
   {
