@@ -11,6 +11,7 @@
 #include <X11/extensions/XTest.h>
 #include <X11/keysym.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -135,11 +136,26 @@ void press(Display* display, KeySym key) {
 }
 
 TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
-  const std::string display_name = ":" + std::to_string(90 + getpid() % 100);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mesen_console_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const pid_t xvfb = spawn({XVFB, display_name, "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, {}, (dir / "xvfb.log").string());
+  // Xvfb picks a free display and writes its number to the pipe (-displayfd).
+  int number_pipe[2];
+  ASSERT_EQ(pipe(number_pipe), 0);
+  const pid_t xvfb = spawn({XVFB, "-displayfd", std::to_string(number_pipe[1]), "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
+                           {}, (dir / "xvfb.log").string());
+  close(number_pipe[1]);
   ASSERT_GT(xvfb, 0);
+  std::string number;
+  pollfd readable{number_pipe[0], POLLIN, 0};
+  while (number.find('\n') == std::string::npos && poll(&readable, 1, 15000) > 0) {
+    char c[16];
+    const ssize_t n = read(number_pipe[0], c, sizeof c);
+    if (n <= 0) break;
+    number.append(c, size_t(n));
+  }
+  close(number_pipe[0]);
+  ASSERT_NE(number.find('\n'), std::string::npos) << "Xvfb said no display: " << read_file((dir / "xvfb.log").string());
+  const std::string display_name = ":" + number.substr(0, number.find('\n'));
   Display* display = nullptr;
   wait_for([&] { return (display = XOpenDisplay(display_name.c_str())) != nullptr; }, 15.0);
   ASSERT_NE(display, nullptr) << "Xvfb did not start: " << read_file((dir / "xvfb.log").string());
