@@ -83,6 +83,12 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
     ImGui::Text("state: %s", seat.state.c_str());
     ImGui::Text("looks at: %s", seat.target.c_str());
     ImGui::Text("%s", seat.connection.c_str());
+    // The personality, live: from the seat's next gaze shift on.
+    float alpha = seat.alpha, beta = seat.beta, sigma = seat.sigma;
+    bool edited = ImGui::SliderFloat("alpha (eye share)", &alpha, 0.0f, 1.5f, "%.2f");
+    edited = ImGui::SliderFloat("beta (head gain)", &beta, 0.0f, 1.5f, "%.2f") || edited;
+    edited = ImGui::SliderFloat("sigma (spread)", &sigma, 0.0f, 0.5f, "%.2f") || edited;
+    if (edited) actions.push_back({ConsoleAction::Kind::personality, -1, k, alpha, beta, sigma});
     ImGui::End();
   }
 

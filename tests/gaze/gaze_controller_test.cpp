@@ -109,6 +109,29 @@ TEST(GazeController, PaperSplitsEveryFrameExactlyAsTheTable) {
   }
 }
 
+TEST(GazeController, APersonalityEditedLiveTakesEffectFromTheNextShift) {
+  // The operator's console changes α and β mid-show: the shift under way keeps the old split,
+  // every shift after it has the new one.
+  const Personality before{1.0, 1.0}, edited{0.3, 0.5};
+  GazeController c(preset_paper(), before, 7);
+  Scene s = skewed_scene();
+  record(c, s, 2700, kDt, cycle_states);
+  c.set_personality(edited);
+  EXPECT_EQ(c.personality().alpha, 0.3);
+  const std::vector<Frame> after = record(c, s, 2700, kDt, cycle_states);
+  bool shifted = false;
+  int old_frames = 0, new_frames = 0;
+  for (const Frame& f : after) {
+    shifted = shifted || f.out.shift_started;
+    const Personality& who = shifted ? edited : before;
+    const HeadEyeSplit e = split_gaze(f.out.target_yaw_deg, f.out.target_pitch_deg, who.alpha, who.beta);
+    ASSERT_NEAR(f.out.head_yaw_deg, e.head_yaw_deg, 1e-9) << f.t_s;
+    ASSERT_NEAR(f.out.left_eye.yaw_deg, e.eye_yaw_deg, 1e-9) << f.t_s;
+    ++(shifted ? new_frames : old_frames);
+  }
+  EXPECT_GT(new_frames, 1000);
+}
+
 TEST(GazeController, FaceAndUpperBodyDirectionsFollowTheGeometry) {
   GazeController c(preset_paper(), Personality{}, 8);
   Scene s = skewed_scene();

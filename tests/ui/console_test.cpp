@@ -1,7 +1,8 @@
 // The operator console under Xvfb on lavapipe (label e2e): `mesen studio --console` on a display
 // of its own, a screenshot taken through X shows the program (the set and both avatars) and seven
 // previews that differ from one another; the keys 4 and Space, pressed through XTEST, cut the
-// close-up of seat a to program, and the program then shows what that preview showed.
+// close-up of seat a to program, and the program then shows what that preview showed; a click on
+// seat a's alpha slider changes its alpha in the studio.
 #include <gtest/gtest.h>
 
 #include "mesen/render/png_file.hpp"
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -205,7 +207,21 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
     after = screenshot(display);
     return difference(program_cells(after), program_cells(before)) > 10.0;
   }, 20.0);
+  // A click a fifth of the way along seat a's alpha slider (x 16 … 424 for 0 … 1.5, at y 712)
+  // sets its alpha near 0.3 from its next gaze shift on.
+  XTestFakeMotionEvent(display, -1, 16 + 408 / 5, 712, 0);
+  XTestFakeButtonEvent(display, 1, True, 0);
+  XTestFakeButtonEvent(display, 1, False, 0);
+  XFlush(display);
+  std::smatch edit;
+  const bool edited = wait_for([&] {
+    const std::string text = read_file(log);
+    return std::regex_search(text, edit, std::regex("console: seat a: alpha ([0-9.]+), beta 1.00, sigma 0.00 from its next gaze shift"));
+  }, 20.0);
   cleanup();
+  ASSERT_TRUE(edited) << read_file(log);
+  std::printf("a click on seat a's alpha slider set it to %s\n", edit[1].str().c_str());
+  EXPECT_NEAR(std::stod(edit[1]), 0.3, 0.06);
   // Kept for a look (the README's picture of the console comes from here).
   mesen::render::RgbaImage picture{kWidth, kHeight, std::vector<uint8_t>(size_t(kWidth) * kHeight * 4, 255)};
   for (size_t i = 0; i < after.rgb.size(); ++i)

@@ -32,6 +32,7 @@ class ConversationFeed {
   void advance_to(double time_s);
   double length_s() const { return clip_.length_s(); }
   const show::ConversationDriver& driver() const { return driver_; }
+  void set_personality(int seat, const gaze::Personality& personality) { driver_.set_personality(seat, personality); }
   bool started() const { return hops_ > 0; }  // before the first hop nobody has looked or spoken
 
  private:

@@ -226,6 +226,12 @@ void Program::tick(double time_s, const std::vector<net::SeatState>& states, std
   last_time_s_ = time_s;
 }
 
+std::vector<Program::PersonalityEdit> Program::take_personality_edits() {
+  std::vector<PersonalityEdit> edits;
+  edits.swap(edits_);
+  return edits;
+}
+
 void Program::set_console_seats(std::vector<ui::ConsoleSeat> seats) { console_seats_ = std::move(seats); }
 
 void Program::show_console(double time_s) {
@@ -257,6 +263,9 @@ void Program::show_console(double time_s) {
         if (director_) director_->take(time_s, shot_);
         else fixed_cuts_.push_back(broadcast::Cut{time_s, shot_, "operator"});
         fmt::print("console: t={:.2f} s: cut to {} (the operator's; the director pauses)\n", time_s, broadcast::shot_name(shot_));
+        break;
+      case ui::ConsoleAction::Kind::personality:
+        edits_.push_back(PersonalityEdit{action.seat, action.alpha, action.beta, action.sigma});
         break;
       case ui::ConsoleAction::Kind::director_on:
         if (director_ && !director_->automatic()) {

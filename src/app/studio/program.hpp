@@ -79,6 +79,12 @@ class Program {
   // With the console: what its seat panels show, for the next console frame.
   bool has_console() const { return console_ != nullptr; }
   void set_console_seats(std::vector<ui::ConsoleSeat> seats);
+  // The operator's edits of a seat's α, β, σ since the last call.
+  struct PersonalityEdit {
+    int seat;
+    double alpha, beta, sigma;
+  };
+  std::vector<PersonalityEdit> take_personality_edits();
   // The studio's mixed mics, following what came before (the recording's sound).
   void add_audio(std::span<const float> mono);
   // Takes the frames still on the GPU, closes the recording (playable) and writes the cut list.
@@ -127,6 +133,7 @@ class Program {
   std::unique_ptr<ui::Console> console_;
   std::vector<std::unique_ptr<render::OffscreenTarget>> previews_;  // one per rig, the console's
   std::vector<ui::ConsoleSeat> console_seats_;
+  std::vector<PersonalityEdit> edits_;
   int selected_preview_ = -1;
   double next_console_s_ = 0.0, console_every_s_ = 0.2;
   bool console_ready_said_ = false;

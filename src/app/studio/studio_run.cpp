@@ -184,6 +184,10 @@ void StudioShow::tick(double t_s) {
         panel.speaking = voice.speaking;
         panel.state = gaze::speech_state_name(driver.state(k));
         panel.target = target_name(driver.gaze()[size_t(k)].target);
+        const gaze::Personality& who = driver.personality(k);
+        panel.alpha = float(who.alpha);
+        panel.beta = float(who.beta);
+        panel.sigma = float(who.sigma_alpha);
       }
       panel.connection = seen[size_t(k)] ? fmt::format("joined by '{}'", session.performer_in_seat(k)) : "nobody joined: seated, from the audio";
       panels.push_back(std::move(panel));
@@ -194,6 +198,16 @@ void StudioShow::tick(double t_s) {
     const uint64_t failures = program->failures();
     program->tick(t_s, states, std::span<const bool>(speaking).first(size_t(seat_count())));
     if (failures == 0 && program->failures() > 0) fmt::print("t={:.2f} s: program: {}\n", t_s, program->last_error());
+    for (const Program::PersonalityEdit& edit : program->take_personality_edits()) {
+      if (edit.seat < 0 || edit.seat >= seat_count() || !feed->started()) continue;
+      gaze::Personality who = feed->driver().personality(edit.seat);
+      who.alpha = edit.alpha;
+      who.beta = edit.beta;
+      who.sigma_alpha = who.sigma_beta = edit.sigma;
+      feed->set_personality(edit.seat, who);
+      fmt::print("t={:.2f} s: console: seat {}: alpha {:.2f}, beta {:.2f}, sigma {:.2f} from its next gaze shift\n", t_s,
+                 seat_letter(edit.seat), edit.alpha, edit.beta, edit.sigma);
+    }
   }
   last_tick_s = t_s;
   if (options.progress_every_s > 0.0 && t_s + 1e-9 >= next_progress_s) {

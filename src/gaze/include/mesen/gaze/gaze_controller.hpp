@@ -22,6 +22,9 @@ class GazeController {
 
   const GazePreset& preset() const { return preset_; }
   const Personality& personality() const { return personality_; }
+  // The operator's live edit: α, β and their spread from the next gaze shift on (the shift under
+  // way keeps the α', β' it drew).
+  void set_personality(const Personality& personality) { personality_ = personality; }
   double now_s() const { return now_s_; }
 
  private:

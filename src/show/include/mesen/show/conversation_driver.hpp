@@ -44,6 +44,9 @@ class ConversationDriver {
   std::span<const speech::VoiceFrame> voice() const { return voice_; }  // the last hop's, per seat
   std::span<const gaze::GazeOutput> gaze() const { return gaze_; }      // after the last hop, per seat
   gaze::SpeechState state(int seat) const { return tracker_.state(seat); }
+  const gaze::Personality& personality(int seat) const { return controllers_.at(size_t(seat)).personality(); }
+  // Seat's α, β, σ from its next gaze shift on (the operator's console).
+  void set_personality(int seat, const gaze::Personality& personality) { controllers_.at(size_t(seat)).set_personality(personality); }
 
  private:
   ConversationSetup setup_;

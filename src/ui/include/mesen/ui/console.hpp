@@ -2,8 +2,9 @@
 // large and a preview of every camera, drawn from the same prepared world, with Dear ImGui's
 // panels over them: per seat the mic's level against its noise floor, the speaking flag, the
 // speech state, the gaze target and the connection; the director's state and its next choice;
-// the recording's length and size. Keys: 1-9 or a click on a preview select it, Space cuts it to
-// program (the director pauses), A hands the program back to the director.
+// the recording's length and size; α, β and σ per seat, editable live. Keys: 1-9 or a click on a
+// preview select it, Space cuts it to program (the director pauses), A hands the program back to
+// the director.
 //
 // The pictures are blitted into the window's image (sRGB to sRGB, scaled) and ImGui draws over
 // them, so the packaged 1.86 Vulkan backend needs no texture of ours.
@@ -27,6 +28,7 @@ struct ConsoleSeat {
   float level_dbfs = -120.0f, noise_floor_dbfs = -120.0f;
   bool speaking = false;
   std::string state, target, connection;
+  float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;  // the gaze's personality now (GAZE_MODEL.md §1)
 };
 
 struct ConsoleStatus {
@@ -44,8 +46,10 @@ struct ConsolePreview {
 };
 
 struct ConsoleAction {
-  enum class Kind { select, take, director_on } kind = Kind::select;
+  enum class Kind { select, take, director_on, personality } kind = Kind::select;
   int preview = -1;  // select and take
+  int seat = -1;     // personality: the seat's new α, β, σ
+  float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;
 };
 
 struct ConsoleOptions {
