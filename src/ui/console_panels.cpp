@@ -60,6 +60,7 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   ImGui::TextUnformatted("keys: 1-9 (or a click) preview a camera");
   ImGui::TextUnformatted("      Space cut the preview to program");
   ImGui::TextUnformatted("      A hand the program back to the director");
+  ImGui::TextUnformatted("      R stop the recording, or start a new one");
   ImGui::TextUnformatted("      a double click cuts that camera at once");
   ImGui::End();
 
@@ -101,6 +102,8 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
       actions.push_back({ConsoleAction::Kind::take, selected});
     } else if (key == GLFW_KEY_A) {
       actions.push_back({ConsoleAction::Kind::director_on});
+    } else if (key == GLFW_KEY_R) {
+      actions.push_back({ConsoleAction::Kind::record});
     }
   }
 }

@@ -22,6 +22,8 @@ struct Probed {
   std::vector<float> audio;  // mono (the first channel)
   double audio_start_s = 0.0;  // the first decoded sample's time, on the video frames' clock
   double video_duration_s() const { return fps > 0.0 ? double(frames.size()) / fps : 0.0; }
+  // From the first frame's time to the end of the last: the length with any dropped frames.
+  double video_span_s() const { return frames.empty() || fps <= 0.0 ? 0.0 : frames.back().time_s - frames.front().time_s + 1.0 / fps; }
   double audio_time_s(size_t sample) const { return audio_start_s + double(sample) / audio_rate_hz; }
   double audio_duration_s() const { return audio_rate_hz > 0 ? double(audio.size()) / audio_rate_hz : 0.0; }
 };

@@ -2,10 +2,12 @@
 // of its own, a screenshot taken through X shows the program (the set and both avatars) and seven
 // previews that differ from one another; the keys 4 and Space, pressed through XTEST, cut the
 // close-up of seat a to program, and the program then shows what that preview showed; a click on
-// seat a's alpha slider changes its alpha in the studio.
+// seat a's alpha slider changes its alpha in the studio; R stops the recording and R again starts
+// a second file.
 #include <gtest/gtest.h>
 
 #include "mesen/render/png_file.hpp"
+#include "mp4_probe.hpp"
 
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
@@ -137,16 +139,23 @@ void press(Display* display, KeySym key) {
   XFlush(display);
 }
 
-TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mesen_console_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  // Xvfb picks a free display and writes its number to the pipe (-displayfd).
+// Xvfb on a display it picks itself (-displayfd), and a connection to it.
+struct XServer {
+  pid_t pid = -1;
+  Display* display = nullptr;
+  std::string name;
+  std::filesystem::path dir;
+};
+
+XServer start_x(const std::string& what) {
+  XServer x;
+  x.dir = std::filesystem::temp_directory_path() / ("mesen_" + what + "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(x.dir);
   int number_pipe[2];
-  ASSERT_EQ(pipe(number_pipe), 0);
-  const pid_t xvfb = spawn({XVFB, "-displayfd", std::to_string(number_pipe[1]), "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
-                           {}, (dir / "xvfb.log").string());
+  if (pipe(number_pipe) != 0) return x;
+  x.pid = spawn({XVFB, "-displayfd", std::to_string(number_pipe[1]), "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, {},
+                (x.dir / "xvfb.log").string());
   close(number_pipe[1]);
-  ASSERT_GT(xvfb, 0);
   std::string number;
   pollfd readable{number_pipe[0], POLLIN, 0};
   while (number.find('\n') == std::string::npos && poll(&readable, 1, 15000) > 0) {
@@ -156,24 +165,39 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
     number.append(c, size_t(n));
   }
   close(number_pipe[0]);
-  ASSERT_NE(number.find('\n'), std::string::npos) << "Xvfb said no display: " << read_file((dir / "xvfb.log").string());
-  const std::string display_name = ":" + number.substr(0, number.find('\n'));
-  Display* display = nullptr;
-  wait_for([&] { return (display = XOpenDisplay(display_name.c_str())) != nullptr; }, 15.0);
-  ASSERT_NE(display, nullptr) << "Xvfb did not start: " << read_file((dir / "xvfb.log").string());
+  if (number.find('\n') == std::string::npos) return x;
+  x.name = ":" + number.substr(0, number.find('\n'));
+  wait_for([&] { return (x.display = XOpenDisplay(x.name.c_str())) != nullptr; }, 15.0);
+  return x;
+}
 
+void stop(XServer& x, pid_t child) {
+  int status = 0;
+  if (child > 0) {
+    kill(child, SIGTERM);
+    waitpid(child, &status, 0);
+  }
+  if (x.display) XCloseDisplay(x.display);
+  x.display = nullptr;
+  if (x.pid > 0) {
+    kill(x.pid, SIGTERM);
+    waitpid(x.pid, &status, 0);
+  }
+}
+
+TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
+  XServer x = start_x("console");
+  ASSERT_NE(x.display, nullptr) << "Xvfb did not start: " << read_file((x.dir / "xvfb.log").string());
+  Display* display = x.display;
+  const std::filesystem::path& dir = x.dir;
+  const std::string& display_name = x.name;
   const std::string log = (dir / "studio.log").string();
-  const pid_t studio = spawn({MESEN_EXE, "studio", "--listen", "127.0.0.1:0", "--seconds", "120", "--console", "--rate", "30"},
+  const std::string take_1 = (dir / "show.mp4").string(), take_2 = (dir / "show-2.mp4").string();
+  const pid_t studio = spawn({MESEN_EXE, "studio", "--listen", "127.0.0.1:0", "--seconds", "120", "--console", "--rate", "30",
+                              "--record", take_1},
                              {"DISPLAY=" + display_name}, log);
   ASSERT_GT(studio, 0);
-  const auto cleanup = [&] {
-    kill(studio, SIGTERM);
-    int status = 0;
-    waitpid(studio, &status, 0);
-    XCloseDisplay(display);
-    kill(xvfb, SIGTERM);
-    waitpid(xvfb, &status, 0);
-  };
+  const auto cleanup = [&] { stop(x, studio); };
   if (!wait_for([&] { return read_file(log).find("console: showing the program") != std::string::npos; }, 60.0)) {
     cleanup();
     FAIL() << "the console never showed a frame: " << read_file(log);
@@ -218,7 +242,23 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
     const std::string text = read_file(log);
     return std::regex_search(text, edit, std::regex("console: seat a: alpha ([0-9.]+), beta 1.00, sigma 0.00 from its next gaze shift"));
   }, 20.0);
+  // R stops the recording (the file is whole), R again starts a second one beside it.
+  press(display, XK_r);
+  const bool stopped = wait_for([&] { return read_file(log).find("console: t=") != std::string::npos &&
+                                             read_file(log).find("recorded " + take_1) != std::string::npos; }, 20.0);
+  press(display, XK_r);
+  const bool restarted = wait_for([&] { return read_file(log).find("recording to " + take_2) != std::string::npos; }, 20.0);
+  // Until the second take has a few frames in it.
+  wait_for([&] { return std::filesystem::exists(take_2) && std::filesystem::file_size(take_2) > 20000; }, 20.0);
   cleanup();
+  EXPECT_TRUE(stopped) << read_file(log);
+  EXPECT_TRUE(restarted) << read_file(log);
+  const mesen::broadcast::testing::Probed first = mesen::broadcast::testing::probe_mp4(take_1);
+  const mesen::broadcast::testing::Probed second = mesen::broadcast::testing::probe_mp4(take_2);
+  std::printf("takes: %s %zu frames, %s %zu frames\n", take_1.c_str(), first.frames.size(), take_2.c_str(), second.frames.size());
+  EXPECT_GT(first.frames.size(), 0u);
+  EXPECT_GT(second.frames.size(), 0u);
+  EXPECT_NEAR(second.audio_duration_s(), second.video_span_s(), 0.5);  // each take its own sound
   ASSERT_TRUE(edited) << read_file(log);
   std::printf("a click on seat a's alpha slider set it to %s\n", edit[1].str().c_str());
   EXPECT_NEAR(std::stod(edit[1]), 0.3, 0.06);
@@ -242,6 +282,29 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
   }
   std::printf("after 4 and Space the program is most like preview %d (difference %.1f)\n", nearest + 1, nearest_difference);
   EXPECT_EQ(nearest, 3);  // closeup-a, the fourth camera
+}
+
+TEST(ProgramWindow, ShowsTheProgramAloneForAStreamingTool) {
+  XServer x = start_x("program_window");
+  ASSERT_NE(x.display, nullptr) << "Xvfb did not start: " << read_file((x.dir / "xvfb.log").string());
+  const std::string log = (x.dir / "studio.log").string();
+  const pid_t studio = spawn({MESEN_EXE, "studio", "--listen", "127.0.0.1:0", "--seconds", "120", "--rate", "30",
+                              "--program-window", "640x360", "--program-camera", "twoshot"},
+                             {"DISPLAY=" + x.name}, log);
+  ASSERT_GT(studio, 0);
+  // The window (at the screen's corner: Xvfb has no window manager) shows the two-shot whole.
+  Screen screen;
+  const bool shown = wait_for([&] {
+    screen = screenshot(x.display);
+    return share(screen, 0, 0, 640, 360, hoodie) > 0.01 && share(screen, 0, 0, 640, 360, suit) > 0.01;
+  }, 60.0);
+  const double guest = share(screen, 0, 0, 640, 360, hoodie), host = share(screen, 0, 0, 640, 360, suit);
+  const double outside = share(screen, 640, 0, 640, 800, hoodie) + share(screen, 0, 360, 640, 440, suit);
+  stop(x, studio);
+  ASSERT_TRUE(shown) << read_file(log);
+  std::printf("program window: the guest's hoodie on %.1f%%, the host's suit on %.1f%% of it\n", 100 * guest, 100 * host);
+  EXPECT_EQ(outside, 0.0);  // nothing of the show beyond the window: no panels, no previews
+  EXPECT_NE(read_file(log).find("program window 640x360"), std::string::npos) << read_file(log);
 }
 
 }  // namespace

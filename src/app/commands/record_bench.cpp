@@ -57,7 +57,7 @@ void run(const Args& a) {
       program.tick(0.0, states, std::span<const bool>(speaking.get(), states.size()));  // the first frame's setup out of the timing
       const Clock::time_point start = Clock::now();
       for (int n = 1; n <= a.frames; ++n) {
-        program.add_audio(hop);
+        program.add_audio(hop, n / 30.0);
         program.tick(n / 30.0, states, std::span<const bool>(speaking.get(), states.size()));
       }
       program.finish((a.frames + 1) / 30.0);

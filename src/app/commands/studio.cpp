@@ -44,6 +44,7 @@ struct Args {
   std::string mics;
   std::string show_file;
   bool console = false;
+  std::string program_window;
 };
 
 // What the command line gives explicitly wins over the show file; the file over the defaults.
@@ -64,7 +65,7 @@ void run(const Args& a, const CLI::App& cmd) {
   o.seats = file.seats;
   if (file.mics && !given("--conversation") && !given("--mics")) o.mics = file.mics;
   o.virtual_clock = a.virtual_clock;
-  if (!a.program_dir.empty() || !a.record.empty() || !a.cut_list.empty() || a.console) {
+  if (!a.program_dir.empty() || !a.record.empty() || !a.cut_list.empty() || a.console || !a.program_window.empty()) {
     ProgramOptions p;
     p.frames_dir = a.program_dir;
     p.frames_every_s = a.program_every_s;
@@ -78,6 +79,7 @@ void run(const Args& a, const CLI::App& cmd) {
     p.cut_list = a.cut_list;
     p.rules = file.director;
     p.console = a.console;
+    if (!a.program_window.empty()) p.program_window = parse_picture_size(a.program_window, "--program-window");
     o.program = p;
   }
   o.states_csv = a.states_csv;
@@ -171,6 +173,9 @@ void add_studio_command(CLI::App& app) {
   cmd->add_flag("--console", args->console,
                 "the operator console: a window with the program, every camera's preview and the seats' meters (keys 1-9 "
                 "preview, Space cut, A back to the director; needs a display)");
+  cmd->add_option("--program-window", args->program_window,
+                  "a clean window of the program alone, WIDTHxHEIGHT (e.g. 1920x1080), for a streaming tool's window capture "
+                  "(needs a display)");
   cmd->add_option("--cut-list", args->cut_list, "write the director's cuts to this CSV file, and as a CMX 3600 EDL beside it (.edl)");
   cmd->add_option("--quality", args->quality, "the program's quality: full or fast (default: fast on a software device)");
   cmd->add_option("--states-csv", args->states_csv,

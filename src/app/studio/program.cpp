@@ -16,6 +16,7 @@
 #include "mesen/render/png_file.hpp"
 #include "mesen/render/renderer.hpp"
 #include "mesen/ui/console.hpp"
+#include "mesen/ui/present_window.hpp"
 
 namespace mesen::app {
 namespace {
@@ -84,11 +85,11 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
 
   render::DeviceOptions device_options;
   if (options_.software_device) device_options.preference = render::DevicePreference::software_only;
-  if (options_.console) {
+  if (options_.console || options_.program_window) {
     try {
-      device_options.instance_extensions = ui::console_instance_extensions();
+      device_options.instance_extensions = ui::window_instance_extensions();
     } catch (const std::runtime_error& e) {
-      throw cli::UsageError(fmt::format("--console: {}", e.what()));
+      throw cli::UsageError(fmt::format("{}: {}", options_.console ? "--console" : "--program-window", e.what()));
     }
     device_options.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   }
@@ -97,20 +98,20 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
   width_px_ = size.width_px;
   height_px_ = size.height_px;
   if (options_.record) {
-    broadcast::RecordingOptions r;
-    r.path = options_.record->path;
-    r.width_px = width_px_;
-    r.height_px = height_px_;
-    r.fps = options_.record->fps;
-    r.crf = options_.record->crf;
-    r.preset = options_.record->preset;
-    r.audio_rate_hz = audio_rate_hz;
-    r.drop_when_busy = options_.real_clock;
+    recording_.path = options_.record->path;
+    recording_.width_px = width_px_;
+    recording_.height_px = height_px_;
+    recording_.fps = options_.record->fps;
+    recording_.crf = options_.record->crf;
+    recording_.preset = options_.record->preset;
+    recording_.audio_rate_hz = audio_rate_hz;
+    recording_.drop_when_busy = options_.real_clock;
     try {
-      recorder_ = std::make_unique<broadcast::Mp4Recorder>(r);
+      recorder_ = std::make_unique<broadcast::Mp4Recorder>(recording_);
     } catch (const broadcast::RecordingError& e) {
       throw cli::UsageError(fmt::format("--record: {}", e.what()));
     }
+    takes_ = 1;
   }
   const render::Quality quality = render::choose_quality(options_.quality, device_->is_software());
   renderer_ = std::make_unique<render::Renderer>(*device_, quality);
@@ -122,13 +123,21 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
   target_ = std::make_unique<render::OffscreenTarget>(
       *device_, render::TargetDesc{width_px_, height_px_, render::quality_settings(quality).samples});
   readback_ = std::make_unique<render::FrameReadback>(*device_, *target_, kReadbackSlots);
+  console_every_s_ = options_.console_every_s.value_or(device_->is_software() ? 0.2 : 1.0 / 30.0);
+  if (options_.program_window) {
+    try {
+      program_window_ = std::make_unique<ui::PresentWindow>(*device_, options_.program_window->width_px,
+                                                            options_.program_window->height_px, "mesen program");
+    } catch (const std::runtime_error& e) {
+      throw cli::UsageError(fmt::format("--program-window: {}", e.what()));
+    }
+  }
   if (options_.console) {
     try {
       console_ = std::make_unique<ui::Console>(*device_, ui::ConsoleOptions{});
     } catch (const std::runtime_error& e) {
       throw cli::UsageError(fmt::format("--console: {}", e.what()));
     }
-    console_every_s_ = options_.console_every_s.value_or(device_->is_software() ? 0.2 : 1.0 / 30.0);
     for (size_t k = 0; k < rigs_.size(); ++k)
       previews_.push_back(std::make_unique<render::OffscreenTarget>(
           *device_, render::TargetDesc{console_->preview_width_px(), console_->preview_height_px(), render::quality_settings(quality).samples}));
@@ -145,6 +154,10 @@ std::string Program::describe() const {
   if (options_.record)
     writes += fmt::format("recording {} at {} fps (x264 {}, CRF {})", options_.record->path.string(), options_.record->fps,
                           options_.record->preset, options_.record->crf);
+  if (options_.program_window)
+    writes += fmt::format("{}program window {}x{}", writes.empty() ? "" : "; ", options_.program_window->width_px,
+                          options_.program_window->height_px);
+  if (console_) writes += fmt::format("{}the console", writes.empty() ? "" : "; ");
   if (!options_.frames_dir.empty())
     writes += fmt::format("{}a frame every {:g} s into {}", writes.empty() ? "" : "; ", options_.frames_every_s,
                           options_.frames_dir.string());
@@ -178,7 +191,11 @@ render::View Program::view_of(const broadcast::CameraRig& rig, const glm::vec3& 
 }
 
 render::View Program::view_now(double time_s) {
-  const broadcast::CameraRig& rig = broadcast::rig_of(rigs_, shot_);
+  // The shot's rig; a shot the set has no camera for (a set without a two-shot) shows the wide.
+  const broadcast::CameraRig* found = &rigs_.front();
+  for (const broadcast::CameraRig& r : rigs_)
+    if (r.shot == shot_) found = &r;
+  const broadcast::CameraRig& rig = *found;
   glm::vec3 aim(0.0f);
   if (!rig.fixed_orientation) {
     const glm::vec3 head = head_of(size_t(rig.follows_seat));
@@ -201,7 +218,7 @@ void Program::tick(double time_s, const std::vector<net::SeatState>& states, std
   if (director_) shot_ = director_->update(time_s, speaking);
   std::optional<uint64_t> video, png;
   if (recorder_ && time_s * options_.record->fps + 1e-6 >= double(next_video_)) {
-    video = next_video_;
+    video = next_video_ - take_start_frame_;
     // On the real clock a late tick skips the frames it missed rather than bunching them.
     next_video_ = uint64_t(std::floor(time_s * options_.record->fps + 1e-6)) + 1;
   }
@@ -217,11 +234,17 @@ void Program::tick(double time_s, const std::vector<net::SeatState>& states, std
     video.reset();
     png.reset();
   }
-  // The console: a frame when it is due and the last one has been taken by the window.
-  const bool console_due = console_ && !console_->closed() && time_s + 1e-9 >= next_console_s_;
-  if (console_due) next_console_s_ = time_s + console_every_s_;
-  if (video || png || console_due) draw(time_s, states, video, png, console_due);
-  if (console_due) show_console(time_s);
+  // The windows: a frame when one is due (the console's previews only with the console).
+  const bool windows_due = (console_ || program_window_) && time_s + 1e-9 >= next_console_s_;
+  if (windows_due) next_console_s_ = time_s + console_every_s_;
+  if (video || png || windows_due) draw(time_s, states, video, png, windows_due && console_);
+  if (windows_due && console_ && !console_->closed()) show_console(time_s);
+  if (windows_due && program_window_) {
+    if (!console_) ui::poll_window_events();
+    const std::vector<ui::PresentWindow::Picture> whole = {
+        {target_.get(), 0.0f, 0.0f, float(program_window_->width_px()), float(program_window_->height_px())}};
+    if (!program_window_->show(whole, {}) && !program_window_->last_error().empty()) failed(program_window_->last_error());
+  }
   take_finished();
   last_time_s_ = time_s;
 }
@@ -247,8 +270,10 @@ void Program::show_console(double time_s) {
   if (recorder_) {
     const broadcast::Mp4Recorder::Stats s = recorder_->stats();
     const double length_s = double(recorded_until_) / options_.record->fps;
-    status.recording = fmt::format("{}: {:02d}:{:04.1f}, {:.1f} MB", options_.record->path.filename().string(), int(length_s) / 60,
-                                   std::fmod(length_s, 60.0), double(s.bytes) / 1e6);
+    status.recording = fmt::format("{}: {:02d}:{:04.1f}, {:.1f} MB (R stops)", take_path(takes_).filename().string(),
+                                   int(length_s) / 60, std::fmod(length_s, 60.0), double(s.bytes) / 1e6);
+  } else if (options_.record) {
+    status.recording = fmt::format("stopped (R records {})", take_path(takes_ + 1).filename().string());
   }
   const uint64_t shown = console_->frames_shown();
   for (const ui::ConsoleAction& action : console_->frame(*target_, previews, selected_preview_, status)) {
@@ -263,6 +288,9 @@ void Program::show_console(double time_s) {
         if (director_) director_->take(time_s, shot_);
         else fixed_cuts_.push_back(broadcast::Cut{time_s, shot_, "operator"});
         fmt::print("console: t={:.2f} s: cut to {} (the operator's; the director pauses)\n", time_s, broadcast::shot_name(shot_));
+        break;
+      case ui::ConsoleAction::Kind::record:
+        toggle_recording(time_s);
         break;
       case ui::ConsoleAction::Kind::personality:
         edits_.push_back(PersonalityEdit{action.seat, action.alpha, action.beta, action.sigma});
@@ -301,7 +329,7 @@ void Program::draw(double time_s, const std::vector<net::SeatState>& states, std
   if (renderer_->render(views_, read_back ? std::span<render::FrameReadback* const>(readbacks) : std::span<render::FrameReadback* const>()) !=
       VK_SUCCESS)
     return failed(renderer_->last_error());
-  if (read_back && pending_.size() < pending_.capacity()) pending_.push_back(Pending{renderer_->submitted_frame(), video, png});
+  if (read_back && pending_.size() < pending_.capacity()) pending_.push_back(Pending{renderer_->submitted_frame(), video, png, takes_});
   // On the virtual clock every frame goes in: wait for this one now (the show waits anyway).
   if (!options_.real_clock && renderer_->finish() != VK_SUCCESS) failed(renderer_->last_error());
 }
@@ -311,7 +339,7 @@ void Program::take_finished() {
   while (const std::optional<render::FrameReadback::Picture> picture = readback_->take(completed)) {
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
       if (it->render_frame != picture->frame) continue;
-      if (it->video_index) {
+      if (it->video_index && recorder_ && it->take == takes_) {
         if (recorder_->add_video(picture->rgba, *it->video_index)) recorded_until_ = *it->video_index + 1;
         else if (!recorder_->error().empty()) failed(recorder_->error());
       }
@@ -335,8 +363,59 @@ void Program::take_finished() {
   std::erase_if(pending_, [&](const Pending& p) { return p.render_frame <= completed; });
 }
 
-void Program::add_audio(std::span<const float> mono) {
-  if (recorder_ && !finished_) recorder_->add_audio(mono);
+std::filesystem::path Program::take_path(int take) const {
+  // The first take is the file asked for; later ones beside it: show-2.mp4, show-3.mp4, …
+  if (take <= 1) return options_.record->path;
+  std::filesystem::path path = options_.record->path;
+  const std::string extension = path.extension().string();
+  return path.replace_filename(path.stem().string() + "-" + std::to_string(take) + extension);
+}
+
+std::string Program::take_summary() const {
+  const broadcast::Mp4Recorder::Stats s = recorder_->stats();
+  return fmt::format("recorded {}: {} frames at {} fps ({:.1f} s), {:.1f} MB, {} dropped", take_path(takes_).string(), s.frames_encoded,
+                     options_.record->fps, double(recorded_until_) / options_.record->fps, double(s.bytes) / 1e6,
+                     s.frames_dropped + readback_->dropped() + gpu_behind_);
+}
+
+void Program::toggle_recording(double time_s) {
+  if (!options_.record) {
+    fmt::print("console: R: nothing to record to (give --record FILE.mp4)\n");
+    return;
+  }
+  if (recorder_) {
+    // What is on its way back from the GPU for this take goes in first.
+    if (renderer_->finish() == VK_SUCCESS) take_finished();
+    const std::string said = recorder_->finish();
+    if (!said.empty()) failed(said);
+    taken_.push_back(take_summary());
+    fmt::print("console: t={:.2f} s: {}\n", time_s, taken_.back());
+    recorder_.reset();
+    return;
+  }
+  recording_.path = take_path(takes_ + 1);
+  try {
+    recorder_ = std::make_unique<broadcast::Mp4Recorder>(recording_);
+  } catch (const broadcast::RecordingError& e) {
+    failed(e.what());
+    fmt::print("console: t={:.2f} s: no recording: {}\n", time_s, e.what());
+    return;
+  }
+  ++takes_;
+  take_start_frame_ = next_video_ = uint64_t(std::ceil(time_s * options_.record->fps - 1e-6));
+  recorded_until_ = 0;
+  gpu_behind_ = 0;
+  fmt::print("console: t={:.2f} s: recording to {}\n", time_s, recording_.path.string());
+}
+
+void Program::add_audio(std::span<const float> mono, double end_s) {
+  if (!recorder_ || finished_) return;
+  // A take started mid-show hears from its first frame's time on, not the hop's start.
+  const double take_start_s = double(take_start_frame_) / options_.record->fps;
+  const double start_s = end_s - double(mono.size()) / recording_.audio_rate_hz;
+  if (end_s <= take_start_s) return;
+  const size_t skip = start_s < take_start_s ? size_t(std::llround((take_start_s - start_s) * recording_.audio_rate_hz)) : 0;
+  if (skip < mono.size()) recorder_->add_audio(mono.subspan(skip));
 }
 
 std::string Program::finish(double end_s) {
@@ -360,12 +439,8 @@ std::string Program::finish(double end_s) {
 std::vector<std::string> Program::summary() const {
   std::vector<std::string> lines;
   if (!options_.frames_dir.empty()) lines.push_back(fmt::format("{} program frames in {}", pngs_, options_.frames_dir.string()));
-  if (recorder_) {
-    const broadcast::Mp4Recorder::Stats s = recorder_->stats();
-    lines.push_back(fmt::format("recorded {}: {} frames at {} fps ({:.1f} s), {:.1f} MB, {} dropped", options_.record->path.string(),
-                                s.frames_encoded, options_.record->fps, double(recorded_until_) / options_.record->fps,
-                                double(s.bytes) / 1e6, s.frames_dropped + readback_->dropped() + gpu_behind_));
-  }
+  lines.insert(lines.end(), taken_.begin(), taken_.end());
+  if (recorder_) lines.push_back(take_summary());
   if (director_)
     lines.push_back(fmt::format("the director cut {} times{}", cuts().size() - 1,
                                 options_.cut_list.empty() ? std::string()

@@ -17,6 +17,7 @@
 #include "mesen/avatar/pose.hpp"
 #include "mesen/broadcast/camera_rigs.hpp"
 #include "mesen/broadcast/director.hpp"
+#include "mesen/broadcast/mp4_recorder.hpp"
 #include "mesen/net/messages.hpp"
 #include "mesen/render/quality.hpp"
 #include "mesen/render/renderer.hpp"
@@ -34,6 +35,7 @@ class Mp4Recorder;
 }
 namespace mesen::ui {
 class Console;
+class PresentWindow;
 struct ConsoleSeat;
 }  // namespace mesen::ui
 
@@ -58,6 +60,7 @@ struct ProgramOptions {
   bool real_clock = false;  // the encoder is never waited for: a frame it cannot take is dropped
   bool software_device = false;  // lavapipe even where a GPU is found (benchmarks)
   bool console = false;          // the operator console's window (a display is needed)
+  std::optional<PictureSize> program_window;  // a clean window of the program alone, this size (OBS)
   // A console frame at most this often of show time; none: 1/30 s on a GPU, 1/5 s on a
   // software device (lavapipe takes about 0.2 s for the program and seven previews).
   std::optional<double> console_every_s;
@@ -85,8 +88,9 @@ class Program {
     double alpha, beta, sigma;
   };
   std::vector<PersonalityEdit> take_personality_edits();
-  // The studio's mixed mics, following what came before (the recording's sound).
-  void add_audio(std::span<const float> mono);
+  // The studio's mixed mics, following what came before (the recording's sound), the hop ending
+  // at end_s of show time.
+  void add_audio(std::span<const float> mono, double end_s);
   // Takes the frames still on the GPU, closes the recording (playable) and writes the cut list.
   // Returns what went wrong (empty: nothing). Idempotent.
   std::string finish(double end_s);
@@ -103,7 +107,11 @@ class Program {
   struct Pending {  // a drawn frame on its way back from the GPU
     uint64_t render_frame = 0;
     std::optional<uint64_t> video_index, png_index;
+    int take = 0;  // the recording it belongs to
   };
+  std::filesystem::path take_path(int take) const;
+  std::string take_summary() const;
+  void toggle_recording(double time_s);
   void draw(double time_s, const std::vector<net::SeatState>& states, std::optional<uint64_t> video_index,
             std::optional<uint64_t> png_index, bool with_previews);
   void take_finished();
@@ -120,7 +128,11 @@ class Program {
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::OffscreenTarget> target_;
   std::unique_ptr<render::FrameReadback> readback_;
-  std::unique_ptr<broadcast::Mp4Recorder> recorder_;
+  std::unique_ptr<broadcast::Mp4Recorder> recorder_;  // none: not recording (stopped, or never asked)
+  broadcast::RecordingOptions recording_;
+  int takes_ = 0;                    // recordings started (the console's R stops and starts them)
+  uint64_t take_start_frame_ = 0;    // the show's frame the current take's frame 0 is
+  std::vector<std::string> taken_;   // the summaries of takes stopped
   std::vector<render::AvatarInstance> instances_;
   std::vector<RemoteSeat> seats_;
   std::vector<broadcast::CameraRig> rigs_;
@@ -131,6 +143,7 @@ class Program {
   double last_time_s_ = 0.0, last_draw_s_ = 0.0;
   std::vector<broadcast::Cut> fixed_cuts_;  // a fixed camera's one shot
   std::unique_ptr<ui::Console> console_;
+  std::unique_ptr<ui::PresentWindow> program_window_;
   std::vector<std::unique_ptr<render::OffscreenTarget>> previews_;  // one per rig, the console's
   std::vector<ui::ConsoleSeat> console_seats_;
   std::vector<PersonalityEdit> edits_;

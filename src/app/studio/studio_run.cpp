@@ -299,7 +299,7 @@ void run_studio(const StudioOptions& options) {
       for (const std::span<const float> mic : mics)
         for (size_t i = 0; i < mic.size() && i < show.mix.size(); ++i) show.mix[i] += gain * mic[i];
       for (float& x : show.mix) x = std::clamp(x, -1.0f, 1.0f);
-      show.program->add_audio(show.mix);
+      show.program->add_audio(show.mix, show.feed->driver().now_s());
     });
   }
   if (!options.states_csv.empty()) {

@@ -4,7 +4,7 @@
 // speech state, the gaze target and the connection; the director's state and its next choice;
 // the recording's length and size; α, β and σ per seat, editable live. Keys: 1-9 or a click on a
 // preview select it, Space cuts it to program (the director pauses), A hands the program back to
-// the director.
+// the director, R stops the recording or starts a new one.
 //
 // The pictures are blitted into the window's image (sRGB to sRGB, scaled) and ImGui draws over
 // them, so the packaged 1.86 Vulkan backend needs no texture of ours.
@@ -46,7 +46,7 @@ struct ConsolePreview {
 };
 
 struct ConsoleAction {
-  enum class Kind { select, take, director_on, personality } kind = Kind::select;
+  enum class Kind { select, take, director_on, personality, record } kind = Kind::select;
   int preview = -1;  // select and take
   int seat = -1;     // personality: the seat's new α, β, σ
   float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;
