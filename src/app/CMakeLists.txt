@@ -63,12 +63,20 @@ target_link_libraries(mesen_participant PUBLIC mesen_xr mesen_net mesen_showlive
 
 # The show's authority: the session with the participants, the audio, the gaze, the seats' states.
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)  # the show file
+# The show file and the addresses the studio and the participant are given (TOML, names, host
+# and port): apart, so their tests need none of the show.
+add_library(mesen_show_file
+  studio/address.cpp
+  studio/show_file.cpp
+)
+target_include_directories(mesen_show_file PUBLIC .)
+target_link_libraries(mesen_show_file PUBLIC mesen_net mesen_speech mesen_gaze mesen_director mesen_cli
+                      PRIVATE PkgConfig::TOMLPLUSPLUS fmt::fmt mesen_warnings)
+
 add_library(mesen_studio
   studio/studio_run.cpp
   studio/seat_state_of.cpp
-  studio/address.cpp
   studio/program.cpp
-  studio/show_file.cpp
 )
 
 # mesen demo: the studio and the participants as processes of their own, on one machine.
@@ -79,7 +87,8 @@ add_library(mesen_demo
 target_include_directories(mesen_demo PUBLIC .)
 target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
-target_link_libraries(mesen_studio PUBLIC mesen_showlive mesen_net mesen_showrender mesen_broadcast mesen_cli PRIVATE mesen_recording mesen_ui PkgConfig::TOMLPLUSPLUS mesen_gazesim fmt::fmt mesen_warnings)
+target_link_libraries(mesen_studio PUBLIC mesen_show_file mesen_showlive mesen_net mesen_showrender mesen_broadcast mesen_cli
+                      PRIVATE mesen_recording mesen_ui mesen_gazesim fmt::fmt mesen_warnings)
 target_compile_options(mesen_participant PRIVATE -Wno-missing-field-initializers)
 
 add_executable(mesen

@@ -82,7 +82,9 @@ TEST(Mp4Recorder, WritesH264AndAacThatReadBackFrameForFrame) {
   EXPECT_LE(probed.frames[0].time_s, start_s);
   EXPECT_NEAR(probed.audio_start_s, 0.0, 1e-9);
   for (int k = 0; k < 60; ++k) {
-    if (k > 0) EXPECT_NEAR(probed.frames[size_t(k)].time_s - start_s, k / 30.0, 1e-6) << k;
+    if (k > 0) {
+      EXPECT_NEAR(probed.frames[size_t(k)].time_s - start_s, k / 30.0, 1e-6) << k;
+    }
     const uint8_t red = probed.frames[size_t(k)].thumb_rgb[0];
     EXPECT_NEAR(red, k < 30 ? 128 : 220, 8) << k;  // the change comes at frame 30, not before or after
   }
