@@ -189,7 +189,21 @@ void StudioShow::tick(double t_s) {
         panel.beta = float(who.beta);
         panel.sigma = float(who.sigma_alpha);
       }
-      panel.connection = seen[size_t(k)] ? fmt::format("joined by '{}'", session.performer_in_seat(k)) : "nobody joined: seated, from the audio";
+      if (seen[size_t(k)]) {
+        // Who, how far away (the network's round trip) and which of their devices are tracked.
+        const std::optional<net::Tracking>& t = session.tracking(k);
+        std::string devices;
+        if (t) {
+          for (const auto& [has, name] : {std::pair{t->head.has_value(), "head"}, std::pair{t->chest.has_value(), "chest"},
+                                          std::pair{t->left_grip.has_value(), "left hand"},
+                                          std::pair{t->right_grip.has_value(), "right hand"}})
+            if (has) devices += (devices.empty() ? "" : ", ") + std::string(name);
+        }
+        panel.connection = fmt::format("'{}', {} ms round trip; tracked: {}", session.performer_in_seat(k),
+                                       transport->round_trip_ms(*seen[size_t(k)]), devices.empty() ? "nothing yet" : devices);
+      } else {
+        panel.connection = "nobody joined: seated, from the audio";
+      }
       panels.push_back(std::move(panel));
     }
     program->set_console_seats(std::move(panels));
