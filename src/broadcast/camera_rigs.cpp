@@ -1,5 +1,6 @@
 #include "mesen/broadcast/camera_rigs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,6 +19,8 @@ constexpr float kBehindM = 0.55f, kBesideM = 0.45f, kAboveM = 0.12f, kShoulderFo
 // distance from the performers, at seated eye height (further back, the set's audience seats
 // stand in the way).
 constexpr float kAudienceDistanceShare = 0.6f, kAudienceEyeM = 1.15f, kAudienceFovDeg = 50.0f;
+constexpr float kFreeAsideM = 1.5f;
+constexpr float kMaxPitchRad = 80.0f * kRadPerDeg;
 
 glm::vec3 flat(glm::vec3 v) {
   v.y = 0.0f;
@@ -92,7 +95,25 @@ std::vector<CameraRig> camera_rigs(const std::vector<CameraPreset>& presets, std
     const glm::vec3 at = shoulder + kBehindM * flat(shoulder - head) + kBesideM * audience + kAboveM * kUp;
     rigs.push_back(CameraRig{Shot{ShotKind::over_shoulder, s}, at, std::nullopt, kShoulderFovDeg * kRadPerDeg, s});
   }
+  // The free camera: 1.5 m to the wide camera's right, at its height, looking at the performers.
+  const glm::vec3 right = wide->world_from_camera.orientation * glm::vec3(1.0f, 0.0f, 0.0f);
+  const glm::vec3 free_at = wide->world_from_camera.position_m + kFreeAsideM * flat(right);
+  rigs.push_back(CameraRig{Shot{ShotKind::free}, free_at, look_along(centre - free_at), wide->yfov_rad});
   return rigs;
+}
+
+void fly(CameraRig& rig, const Fly& f, double dt_s) {
+  if (!rig.fixed_orientation || !f.any()) return;
+  const float dt = float(dt_s);
+  const glm::quat& q = *rig.fixed_orientation;
+  glm::vec3 forward = q * glm::vec3(0.0f, 0.0f, -1.0f);
+  rig.position_m += dt * (f.forward_m_s * forward + f.right_m_s * (q * glm::vec3(1.0f, 0.0f, 0.0f)) + f.up_m_s * kUp);
+  // Yaw about the world's up, pitch about the camera's right, the pitch kept off the poles.
+  const float pitch_now = std::asin(std::clamp(forward.y, -1.0f, 1.0f));
+  const float pitch = std::clamp(pitch_now + f.pitch_deg_s * dt * kRadPerDeg, -kMaxPitchRad, kMaxPitchRad);
+  const float yaw = std::atan2(-forward.x, -forward.z) + f.yaw_deg_s * dt * kRadPerDeg;
+  forward = glm::vec3(-std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch));
+  rig.fixed_orientation = look_along(forward);
 }
 
 const CameraRig& rig_of(const std::vector<CameraRig>& rigs, const Shot& shot) {

@@ -10,6 +10,7 @@ std::string shot_name(const Shot& shot) {
     case ShotKind::audience: return "audience";
     case ShotKind::closeup: return "closeup-" + seat;
     case ShotKind::over_shoulder: return "ots-" + seat;
+    case ShotKind::free: return "free";
   }
   return "?";
 }
@@ -18,6 +19,7 @@ std::optional<Shot> parse_shot(std::string_view name, int seats) {
   if (name == "wide") return Shot{ShotKind::wide};
   if (name == "twoshot") return Shot{ShotKind::twoshot};
   if (name == "audience") return Shot{ShotKind::audience};
+  if (name == "free") return Shot{ShotKind::free};
   const auto seat_after = [&](std::string_view prefix) -> int {
     if (!name.starts_with(prefix) || name.size() != prefix.size() + 1) return -1;
     const int seat = name.back() - 'a';

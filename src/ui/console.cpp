@@ -37,6 +37,7 @@ struct Console::Impl {
   // be lost.
   std::vector<int> keys_pressed;
   std::vector<PresentWindow::Picture> pictures;
+  ConsoleFly fly;
 
   Impl(render::Device& d, const ConsoleOptions& o) : device(d), window(d, o.width_px, o.height_px, o.title) {}
   ~Impl() {
@@ -101,6 +102,7 @@ uint32_t Console::program_height_px() const {
 uint32_t Console::preview_width_px() const { return 240; }
 uint32_t Console::preview_height_px() const { return 135; }
 bool Console::closed() const { return impl_->window.closed(); }
+const ConsoleFly& Console::fly() const { return impl_->fly; }
 uint64_t Console::frames_shown() const { return impl_->window.frames_shown(); }
 const std::string& Console::last_error() const { return impl_->window.last_error(); }
 
@@ -116,6 +118,7 @@ std::vector<ConsoleAction> Console::frame(const render::OffscreenTarget& program
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     draw_panels(layout, previews, selected, status, m.keys_pressed, actions);
+    m.fly = read_fly();
     m.keys_pressed.clear();
     ImGui::Render();
   } catch (const std::exception&) {

@@ -1,6 +1,7 @@
 #include "console_panels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <GLFW/glfw3.h>
@@ -62,6 +63,8 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   ImGui::TextUnformatted("      A hand the program back to the director");
   ImGui::TextUnformatted("      R stop the recording, or start a new one");
   ImGui::TextUnformatted("      a double click cuts that camera at once");
+  ImGui::TextUnformatted("free camera: arrows, Page Up/Down, right-drag,");
+  ImGui::TextUnformatted("      or a gamepad's sticks");
   ImGui::End();
 
   // The seats, side by side under the previews.
@@ -106,6 +109,37 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
       actions.push_back({ConsoleAction::Kind::record});
     }
   }
+}
+
+ConsoleFly read_fly() {
+  ConsoleFly f;
+  const auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0f : 0.0f; };
+  f.forward = held(GLFW_KEY_UP) - held(GLFW_KEY_DOWN);
+  f.yaw = held(GLFW_KEY_LEFT) - held(GLFW_KEY_RIGHT);
+  f.up = held(GLFW_KEY_PAGE_UP) - held(GLFW_KEY_PAGE_DOWN);
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f)) {
+    const ImVec2 moved = ImGui::GetIO().MouseDelta;  // pixels this frame: 40 px turn at full rate
+    f.yaw -= std::clamp(moved.x / 40.0f, -1.0f, 1.0f);
+    f.pitch -= std::clamp(moved.y / 40.0f, -1.0f, 1.0f);
+  }
+  GLFWgamepadstate pad;
+  if (glfwJoystickIsGamepad(GLFW_JOYSTICK_1) && glfwGetGamepadState(GLFW_JOYSTICK_1, &pad)) {
+    const auto stick = [&](int axis) {  // a dead zone, so a resting stick does not drift the camera
+      const float v = pad.axes[axis];
+      return std::abs(v) < 0.15f ? 0.0f : v;
+    };
+    f.forward -= stick(GLFW_GAMEPAD_AXIS_LEFT_Y);
+    f.right += stick(GLFW_GAMEPAD_AXIS_LEFT_X);
+    f.yaw -= stick(GLFW_GAMEPAD_AXIS_RIGHT_X);
+    f.pitch -= stick(GLFW_GAMEPAD_AXIS_RIGHT_Y);
+  }
+  const auto unit = [](float& v) { v = std::clamp(v, -1.0f, 1.0f); };
+  unit(f.forward);
+  unit(f.right);
+  unit(f.up);
+  unit(f.yaw);
+  unit(f.pitch);
+  return f;
 }
 
 }  // namespace mesen::ui

@@ -28,5 +28,7 @@ struct Layout {
 // keys (in the order pressed) and clicks as actions. Between ImGui::NewFrame and ImGui::Render.
 void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews, int selected, const ConsoleStatus& status,
                  std::span<const int> keys, std::vector<ConsoleAction>& actions);
+// The free camera's flying from what is held now: keys, the mouse's right button, a gamepad.
+ConsoleFly read_fly();
 
 }  // namespace mesen::ui

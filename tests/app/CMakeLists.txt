@@ -305,7 +305,7 @@ mesen_cli_test(demo_bad_show_file EXIT2 ${MESEN} demo --show-file ${CMAKE_CURREN
                MATCH "bad_show.toml:2:11: 'rate_hz' must be a number from 10 to 500")
 # The program: a camera the show lacks, a recording that cannot be written, a frame rate past the show's.
 mesen_cli_test(studio_bad_program_camera EXIT2 ${MESEN} studio --seconds 1 --program-camera crane --cut-list ${CMAKE_CURRENT_BINARY_DIR}/cuts.csv
-               MATCH "--program-camera 'crane': no such camera \\(the show has: auto, wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b\\)")
+               MATCH "--program-camera 'crane': no such camera \\(the show has: auto, wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b, free\\)")
 mesen_cli_test(studio_record_unwritable EXIT2 ${MESEN} studio --seconds 1 --record /nonexistent/show.mp4
                MATCH "--record: /nonexistent/show.mp4: cannot write the file")
 mesen_cli_test(demo_record_fps_past_the_headsets EXIT2 ${MESEN} demo --record-fps 60

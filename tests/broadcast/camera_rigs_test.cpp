@@ -31,7 +31,7 @@ TEST(CameraRigs, TheBundledSetHasEveryShotOfTwoSeats) {
   const std::vector<CameraRig> rigs = camera_rigs(camera_presets(bundled_set()), bundled_heads());
   std::vector<std::string> names;
   for (const CameraRig& rig : rigs) names.push_back(shot_name(rig.shot));
-  EXPECT_EQ(names, (std::vector<std::string>{"wide", "twoshot", "audience", "closeup-a", "ots-a", "closeup-b", "ots-b"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"wide", "twoshot", "audience", "closeup-a", "ots-a", "closeup-b", "ots-b", "free"}));
   EXPECT_EQ(rig_of(rigs, Shot{ShotKind::over_shoulder, 1}).follows_seat, 1);
   EXPECT_THROW(rig_of(rigs, Shot{ShotKind::closeup, 2}), std::runtime_error);
 }
@@ -64,7 +64,7 @@ TEST(CameraRigs, ThreeSeatsGetAShotEachOnTheAudiencesSide) {
   std::vector<CameraPreset> presets = {{"wide", {{0.0f, 1.5f, 6.0f}, glm::quat(1, 0, 0, 0)}, 0.8f}};
   const std::vector<glm::vec3> heads = {{-1.2f, 1.2f, 0.0f}, {1.2f, 1.2f, 0.0f}, {0.0f, 1.2f, -0.8f}};
   const std::vector<CameraRig> rigs = camera_rigs(presets, heads);
-  EXPECT_EQ(rigs.size(), 2u + 3u * 2u);  // wide, audience, a close-up and an over-the-shoulder per seat
+  EXPECT_EQ(rigs.size(), 2u + 3u * 2u + 1u);  // wide, audience, a close-up and an over-the-shoulder per seat, free
   for (const CameraRig& rig : rigs) EXPECT_GT(rig.position_m.z, -0.8f) << shot_name(rig.shot);
   EXPECT_THROW(camera_rigs({}, heads), std::runtime_error);
 }
@@ -81,6 +81,26 @@ TEST(CameraRigs, TheHeadSitsOnTheUpperThirdLine) {
   EXPECT_NEAR(ndc_x, 0.0f, 1e-4f);
   // And level: the camera's right stays horizontal.
   EXPECT_NEAR((aim * glm::vec3(1, 0, 0)).y, 0.0f, 1e-5f);
+}
+
+TEST(CameraRigs, TheFreeCameraFliesWhereItLooksAndNeverRollsOver) {
+  std::vector<CameraRig> rigs = camera_rigs(camera_presets(bundled_set()), bundled_heads());
+  CameraRig& free = rigs.back();
+  ASSERT_EQ(free.shot, Shot{ShotKind::free});
+  const glm::vec3 start = free.position_m;
+  const glm::vec3 forward = *free.fixed_orientation * glm::vec3(0, 0, -1);
+  fly(free, Fly{1.0f, 0, 0, 0, 0}, 2.0);  // 2 s forward at 1 m/s
+  EXPECT_NEAR(glm::distance(free.position_m, start + 2.0f * forward), 0.0f, 1e-5f);
+  // A quarter turn to the left at 45°/s: the view now points where its left was.
+  const glm::vec3 left = *free.fixed_orientation * glm::vec3(-1, 0, 0);
+  fly(free, Fly{0, 0, 0, 45.0f, 0}, 2.0);
+  const glm::vec3 turned = *free.fixed_orientation * glm::vec3(0, 0, -1);
+  EXPECT_NEAR(glm::dot(glm::normalize(glm::vec3(turned.x, 0, turned.z)), glm::normalize(glm::vec3(left.x, 0, left.z))), 1.0f, 1e-4f);
+  // Pitching up for a long time stops at 80°, level across (no roll).
+  fly(free, Fly{0, 0, 0, 0, 45.0f}, 10.0);
+  const glm::vec3 up_view = *free.fixed_orientation * glm::vec3(0, 0, -1);
+  EXPECT_NEAR(std::asin(up_view.y) * 57.29578f, 80.0f, 0.01f);
+  EXPECT_NEAR((*free.fixed_orientation * glm::vec3(1, 0, 0)).y, 0.0f, 1e-5f);
 }
 
 TEST(HeadFollow, ReachesAMovedHeadWithoutOvershootAndSmoothsJitter) {

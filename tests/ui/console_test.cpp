@@ -1,6 +1,6 @@
 // The operator console under Xvfb on lavapipe (label e2e): `mesen studio --console` on a display
-// of its own, a screenshot taken through X shows the program (the set and both avatars) and seven
-// previews that differ from one another; the keys 4 and Space, pressed through XTEST, cut the
+// of its own, a screenshot taken through X shows the program (the set and both avatars) and eight
+// previews that differ from one another; Up held flies the free camera; the keys 4 and Space, pressed through XTEST, cut the
 // close-up of seat a to program, and the program then shows what that preview showed; a click on
 // seat a's alpha slider changes its alpha in the studio; R stops the recording and R again starts
 // a second file.
@@ -38,9 +38,9 @@ extern char** environ;
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 800;
-// The console's layout for 1280×800 (src/ui/console.cpp, Layout): the program at (8, 8), 828×465;
-// seven previews of 173×97 from (8, 481), 8 px apart.
-constexpr int kGap = 8, kProgramW = 828, kProgramH = 465, kPreviewsY = 481, kPreviewW = 173, kPreviewH = 97, kPreviews = 7;
+// The console's layout for 1280×800 (src/ui/console_panels.hpp, Layout): the program at (8, 8),
+// 828×465; eight previews (the last the free camera) of 151×84 from (8, 481), 8 px apart.
+constexpr int kGap = 8, kProgramW = 828, kProgramH = 465, kPreviewsY = 481, kPreviewW = 151, kPreviewH = 84, kPreviews = 8;
 
 using Clock = std::chrono::steady_clock;
 
@@ -214,12 +214,30 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
   std::printf("program: the guest's hoodie on %.1f%%, the host's suit on %.1f%% of it\n", 100 * guest, 100 * host);
   EXPECT_GT(guest, 0.005);
   EXPECT_GT(host, 0.005);
-  // Seven previews, each unlike the others.
+  // Eight previews, each unlike the others.
   double least = 1e9;
   for (int i = 0; i < kPreviews; ++i)
     for (int j = i + 1; j < kPreviews; ++j) least = std::min(least, difference(preview_cells(before, i), preview_cells(before, j)));
   std::printf("the two most alike previews differ by %.1f (of 255) on average\n", least);
   EXPECT_GT(least, 3.0);
+
+  // Up held: the free camera (the eighth preview) flies forward; the wide one stays put.
+  const KeyCode up = XKeysymToKeycode(display, XK_Up);
+  XTestFakeMotionEvent(display, -1, 400, 300, 0);
+  XTestFakeKeyEvent(display, up, True, 0);
+  XFlush(display);
+  Screen flown;
+  const bool flew = wait_for([&] {
+    flown = screenshot(display);
+    return difference(preview_cells(flown, 7), preview_cells(before, 7)) > 8.0;
+  }, 20.0);
+  XTestFakeKeyEvent(display, up, False, 0);
+  XFlush(display);
+  const double free_moved = difference(preview_cells(flown, 7), preview_cells(before, 7));
+  const double wide_moved = difference(preview_cells(flown, 0), preview_cells(before, 0));
+  std::printf("Up held: the free camera's preview changed by %.1f, the wide one's by %.1f\n", free_moved, wide_moved);
+  EXPECT_TRUE(flew);
+  EXPECT_LT(wide_moved, 2.0);
 
   // 4 previews closeup-a, Space cuts it: the program turns into what that preview shows.
   XTestFakeMotionEvent(display, -1, 400, 300, 0);
@@ -231,9 +249,9 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
     after = screenshot(display);
     return difference(program_cells(after), program_cells(before)) > 10.0;
   }, 20.0);
-  // A click a fifth of the way along seat a's alpha slider (x 16 … 424 for 0 … 1.5, at y 712)
+  // A click a fifth of the way along seat a's alpha slider (x 16 … 424 for 0 … 1.5, at y 699)
   // sets its alpha near 0.3 from its next gaze shift on.
-  XTestFakeMotionEvent(display, -1, 16 + 408 / 5, 712, 0);
+  XTestFakeMotionEvent(display, -1, 16 + 408 / 5, 699, 0);
   XTestFakeButtonEvent(display, 1, True, 0);
   XTestFakeButtonEvent(display, 1, False, 0);
   XFlush(display);

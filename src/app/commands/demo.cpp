@@ -45,7 +45,7 @@ void add_demo_command(CLI::App& app) {
       ->check(cli::finite_in(0.1, 1.0))
       ->capture_default_str();
   cmd->add_option("--program-camera", o->program_camera,
-                  "auto (the director cuts), or a camera held: wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b")
+                  "auto (the director cuts), or a camera held: wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b, free")
       ->capture_default_str();
   cmd->add_option("--program-size,--record-size", o->program_size,
                   "the program's size WIDTHxHEIGHT [px] (default: 1920x1080, or 640x360 on a software device)");

@@ -162,7 +162,7 @@ void add_studio_command(CLI::App& app) {
   cmd->add_option("--x264-preset", args->x264_preset, "x264's speed preset (ultrafast … placebo)")->capture_default_str();
   cmd->add_option("--program-dir", args->program_dir, "write the program's frames there as program_<n>.png");
   cmd->add_option("--program-camera", args->program_camera,
-                  "auto (the director cuts), or a camera held: wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b")
+                  "auto (the director cuts), or a camera held: wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b, free")
       ->capture_default_str();
   cmd->add_option("--program-size,--record-size", args->program_size,
                   "the program's size WIDTHxHEIGHT [px], recorded and in PNG (default: 1920x1080, or 640x360 on a software "

@@ -24,7 +24,8 @@ namespace {
 // What a software device draws by default: lavapipe keeps 640x360 near the show's rate.
 constexpr PictureSize kGpuSize{1920, 1080}, kSoftwareSize{640, 360};
 constexpr uint32_t kReadbackSlots = 3;
-constexpr float kEyesAboveHeadM = 0.08f;  // an avatar without eye bones: its eyes above the head bone
+constexpr float kEyesAboveHeadM = 0.08f;
+constexpr float kFlySpeedMS = 1.0f, kTurnDegS = 45.0f;  // the free camera at full stick or key  // an avatar without eye bones: its eyes above the head bone
 
 std::string known_shots(const std::vector<broadcast::CameraRig>& rigs) {
   std::string names = "auto";
@@ -275,6 +276,15 @@ void Program::show_console(double time_s) {
   } else if (options_.record) {
     status.recording = fmt::format("stopped (R records {})", take_path(takes_ + 1).filename().string());
   }
+  // The free camera flown by what the console found held at its last frame, for the time since.
+  const ui::ConsoleFly& held = console_->fly();
+  for (broadcast::CameraRig& rig : rigs_)
+    if (rig.shot.kind == broadcast::ShotKind::free)
+      broadcast::fly(rig,
+                     broadcast::Fly{kFlySpeedMS * held.forward, kFlySpeedMS * held.right, kFlySpeedMS * held.up,
+                                    kTurnDegS * held.yaw, kTurnDegS * held.pitch},
+                     std::max(0.0, time_s - last_console_s_));
+  last_console_s_ = time_s;
   const uint64_t shown = console_->frames_shown();
   for (const ui::ConsoleAction& action : console_->frame(*target_, previews, selected_preview_, status)) {
     if (action.preview >= int(rigs_.size())) continue;

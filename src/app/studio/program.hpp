@@ -148,7 +148,7 @@ class Program {
   std::vector<ui::ConsoleSeat> console_seats_;
   std::vector<PersonalityEdit> edits_;
   int selected_preview_ = -1;
-  double next_console_s_ = 0.0, console_every_s_ = 0.2;
+  double next_console_s_ = 0.0, console_every_s_ = 0.2, last_console_s_ = 0.0;
   bool console_ready_said_ = false;
   avatar::EvaluatedPose evaluated_;
   avatar::PoseScratch scratch_;

@@ -1,8 +1,10 @@
 // The broadcast's cameras for a show of N seats: the group shots from the set's camera nodes
 // (wide, twoshot; the audience's view from the set's, or made from the wide one at a seated
 // spectator's height), and per seat a close-up (the set's closeup-<x> where it has one) and an
-// over-the-shoulder shot from behind the performer facing it. Every camera stands on the
-// audience's side of the line between the performers (the 180° rule), as the set's wide camera.
+// over-the-shoulder shot from behind the performer facing it; last, the free camera the operator
+// flies (it starts beside the wide camera, looking at the performers). Every camera but the free
+// one stands on the audience's side of the line between the performers (the 180° rule), as the
+// set's wide camera; the free one starts there.
 #pragma once
 
 #include <optional>
@@ -38,6 +40,16 @@ const CameraRig& rig_of(const std::vector<CameraRig>& rigs, const Shot& shot);
 // Looking from position so that head sits on the picture's upper third line, centred across
 // (the framing of a seated talk-show close-up), +Y up.
 glm::quat aim_at_upper_third(const glm::vec3& position_m, const glm::vec3& head_m, float yfov_rad);
+
+// The operator's flying, for the free camera: metres a second along the camera's own forward,
+// right and the world's up, and degrees a second of yaw (about the world's up) and pitch.
+struct Fly {
+  float forward_m_s = 0.0f, right_m_s = 0.0f, up_m_s = 0.0f;
+  float yaw_deg_s = 0.0f, pitch_deg_s = 0.0f;
+  bool any() const { return forward_m_s != 0 || right_m_s != 0 || up_m_s != 0 || yaw_deg_s != 0 || pitch_deg_s != 0; }
+};
+// The free rig moved by fly over dt_s; its pitch is kept within ±80° so it never rolls over.
+void fly(CameraRig& rig, const Fly& fly, double dt_s);
 
 // A head followed softly: a critically damped spring (no overshoot) that lets tracking noise and
 // a performer's small motions through only slowly, and keeps the camera steady.

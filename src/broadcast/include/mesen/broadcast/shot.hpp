@@ -14,6 +14,7 @@ enum class ShotKind {
   audience,       // the audience's view of the stage
   closeup,        // one performer's head and shoulders
   over_shoulder,  // one performer over the shoulder of the one facing them
+  free,           // the operator's own camera, flown with keys, mouse or a gamepad
 };
 
 struct Shot {
@@ -25,7 +26,7 @@ struct Shot {
   bool is_group() const { return seat < 0; }
 };
 
-// "wide", "twoshot", "audience", "closeup-a", "ots-b" (seat 0 is a).
+// "wide", "twoshot", "audience", "closeup-a", "ots-b" (seat 0 is a), "free".
 std::string shot_name(const Shot& shot);
 // The inverse; nullopt for a name that is not a shot (or a seat past `seats`).
 std::optional<Shot> parse_shot(std::string_view name, int seats);

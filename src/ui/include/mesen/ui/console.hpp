@@ -52,6 +52,13 @@ struct ConsoleAction {
   float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;
 };
 
+// The operator flying the free camera this frame, each -1 … 1: arrow keys Up/Down forward and
+// back, Left/Right turn, Page Up/Down rise and sink, the mouse dragged with its right button
+// looks about, and a gamepad's sticks (left: move, right: look).
+struct ConsoleFly {
+  float forward = 0.0f, right = 0.0f, up = 0.0f, yaw = 0.0f, pitch = 0.0f;
+};
+
 struct ConsoleOptions {
   uint32_t width_px = 1280, height_px = 800;
   std::string title = "mesen console";
@@ -82,6 +89,8 @@ class Console {
   // window: a frame the window cannot take is skipped. The operator's actions since the last frame.
   std::vector<ConsoleAction> frame(const render::OffscreenTarget& program, std::span<const ConsolePreview> previews,
                                    int selected_preview, const ConsoleStatus& status);
+  // The free camera's flying as the last frame found it (held keys, mouse, gamepad).
+  const ConsoleFly& fly() const;
   bool closed() const;          // the operator closed the window
   uint64_t frames_shown() const;
   const std::string& last_error() const;
