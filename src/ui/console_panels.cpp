@@ -60,7 +60,7 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   ImGui::Separator();
   ImGui::TextUnformatted("keys: 1-9 (or a click) preview a camera");
   ImGui::TextUnformatted("      Space cut the preview to program");
-  ImGui::TextUnformatted("      A hand the program back to the director");
+  ImGui::TextUnformatted("      A the director on or off");
   ImGui::TextUnformatted("      R stop the recording, or start a new one");
   ImGui::TextUnformatted("      a double click cuts that camera at once");
   ImGui::TextUnformatted("free camera: arrows, Page Up/Down, right-drag,");

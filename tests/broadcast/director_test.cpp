@@ -163,6 +163,19 @@ TEST(Director, TheOperatorsCutPausesTheDirectorUntilHandedBack) {
   EXPECT_EQ(director.cuts().back().reason, "a new turn");
 }
 
+TEST(Director, TurnedOffItHoldsTheProgramUntilTurnedOn) {
+  Director director(2, DirectorRules{});
+  double t = 0.0;
+  for (; t < 1.0; t += kTickS) director.update(t, std::array<bool, 2>{false, false});
+  director.pause();
+  for (; t < 30.0; t += kTickS) director.update(t, std::array<bool, 2>{true, false});
+  EXPECT_EQ(director.program(), Shot{ShotKind::twoshot});  // a spoke for 29 s: no cut
+  EXPECT_EQ(director.cuts().size(), 1u);
+  director.resume();
+  director.update(t, std::array<bool, 2>{true, false});
+  EXPECT_TRUE(director.program().of_seat(0));
+}
+
 TEST(Director, RulesThatContradictEachOtherAreRefusedByName) {
   DirectorRules rules;
   rules.turn_before_cut_s = 0.5;  // shorter than a backchannel

@@ -306,7 +306,12 @@ void Program::show_console(double time_s) {
         edits_.push_back(PersonalityEdit{action.seat, action.alpha, action.beta, action.sigma});
         break;
       case ui::ConsoleAction::Kind::director_on:
-        if (director_ && !director_->automatic()) {
+        // A: the director on, or off (the program then stays where it is until the operator cuts).
+        if (!director_) break;
+        if (director_->automatic()) {
+          director_->pause();
+          fmt::print("console: t={:.2f} s: the director is off: the program is the operator's\n", time_s);
+        } else {
           director_->resume();
           fmt::print("console: t={:.2f} s: the director has the program again\n", time_s);
         }

@@ -59,6 +59,7 @@ class Director {
   // The operator's cut: taken at once, and the director pauses until resume().
   void take(double time_s, Shot shot);
   void resume() { automatic_ = true; }
+  void pause() { automatic_ = false; }  // the program stays until the operator cuts or resumes
   bool automatic() const { return automatic_; }
 
   const std::vector<Cut>& cuts() const { return cuts_; }

@@ -3,8 +3,8 @@
 // panels over them: per seat the mic's level against its noise floor, the speaking flag, the
 // speech state, the gaze target and the connection; the director's state and its next choice;
 // the recording's length and size; α, β and σ per seat, editable live. Keys: 1-9 or a click on a
-// preview select it, Space cuts it to program (the director pauses), A hands the program back to
-// the director, R stops the recording or starts a new one.
+// preview select it, Space cuts it to program (the director pauses), A turns the director on or
+// off, R stops the recording or starts a new one.
 //
 // The pictures are blitted into the window's image (sRGB to sRGB, scaled) and ImGui draws over
 // them, so the packaged 1.86 Vulkan backend needs no texture of ours.
