@@ -22,6 +22,7 @@ struct Args {
   int frames = 60;
   std::string quality = "fast";
   bool software = false;
+  bool console = false;
   std::string out_dir = std::filesystem::temp_directory_path().string();
 };
 
@@ -49,7 +50,23 @@ void run(const Args& a) {
     options.record = RecordSpec{file};
     options.software_device = a.software;
     std::string device;
-    double program_fps = 0.0;
+    double program_fps = 0.0, console_fps = 0.0;
+    if (a.console) {
+      // The same, with the console drawn every frame: the program, eight previews, the panels.
+      ProgramOptions with_console = options;
+      with_console.console = true;
+      with_console.console_every_s = 0.0;
+      Program program(models, with_console, 48000);
+      std::vector<float> hop(1600, 0.0f);
+      program.tick(0.0, states, std::span<const bool>(speaking.get(), states.size()));
+      const Clock::time_point start = Clock::now();
+      for (int n = 1; n <= a.frames; ++n) {
+        program.add_audio(hop, n / 30.0);
+        program.tick(n / 30.0, states, std::span<const bool>(speaking.get(), states.size()));
+      }
+      program.finish((a.frames + 1) / 30.0);
+      console_fps = a.frames / seconds_since(start);
+    }
     {
       Program program(models, options, 48000);
       device = program.describe();
@@ -85,6 +102,9 @@ void run(const Args& a) {
     const size_t on = device.find(" on ");
     fmt::print("{:<12} {:>5} {:>14.1f} {:>16.1f}  {}\n", text, a.quality, program_fps, encode_fps,
                on == std::string::npos ? device : device.substr(on + 4, device.find(';', on) - on - 4));
+    if (a.console)
+      fmt::print("{:<12} {:>5} {:>14.1f} {:>16}  with the console drawn every frame: {:.0f} ms a frame more\n", text, a.quality,
+                 console_fps, "", 1000.0 / console_fps - 1000.0 / program_fps);
   }
   fmt::print("program fps: drawn, read back and encoded, every frame kept (the virtual clock's way); encoder-only: "
              "frames handed to the recorder, its thread converting and encoding them.\n");
@@ -99,6 +119,8 @@ void add_record_bench_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "frames timed per case")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--quality", args->quality, "full or fast")->capture_default_str();
   cmd->add_flag("--software", args->software, "on the CPU (lavapipe) even where a GPU is found");
+  cmd->add_flag("--console", args->console,
+                "also with the operator console drawn every frame (a display is needed: xvfb-run), its cost per frame");
   cmd->add_option("--out-dir", args->out_dir, "where the scratch recordings go (removed after)")->capture_default_str();
   cli::examples(cmd, {"mesen record-bench --software --frames 30", "mesen record-bench --size 1920x1080 --quality full"});
   cmd->callback([args] { run(*args); });
