@@ -77,6 +77,8 @@ add_library(mesen_studio
   studio/studio_run.cpp
   studio/seat_state_of.cpp
   studio/program.cpp
+  studio/program_console.cpp
+  studio/program_recording.cpp
 )
 
 # mesen demo: the studio and the participants as processes of their own, on one machine.

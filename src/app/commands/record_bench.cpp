@@ -49,15 +49,13 @@ void run(const Args& a) {
     options.quality = quality;
     options.record = RecordSpec{file};
     options.software_device = a.software;
+    // Frames a second of the program drawn, read back and recorded (its first frame's setup out
+    // of the timing); the describe() line for the device.
     std::string device;
-    double program_fps = 0.0, console_fps = 0.0;
-    if (a.console) {
-      // The same, with the console drawn every frame: the program, eight previews, the panels.
-      ProgramOptions with_console = options;
-      with_console.console = true;
-      with_console.console_every_s = 0.0;
-      Program program(models, with_console, 48000);
-      std::vector<float> hop(1600, 0.0f);
+    const auto time_program = [&](const ProgramOptions& o) {
+      Program program(models, o, 48000);
+      device = program.describe();
+      std::vector<float> hop(1600, 0.0f);  // a 30th of a second of silence at 48 kHz
       program.tick(0.0, states, std::span<const bool>(speaking.get(), states.size()));
       const Clock::time_point start = Clock::now();
       for (int n = 1; n <= a.frames; ++n) {
@@ -65,22 +63,18 @@ void run(const Args& a) {
         program.tick(n / 30.0, states, std::span<const bool>(speaking.get(), states.size()));
       }
       program.finish((a.frames + 1) / 30.0);
-      console_fps = a.frames / seconds_since(start);
-    }
-    {
-      Program program(models, options, 48000);
-      device = program.describe();
-      std::vector<float> hop(1600, 0.0f);  // a 30th of a second of silence at 48 kHz
-      program.tick(0.0, states, std::span<const bool>(speaking.get(), states.size()));  // the first frame's setup out of the timing
-      const Clock::time_point start = Clock::now();
-      for (int n = 1; n <= a.frames; ++n) {
-        program.add_audio(hop, n / 30.0);
-        program.tick(n / 30.0, states, std::span<const bool>(speaking.get(), states.size()));
-      }
-      program.finish((a.frames + 1) / 30.0);
-      program_fps = a.frames / seconds_since(start);
       if (!program.last_error().empty()) throw std::runtime_error(program.last_error());
+      return a.frames / seconds_since(start);
+    };
+    double console_fps = 0.0;
+    if (a.console) {
+      // The same, with the console drawn every frame: the program, eight previews, the panels.
+      ProgramOptions with_console = options;
+      with_console.console = true;
+      with_console.console_every_s = 0.0;
+      console_fps = time_program(with_console);
     }
+    const double program_fps = time_program(options);
     // The encoder alone, on frames of the same size (a gradient, which x264 finds neither trivial nor noise).
     broadcast::RecordingOptions r;
     r.path = file;

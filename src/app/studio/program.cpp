@@ -24,8 +24,7 @@ namespace {
 // What a software device draws by default: lavapipe keeps 640x360 near the show's rate.
 constexpr PictureSize kGpuSize{1920, 1080}, kSoftwareSize{640, 360};
 constexpr uint32_t kReadbackSlots = 3;
-constexpr float kEyesAboveHeadM = 0.08f;
-constexpr float kFlySpeedMS = 1.0f, kTurnDegS = 45.0f;  // the free camera at full stick or key  // an avatar without eye bones: its eyes above the head bone
+constexpr float kEyesAboveHeadM = 0.08f;  // an avatar without eye bones: its eyes above the head bone
 
 std::string known_shots(const std::vector<broadcast::CameraRig>& rigs) {
   std::string names = "auto";
@@ -250,83 +249,6 @@ void Program::tick(double time_s, const std::vector<net::SeatState>& states, std
   last_time_s_ = time_s;
 }
 
-std::vector<Program::PersonalityEdit> Program::take_personality_edits() {
-  std::vector<PersonalityEdit> edits;
-  edits.swap(edits_);
-  return edits;
-}
-
-void Program::set_console_seats(std::vector<ui::ConsoleSeat> seats) { console_seats_ = std::move(seats); }
-
-void Program::show_console(double time_s) {
-  std::vector<ui::ConsolePreview> previews;
-  for (size_t k = 0; k < rigs_.size(); ++k) previews.push_back({previews_[k].get(), broadcast::shot_name(rigs_[k].shot)});
-  ui::ConsoleStatus status;
-  status.time_s = time_s;
-  status.seats = console_seats_;
-  status.program = broadcast::shot_name(shot_);
-  status.director_on = director_ && director_->automatic();
-  if (director_)
-    if (const std::optional<broadcast::Cut> next = director_->next(time_s)) status.director_next = broadcast::shot_name(next->shot) + " (" + next->reason + ")";
-  if (recorder_) {
-    const broadcast::Mp4Recorder::Stats s = recorder_->stats();
-    const double length_s = double(recorded_until_) / options_.record->fps;
-    status.recording = fmt::format("{}: {:02d}:{:04.1f}, {:.1f} MB (R stops)", take_path(takes_).filename().string(),
-                                   int(length_s) / 60, std::fmod(length_s, 60.0), double(s.bytes) / 1e6);
-  } else if (options_.record) {
-    status.recording = fmt::format("stopped (R records {})", take_path(takes_ + 1).filename().string());
-  }
-  // The free camera flown by what the console found held at its last frame, for the time since.
-  const ui::ConsoleFly& held = console_->fly();
-  for (broadcast::CameraRig& rig : rigs_)
-    if (rig.shot.kind == broadcast::ShotKind::free)
-      broadcast::fly(rig,
-                     broadcast::Fly{kFlySpeedMS * held.forward, kFlySpeedMS * held.right, kFlySpeedMS * held.up,
-                                    kTurnDegS * held.yaw, kTurnDegS * held.pitch},
-                     std::max(0.0, time_s - last_console_s_));
-  last_console_s_ = time_s;
-  const uint64_t shown = console_->frames_shown();
-  for (const ui::ConsoleAction& action : console_->frame(*target_, previews, selected_preview_, status)) {
-    if (action.preview >= int(rigs_.size())) continue;
-    switch (action.kind) {
-      case ui::ConsoleAction::Kind::select:
-        selected_preview_ = action.preview;
-        fmt::print("console: preview {}\n", broadcast::shot_name(rigs_[size_t(action.preview)].shot));
-        break;
-      case ui::ConsoleAction::Kind::take:
-        shot_ = rigs_[size_t(action.preview)].shot;
-        if (director_) director_->take(time_s, shot_);
-        else fixed_cuts_.push_back(broadcast::Cut{time_s, shot_, "operator"});
-        fmt::print("console: t={:.2f} s: cut to {} (the operator's; the director pauses)\n", time_s, broadcast::shot_name(shot_));
-        break;
-      case ui::ConsoleAction::Kind::record:
-        toggle_recording(time_s);
-        break;
-      case ui::ConsoleAction::Kind::personality:
-        edits_.push_back(PersonalityEdit{action.seat, action.alpha, action.beta, action.sigma});
-        break;
-      case ui::ConsoleAction::Kind::director_on:
-        // A: the director on, or off (the program then stays where it is until the operator cuts).
-        if (!director_) break;
-        if (director_->automatic()) {
-          director_->pause();
-          fmt::print("console: t={:.2f} s: the director is off: the program is the operator's\n", time_s);
-        } else {
-          director_->resume();
-          fmt::print("console: t={:.2f} s: the director has the program again\n", time_s);
-        }
-        break;
-    }
-    std::fflush(stdout);
-  }
-  if (!console_ready_said_ && console_->frames_shown() > shown) {
-    console_ready_said_ = true;
-    fmt::print("console: showing the program and {} previews\n", rigs_.size());
-    std::fflush(stdout);
-  }
-  if (!console_->last_error().empty()) failed(console_->last_error());
-}
-
 void Program::draw(double time_s, const std::vector<net::SeatState>& states, std::optional<uint64_t> video,
                    std::optional<uint64_t> png, bool with_previews) {
   const size_t first_seat = instances_.size() - seats_.size();
@@ -376,61 +298,6 @@ void Program::take_finished() {
   }
   // Frames the ring had no room for never come back: they are counted by the ring (dropped()).
   std::erase_if(pending_, [&](const Pending& p) { return p.render_frame <= completed; });
-}
-
-std::filesystem::path Program::take_path(int take) const {
-  // The first take is the file asked for; later ones beside it: show-2.mp4, show-3.mp4, …
-  if (take <= 1) return options_.record->path;
-  std::filesystem::path path = options_.record->path;
-  const std::string extension = path.extension().string();
-  return path.replace_filename(path.stem().string() + "-" + std::to_string(take) + extension);
-}
-
-std::string Program::take_summary() const {
-  const broadcast::Mp4Recorder::Stats s = recorder_->stats();
-  return fmt::format("recorded {}: {} frames at {} fps ({:.1f} s), {:.1f} MB, {} dropped", take_path(takes_).string(), s.frames_encoded,
-                     options_.record->fps, double(recorded_until_) / options_.record->fps, double(s.bytes) / 1e6,
-                     s.frames_dropped + readback_->dropped() + gpu_behind_);
-}
-
-void Program::toggle_recording(double time_s) {
-  if (!options_.record) {
-    fmt::print("console: R: nothing to record to (give --record FILE.mp4)\n");
-    return;
-  }
-  if (recorder_) {
-    // What is on its way back from the GPU for this take goes in first.
-    if (renderer_->finish() == VK_SUCCESS) take_finished();
-    const std::string said = recorder_->finish();
-    if (!said.empty()) failed(said);
-    taken_.push_back(take_summary());
-    fmt::print("console: t={:.2f} s: {}\n", time_s, taken_.back());
-    recorder_.reset();
-    return;
-  }
-  recording_.path = take_path(takes_ + 1);
-  try {
-    recorder_ = std::make_unique<broadcast::Mp4Recorder>(recording_);
-  } catch (const broadcast::RecordingError& e) {
-    failed(e.what());
-    fmt::print("console: t={:.2f} s: no recording: {}\n", time_s, e.what());
-    return;
-  }
-  ++takes_;
-  take_start_frame_ = next_video_ = uint64_t(std::ceil(time_s * options_.record->fps - 1e-6));
-  recorded_until_ = 0;
-  gpu_behind_ = 0;
-  fmt::print("console: t={:.2f} s: recording to {}\n", time_s, recording_.path.string());
-}
-
-void Program::add_audio(std::span<const float> mono, double end_s) {
-  if (!recorder_ || finished_) return;
-  // A take started mid-show hears from its first frame's time on, not the hop's start.
-  const double take_start_s = double(take_start_frame_) / options_.record->fps;
-  const double start_s = end_s - double(mono.size()) / recording_.audio_rate_hz;
-  if (end_s <= take_start_s) return;
-  const size_t skip = start_s < take_start_s ? size_t(std::llround((take_start_s - start_s) * recording_.audio_rate_hz)) : 0;
-  if (skip < mono.size()) recorder_->add_audio(mono.subspan(skip));
 }
 
 std::string Program::finish(double end_s) {
