@@ -24,8 +24,6 @@ void check_imgui_vk(VkResult result) {
 
 }  // namespace
 
-std::vector<std::string> console_instance_extensions() { return window_instance_extensions(); }
-
 struct Console::Impl {
   render::Device& device;
   PresentWindow window;
@@ -93,12 +91,6 @@ Console::Console(render::Device& device, ConsoleOptions options) : impl_(std::ma
 
 Console::~Console() = default;
 
-uint32_t Console::program_width_px() const {
-  return uint32_t(Layout{float(impl_->window.width_px()), float(impl_->window.height_px())}.program_w()) & ~1u;
-}
-uint32_t Console::program_height_px() const {
-  return uint32_t(Layout{float(impl_->window.width_px()), float(impl_->window.height_px())}.program_h()) & ~1u;
-}
 uint32_t Console::preview_width_px() const { return 240; }
 uint32_t Console::preview_height_px() const { return 135; }
 bool Console::closed() const { return impl_->window.closed(); }

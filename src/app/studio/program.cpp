@@ -138,9 +138,11 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
     } catch (const std::runtime_error& e) {
       throw cli::UsageError(fmt::format("--console: {}", e.what()));
     }
-    for (size_t k = 0; k < rigs_.size(); ++k)
+    for (size_t k = 0; k < rigs_.size(); ++k) {
       previews_.push_back(std::make_unique<render::OffscreenTarget>(
           *device_, render::TargetDesc{console_->preview_width_px(), console_->preview_height_px(), render::quality_settings(quality).samples}));
+      console_previews_.push_back({previews_.back().get(), broadcast::shot_name(rigs_[k].shot)});
+    }
   }
   pending_.reserve(kReadbackSlots + render::Renderer::frames_in_flight + 1);
 }
@@ -207,6 +209,10 @@ render::View Program::view_now(double time_s) {
   }
   last_draw_s_ = time_s;
   return view_of(rig, aim);
+}
+
+bool Program::console_frame_due(double time_s) const {
+  return console_ && !console_->closed() && time_s + 1e-9 >= next_console_s_;
 }
 
 void Program::failed(const std::string& what) {

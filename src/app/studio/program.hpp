@@ -37,6 +37,7 @@ namespace mesen::ui {
 class Console;
 class PresentWindow;
 struct ConsoleSeat;
+struct ConsolePreview;
 }  // namespace mesen::ui
 
 namespace mesen::app {
@@ -80,7 +81,8 @@ class Program {
   // a failure is counted and said once (last_error()), and the show goes on.
   void tick(double time_s, const std::vector<net::SeatState>& states, std::span<const bool> speaking);
   // With the console: what its seat panels show, for the next console frame.
-  bool has_console() const { return console_ != nullptr; }
+  // The console draws a frame at this tick: what its panels show is wanted now, not every tick.
+  bool console_frame_due(double time_s) const;
   void set_console_seats(std::vector<ui::ConsoleSeat> seats);
   // The operator's edits of a seat's α, β, σ since the last call.
   struct PersonalityEdit {
@@ -145,6 +147,7 @@ class Program {
   std::unique_ptr<ui::Console> console_;
   std::unique_ptr<ui::PresentWindow> program_window_;
   std::vector<std::unique_ptr<render::OffscreenTarget>> previews_;  // one per rig, the console's
+  std::vector<ui::ConsolePreview> console_previews_;  // each preview's target and camera name
   std::vector<ui::ConsoleSeat> console_seats_;
   std::vector<PersonalityEdit> edits_;
   int selected_preview_ = -1;

@@ -23,8 +23,6 @@ std::vector<Program::PersonalityEdit> Program::take_personality_edits() {
 void Program::set_console_seats(std::vector<ui::ConsoleSeat> seats) { console_seats_ = std::move(seats); }
 
 void Program::show_console(double time_s) {
-  std::vector<ui::ConsolePreview> previews;
-  for (size_t k = 0; k < rigs_.size(); ++k) previews.push_back({previews_[k].get(), broadcast::shot_name(rigs_[k].shot)});
   ui::ConsoleStatus status;
   status.time_s = time_s;
   status.seats = console_seats_;
@@ -50,7 +48,7 @@ void Program::show_console(double time_s) {
                      std::max(0.0, time_s - last_console_s_));
   last_console_s_ = time_s;
   const uint64_t shown = console_->frames_shown();
-  for (const ui::ConsoleAction& action : console_->frame(*target_, previews, selected_preview_, status)) {
+  for (const ui::ConsoleAction& action : console_->frame(*target_, console_previews_, selected_preview_, status)) {
     if (action.preview >= int(rigs_.size())) continue;
     switch (action.kind) {
       case ui::ConsoleAction::Kind::select:

@@ -171,7 +171,7 @@ void StudioShow::tick(double t_s) {
                                   g.left_eye.yaw_deg);
     }
   }
-  if (program && program->has_console()) {
+  if (program && program->console_frame_due(t_s)) {
     std::vector<ui::ConsoleSeat> panels;
     for (int k = 0; k < seat_count(); ++k) {
       ui::ConsoleSeat panel;

@@ -64,23 +64,17 @@ struct ConsoleOptions {
   std::string title = "mesen console";
 };
 
-// What the window needs of the Vulkan instance (GLFW's surface extensions). Throws
-// std::runtime_error saying why there is no window (no display: DISPLAY unset, GLFW's words).
-std::vector<std::string> console_instance_extensions();
-
 class Console {
  public:
   // Setup: the window, its surface and swapchain on the device's queue, ImGui. Throws
-  // std::runtime_error naming what failed. The device was made with console_instance_extensions()
+  // std::runtime_error naming what failed. The device was made with window_instance_extensions()
   // and VK_KHR_swapchain.
   Console(render::Device& device, ConsoleOptions options);
   ~Console();
   Console(const Console&) = delete;
   Console& operator=(const Console&) = delete;
 
-  // The size the program and the previews are best drawn at for this window.
-  uint32_t program_width_px() const;
-  uint32_t program_height_px() const;
+  // The size the previews are best drawn at for this window.
   uint32_t preview_width_px() const;
   uint32_t preview_height_px() const;
 
