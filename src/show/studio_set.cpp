@@ -34,27 +34,28 @@ const avatar::Node* child_named(const avatar::AvatarModel& model, int parent, co
 
 }  // namespace
 
+std::string seat_node_name(int seat) { return std::string("seat_") + static_cast<char>('a' + seat); }
+
 bool looks_like_a_set(const avatar::AvatarModel& model) {
   if (model.humanoid.bone_count() > 0) return false;
-  for (const char* seat : seat_names)
-    if (find_node(model, seat) >= 0) return true;
-  return false;
+  return find_node(model, seat_node_name(0)) >= 0 || find_node(model, seat_node_name(1)) >= 0;
 }
 
 StudioSet studio_set_from_model(avatar::AvatarModel model, const SetFileExtras& extras) {
   StudioSet set;
   const std::vector<glm::mat4> world_from_node = avatar::rest_model_from_node(model);
   const std::string file = "set file '" + model.source + "'";
-  for (int k = 0; k < kSeatCount; ++k) {
-    const std::string seat = seat_names[static_cast<size_t>(k)];
+  for (int k = 0; k < kMaxSeats; ++k) {
+    const std::string seat = seat_node_name(k);
     const int node = find_node(model, seat);
+    if (node < 0 && k >= 2) break;  // the seats after b are as many as the file names
     if (node < 0)
       throw std::runtime_error(file + ": no node '" + seat + "' (each seat is an empty node named seat_a, seat_b with a child " +
                                "<seat>_hips where a seated avatar's hips go; see tools/asset_generator)");
     if (child_named(model, node, seat + "_hips") == nullptr)
       throw std::runtime_error(file + ": node '" + seat + "' has no child '" + seat + "_hips' (where its avatar's hips go)");
     const int hips = find_node(model, seat + "_hips");
-    set.world_from_seat_hips[static_cast<size_t>(k)] = rigid(world_from_node[static_cast<size_t>(hips)]);
+    set.world_from_seat_hips.push_back(rigid(world_from_node[static_cast<size_t>(hips)]));
   }
   for (const auto& [name, yfov_rad] : extras.camera_yfov_by_node) {
     const int node = find_node(model, name);

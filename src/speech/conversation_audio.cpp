@@ -1,4 +1,4 @@
-// Two-mic conversation audio (see the header): speech fitted into the generated turns, dry
+// Conversation audio, a mic per seat (see the header): speech fitted into the generated turns, dry
 // tracks, the mic mix and labels read off the dry tracks.
 #include "mesen/speech/conversation_audio.hpp"
 
@@ -29,6 +29,7 @@ constexpr double kBackchannelMax_s = 1.0;  // the generator's turns are ≥ 1 s,
 constexpr double kSilence = 1e-3;          // −60 dBFS: where an utterance starts and ends
 constexpr double kFade_s = 0.02;           // fade-out where a sentence is cut at a word
 constexpr int kFitTries = 8;               // sentences tried for the rest of a turn
+constexpr int kMaxSeats = 4;               // a talk show's panel; the noise and crosstalk model holds for more
 
 double db_to_gain(double db) { return std::pow(10.0, db / 20.0); }
 double power_db(double power) { return power > 1e-20 ? 10.0 * std::log10(power) : -200.0; }
@@ -38,7 +39,11 @@ void check(bool ok, const std::string& message) {
 }
 
 void validate(const ConversationAudioParams& p) {
-  check(p.shape.seats == 2, fmt::format("conversation audio: {} seats; it is made for two mics", p.shape.seats));
+  check(p.shape.seats >= 2 && p.shape.seats <= kMaxSeats,
+        fmt::format("conversation audio: {} seats; it is made for 2 to {}", p.shape.seats, kMaxSeats));
+  check(p.voices.size() >= static_cast<std::size_t>(p.shape.seats),
+        fmt::format("conversation audio: {} voices for {} seats; each seat needs its own", p.voices.size(),
+                    p.shape.seats));
   check(std::isfinite(p.shape.length_s) && p.shape.length_s > 0.0 && p.shape.length_s <= 4 * 3600.0,
         fmt::format("conversation audio: length {} s is outside (0 s, 4 h]", p.shape.length_s));
   check(p.sample_rate_hz >= 8000 && p.sample_rate_hz <= 192000,
@@ -172,9 +177,12 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
 
   const auto& planned_turns = plan.per_seat[seat];
   for (size_t i = 0; i < planned_turns.size(); ++i) {
-    // Progress, in shares of the time the parts take: per seat 0.1 speaking its turns and 0.2
-    // resampling and levelling them; 0.05 mixing; 0.35 labelling both.
-    if (p.on_progress) p.on_progress(0.3 * seat + 0.1 * static_cast<double>(i) / static_cast<double>(planned_turns.size()));
+    // Progress, in shares of the time the parts take: 0.6 for the seats (a third of a seat's
+    // share speaking its turns, the rest resampling and levelling them); 0.05 mixing; 0.35
+    // labelling them all.
+    const double share = 0.6 / p.shape.seats;
+    if (p.on_progress)
+      p.on_progress(share * (seat + static_cast<double>(i) / (3.0 * static_cast<double>(planned_turns.size()))));
     const Interval& planned = planned_turns[i];
     RenderedTurn turn{seat, planned.start_s, planned.start_s, planned.length_s() < kBackchannelMax_s, {}};
     if (turn.backchannel) {
@@ -186,12 +194,15 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
       out.turns.push_back(turn);
       continue;
     }
-    // A turn the other seat breaks into keeps talking until the overlap has lasted the
+    // A turn another seat breaks into keeps talking until the overlap has lasted the
     // generator's shortest overlap, so the planned overlap is heard.
     double reach_s = 0.0;
-    for (const Interval& o : plan.per_seat[1 - seat])
-      if (o.length_s() >= kBackchannelMax_s && o.start_s > planned.start_s && o.start_s < planned.end_s)
-        reach_s = std::min(o.start_s + p.shape.overlap_min_s, planned.end_s);
+    for (int other = 0; other < plan.seats(); ++other) {
+      if (other == seat) continue;
+      for (const Interval& o : plan.per_seat[other])
+        if (o.length_s() >= kBackchannelMax_s && o.start_s > planned.start_s && o.start_s < planned.end_s)
+          reach_s = std::min(o.start_s + p.shape.overlap_min_s, planned.end_s);
+    }
     double cursor_s = planned.start_s;
     bool placed_any = false;
     for (;;) {
@@ -336,6 +347,9 @@ std::vector<Interval> label_speech(const AudioClip& dry, const SpeechLabelling& 
 
 ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
   validate(p);
+  const int seats = p.shape.seats;
+  const auto n = static_cast<std::size_t>(seats);
+  const double seat_share = 0.6 / seats;  // of the progress, as in render_seat
   ConversationAudio out;
   out.plan = generate_conversation(p.shape);
   out.crosstalk_db = p.crosstalk_db;
@@ -343,10 +357,10 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
 
   Voices voices(p);
   const auto frames = static_cast<std::size_t>(std::lround(p.shape.length_s * p.sample_rate_hz));
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < seats; ++k) {
     SeatRender seat = render_seat(k, p, out.plan, voices);
     out.turns.insert(out.turns.end(), seat.turns.begin(), seat.turns.end());
-    if (p.on_progress) p.on_progress(0.3 * k + 0.1);
+    if (p.on_progress) p.on_progress(seat_share * (k + 1.0 / 3.0));
     AudioClip at_espeak_rate{voices.rate_hz(), 1, std::move(seat.track)};
     AudioClip dry = resample(at_espeak_rate, p.sample_rate_hz);
     dry.samples.resize(frames, 0.0f);
@@ -355,45 +369,54 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
       const auto gain = static_cast<float>(db_to_gain(p.speech_level_dbfs - level));
       for (float& x : dry.samples) x *= gain;
     }
-    out.dry[k] = std::move(dry);
+    out.dry.push_back(std::move(dry));
   }
   std::sort(out.turns.begin(), out.turns.end(),
             [](const RenderedTurn& a, const RenderedTurn& b) { return a.start_s < b.start_s; });
 
+  // Per mic: its gain, then the delay from each other seat in seat order (with two seats, one
+  // delay per mic, drawn as the two-mic generator always drew it, so its files stay the same).
   random::Rng mic_rng(random::derive_seed(p.shape.seed, kMicPart));
-  std::array<std::size_t, 2> delay{};
-  for (int k = 0; k < 2; ++k) {
+  std::vector<std::vector<std::size_t>> delay(n, std::vector<std::size_t>(n, 0));
+  out.mic_gain_db.assign(n, 0.0);
+  out.noise_dbfs.assign(n, 0.0);
+  out.crosstalk_delay_ms.assign(n, std::vector<double>(n, 0.0));
+  for (std::size_t k = 0; k < n; ++k) {
     out.mic_gain_db[k] = mic_rng.uniform(-0.5, 0.5) * p.mic_mismatch_db;
-    const double delay_ms = p.delay_max_ms > p.delay_min_ms ? mic_rng.uniform(p.delay_min_ms, p.delay_max_ms)
-                                                            : p.delay_min_ms;
-    delay[k] = static_cast<std::size_t>(std::lround(delay_ms * 1e-3 * p.sample_rate_hz));
-    out.crosstalk_delay_ms[k] = 1e3 * static_cast<double>(delay[k]) / p.sample_rate_hz;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == k) continue;
+      const double delay_ms = p.delay_max_ms > p.delay_min_ms ? mic_rng.uniform(p.delay_min_ms, p.delay_max_ms)
+                                                              : p.delay_min_ms;
+      delay[k][j] = static_cast<std::size_t>(std::lround(delay_ms * 1e-3 * p.sample_rate_hz));
+      out.crosstalk_delay_ms[k][j] = 1e3 * static_cast<double>(delay[k][j]) / p.sample_rate_hz;
+    }
     out.noise_dbfs[k] = p.speech_level_dbfs + out.mic_gain_db[k] - p.snr_db;
   }
 
   if (p.on_progress) p.on_progress(0.6);
   out.mix.sample_rate_hz = p.sample_rate_hz;
-  out.mix.channels = 2;
-  out.mix.samples.assign(frames * 2, 0.0f);
+  out.mix.channels = seats;
+  out.mix.samples.assign(frames * n, 0.0f);
   const double g = db_to_gain(p.crosstalk_db);
-  for (int k = 0; k < 2; ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     const std::vector<float>& own = out.dry[k].samples;
-    const std::vector<float>& other = out.dry[1 - k].samples;
     const double gain = db_to_gain(out.mic_gain_db[k]);
     const std::vector<float> noise =
         make_noise(frames, voices.rate_hz(), p.sample_rate_hz, p.noise, db_to_gain(out.noise_dbfs[k]),
                    random::derive_seed(p.shape.seed, kNoisePart + static_cast<std::uint64_t>(k)));
     for (std::size_t f = 0; f < frames; ++f) {
-      const double leak = f >= delay[k] ? g * other[f - delay[k]] : 0.0;
-      out.mix.at(f, k) = static_cast<float>(gain * (own[f] + leak) + noise[f]);
+      double leak = 0.0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != k && f >= delay[k][j]) leak += g * out.dry[j].samples[f - delay[k][j]];
+      out.mix.at(f, static_cast<int>(k)) = static_cast<float>(gain * (own[f] + leak) + noise[f]);
     }
   }
 
   out.labels.length_s = p.shape.length_s;
-  for (int k = 0; k < 2; ++k) {
-    if (p.on_progress) p.on_progress(0.65 + 0.175 * k);
+  for (int k = 0; k < seats; ++k) {
+    if (p.on_progress) p.on_progress(0.65 + 0.35 * k / seats);
     out.labels.seat_names.push_back(fmt::format("seat{}", k));
-    out.labels.per_seat.push_back(label_speech(out.dry[k], p.labelling));
+    out.labels.per_seat.push_back(label_speech(out.dry[static_cast<std::size_t>(k)], p.labelling));
   }
   if (p.on_progress) p.on_progress(1.0);
   return out;
@@ -402,18 +425,24 @@ ConversationAudio make_conversation_audio(const ConversationAudioParams& p) {
 ConversationSummary summarise(const ConversationAudio& audio) {
   ConversationSummary s;
   s.length_s = audio.labels.length_s;
-  double either_s = 0.0, both_s = 0.0;
-  for (int k = 0; k < 2 && k < audio.labels.seats(); ++k)
-    s.speech_share[k] = s.length_s > 0.0 ? labelled_time_s(audio.labels.per_seat[k]) / s.length_s : 0.0;
-  if (audio.labels.seats() == 2) {
-    // Both at once: the intersection of two sorted, disjoint interval lists.
-    const auto& a = audio.labels.per_seat[0];
-    const auto& b = audio.labels.per_seat[1];
-    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
-      both_s += std::max(0.0, std::min(a[i].end_s, b[j].end_s) - std::max(a[i].start_s, b[j].start_s));
-      (a[i].end_s < b[j].end_s) ? ++i : ++j;
+  for (const auto& intervals : audio.labels.per_seat)
+    s.speech_share.push_back(s.length_s > 0.0 ? labelled_time_s(intervals) / s.length_s : 0.0);
+  // Time any seat is labelled and time two or more are: a sweep over every interval's ends.
+  std::vector<std::pair<double, int>> edges;
+  for (const auto& intervals : audio.labels.per_seat)
+    for (const Interval& i : intervals) {
+      edges.emplace_back(i.start_s, +1);
+      edges.emplace_back(i.end_s, -1);
     }
-    either_s = labelled_time_s(a) + labelled_time_s(b) - both_s;
+  std::sort(edges.begin(), edges.end());
+  double either_s = 0.0, both_s = 0.0;
+  int speaking = 0;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    speaking += edges[e].second;
+    if (e + 1 == edges.size()) break;
+    const double span_s = edges[e + 1].first - edges[e].first;
+    if (speaking >= 1) either_s += span_s;
+    if (speaking >= 2) both_s += span_s;
   }
   s.overlap_share = either_s > 0.0 ? both_s / either_s : 0.0;
   const RenderedTurn* previous = nullptr;

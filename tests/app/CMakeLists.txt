@@ -218,7 +218,7 @@ mesen_cli_test(render_out_not_png FAILS ${MESEN} render --out ${OUTDIR}/x.jpg MA
 mesen_cli_test(render_missing_avatar FAILS ${MESEN} render --avatar /nonexistent.vrm --out ${OUTDIR}/x.png
                MATCH "avatar file '/nonexistent.vrm': cannot open it")
 mesen_cli_test(render_three_avatars FAILS ${MESEN} render --avatar a.vrm --avatar b.vrm --avatar c.vrm --out ${OUTDIR}/x.png
-               MATCH "--avatar given 3 times: the set has 2 seats")
+               MATCH "--avatar given 3 times: the set .* has 2 seats")
 # A glTF file without seat anchors (the test avatar) as the set.
 mesen_cli_test(render_set_without_seats FAILS ${MESEN} render --set ${AVATARS}/test_plain.glb --out ${OUTDIR}/x.png
                MATCH "set file '.*test_plain.glb': no node 'seat_a'")

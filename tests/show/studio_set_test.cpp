@@ -64,10 +64,23 @@ TEST(StudioSet, SixLightsFromTheFileWithTheirTypesAndUnits) {
   EXPECT_LT(house->beam_world().y, -0.5f);  // from above
 }
 
+const std::string three_seat_set_path = std::string(MESEN_ASSETS_DIR) + "/set/studio_three.glb";
+
+TEST(StudioSet, TheThreeSeatSetHasThreeSeats) {
+  EXPECT_EQ(load_studio_set(set_path).seats(), 2);
+  const StudioSet set = load_studio_set(three_seat_set_path);
+  ASSERT_EQ(set.seats(), 3);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(glm::length(glm::vec3(set.world_from_seat_hips[size_t(k)][1]) - glm::vec3(0, 1, 0)), 0.0f, 1e-4f)
+        << "seat " << k << " upright";
+  EXPECT_EQ(seat_node_name(2), "seat_c");
+}
+
 TEST(StudioSet, EachKeyLightsBeamPassesThroughItsSeatsHead) {
-  const StudioSet set = load_studio_set(set_path);
-  for (int seat = 0; seat < kSeatCount; ++seat) {
-    const SetLight* key = light_named(set, std::string("key_light_") + (seat == 0 ? "a" : "b"));
+  for (const std::string& path : {set_path, three_seat_set_path})
+  for (int seat = 0; seat < load_studio_set(path).seats(); ++seat) {
+    const StudioSet set = load_studio_set(path);
+    const SetLight* key = light_named(set, "key_light_" + seat_node_name(seat).substr(5));
     ASSERT_NE(key, nullptr);
     // A seated head: some 60 cm above the hips.
     const glm::vec3 head = glm::vec3(set.world_from_seat_hips[size_t(seat)][3]) + glm::vec3(0.0f, 0.6f, 0.0f);
@@ -104,6 +117,14 @@ TEST(StudioSet, ASetWithoutSeatAIsRefusedNamingTheNode) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("set file 'made-up.glb': no node 'seat_a'"), std::string::npos) << e.what();
   }
+}
+
+TEST(StudioSet, SeatsGoOnAsLongAsTheFileNamesThem) {
+  const StudioSet set = studio_set_from_model(
+      model_with_nodes({{"seat_a", -1}, {"seat_a_hips", 0}, {"seat_b", -1}, {"seat_b_hips", 2}, {"seat_c", -1},
+                        {"seat_c_hips", 4}, {"seat_e", -1}, {"seat_e_hips", 6}}),
+      SetFileExtras{});
+  EXPECT_EQ(set.seats(), 3);  // seat_e after a missing seat_d is not a seat
 }
 
 TEST(StudioSet, ASeatWithoutItsHipsAnchorIsRefused) {

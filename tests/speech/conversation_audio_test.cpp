@@ -1,4 +1,4 @@
-// The two-mic test conversation against the model it promises (conversation_audio.hpp):
+// The test conversation (two seats, and three) against the model it promises (conversation_audio.hpp):
 // crosstalk level and delay, mic gains, SNR and labels are measured back from the samples with
 // the test's own arithmetic, not read from the generator's figures.
 #include "mesen/speech/conversation_audio.hpp"
@@ -31,6 +31,20 @@ const ConversationAudio& conversation() {
   return audio;
 }
 
+// Three seats, a mic each: every seat talks alone for a while in 24 s with this seed.
+const ConversationAudio& three_seats() {
+  static const ConversationAudio audio = [] {
+    ConversationAudioParams p = short_params();
+    p.shape.seats = 3;
+    p.shape.length_s = 24.0;
+    p.shape.seed = 4;
+    return make_conversation_audio(p);
+  }();
+  return audio;
+}
+
+int seats_of(const ConversationAudio& a) { return static_cast<int>(a.dry.size()); }
+
 double db(double power) { return 10.0 * std::log10(power); }
 
 double frame_power(const AudioClip& clip, int channel, std::size_t f) {
@@ -40,18 +54,20 @@ double frame_power(const AudioClip& clip, int channel, std::size_t f) {
 }
 
 // Frames where seat `talker`'s dry voice is loud (within 20 dB of the track's peak frame) and
-// the other dry track is silent (below −100 dBFS) in this frame and the two around it.
+// every other dry track is silent (below −100 dBFS) in this frame and the two around it.
 std::vector<std::size_t> single_talk_frames(const ConversationAudio& a, int talker) {
   const AudioClip& own = a.dry[talker];
-  const AudioClip& other = a.dry[1 - talker];
   const std::size_t frames = own.frames() / kFrame;
   double peak = 0.0;
   for (std::size_t f = 0; f < frames; ++f) peak = std::max(peak, frame_power(own, 0, f));
   std::vector<std::size_t> out;
   for (std::size_t f = 1; f + 1 < frames; ++f) {
-    const bool other_silent = frame_power(other, 0, f - 1) < 1e-10 && frame_power(other, 0, f) < 1e-10 &&
-                              frame_power(other, 0, f + 1) < 1e-10;
-    if (other_silent && frame_power(own, 0, f) > peak * 1e-2) out.push_back(f);
+    bool others_silent = true;
+    for (int j = 0; j < seats_of(a) && others_silent; ++j)
+      if (j != talker)
+        others_silent = frame_power(a.dry[j], 0, f - 1) < 1e-10 && frame_power(a.dry[j], 0, f) < 1e-10 &&
+                        frame_power(a.dry[j], 0, f + 1) < 1e-10;
+    if (others_silent && frame_power(own, 0, f) > peak * 1e-2) out.push_back(f);
   }
   return out;
 }
@@ -64,7 +80,7 @@ std::vector<std::size_t> silent_frames(const ConversationAudio& a) {
   for (std::size_t f = 0; f + 3 < frames; ++f) {
     bool silent = true;
     for (std::size_t g = f; g <= f + 3 && silent; ++g)
-      silent = frame_power(a.dry[0], 0, g) < 1e-10 && frame_power(a.dry[1], 0, g) < 1e-10;
+      for (const AudioClip& dry : a.dry) silent = silent && frame_power(dry, 0, g) < 1e-10;
     if (silent) out.push_back(f);
   }
   return out;
@@ -98,26 +114,37 @@ double active_level_db(const std::vector<float>& x, double gain) {
 
 double gain_of(double db_value) { return std::pow(10.0, db_value / 20.0); }
 
-TEST(ConversationAudio, ShapeOfTheResult) {
-  const ConversationAudio& a = conversation();
-  EXPECT_EQ(a.mix.channels, 2);
+void expect_shape(const ConversationAudio& a, std::size_t seconds) {
+  EXPECT_EQ(a.mix.channels, seats_of(a));
   EXPECT_EQ(a.mix.sample_rate_hz, 48000);
-  EXPECT_EQ(a.mix.frames(), 16u * 48000u);
+  EXPECT_EQ(a.mix.frames(), seconds * 48000u);
   for (const AudioClip& d : a.dry) {
     EXPECT_EQ(d.channels, 1);
     EXPECT_EQ(d.frames(), a.mix.frames());
   }
-  EXPECT_EQ(a.labels.seat_names, (std::vector<std::string>{"seat0", "seat1"}));
+  std::vector<std::string> names;
+  for (int k = 0; k < seats_of(a); ++k) names.push_back("seat" + std::to_string(k));
+  EXPECT_EQ(a.labels.seat_names, names);
   for (const float x : a.mix.samples) ASSERT_TRUE(std::isfinite(x) && std::abs(x) < 1.0f);
   // Each dry voice at the requested active level (−30 dBFS), by the test's own measure.
-  for (int k = 0; k < 2; ++k) EXPECT_NEAR(active_level_db(a.dry[k].samples, 1.0), -30.0, 0.5) << "seat " << k;
+  for (int k = 0; k < seats_of(a); ++k) EXPECT_NEAR(active_level_db(a.dry[k].samples, 1.0), -30.0, 0.5) << "seat " << k;
   // Mic gains within ±mismatch/2, so the mics differ by at most 6 dB.
   for (const double g : a.mic_gain_db) EXPECT_LE(std::abs(g), 3.0);
 }
 
-TEST(ConversationAudio, MicGainIsTheOwnVoicesScale) {
-  const ConversationAudio& a = conversation();
-  for (int k = 0; k < 2; ++k) {
+TEST(ConversationAudio, ShapeOfTheResult) {
+  ASSERT_EQ(seats_of(conversation()), 2);
+  expect_shape(conversation(), 16);
+}
+
+TEST(ConversationAudio, ThreeSeatsThreeMics) {
+  ASSERT_EQ(seats_of(three_seats()), 3);
+  expect_shape(three_seats(), 24);
+  for (int k = 0; k < 3; ++k) EXPECT_FALSE(three_seats().labels.per_seat[k].empty()) << "seat " << k << " never speaks";
+}
+
+void expect_mic_gains(const ConversationAudio& a) {
+  for (int k = 0; k < seats_of(a); ++k) {
     // Least squares of mic k on dry k where only seat k talks; noise is independent of it.
     double xy = 0.0, xx = 0.0;
     for (const std::size_t f : single_talk_frames(a, k))
@@ -130,13 +157,17 @@ TEST(ConversationAudio, MicGainIsTheOwnVoicesScale) {
   }
 }
 
-// The other voice in mic k, while only it talks, against the same voice in its own mic: g plus
-// the two mics' gain difference (noise power measured in silence and taken off both).
+TEST(ConversationAudio, MicGainIsTheOwnVoicesScale) { expect_mic_gains(conversation()); }
+TEST(ConversationAudio, MicGainIsTheOwnVoicesScaleWithThreeSeats) { expect_mic_gains(three_seats()); }
+
+// Another seat's voice in mic k, while only it talks, against the same voice in its own mic: g
+// plus the two mics' gain difference (noise power measured in silence and taken off both).
 void expect_crosstalk(const ConversationAudio& a, double g_db) {
   const std::vector<std::size_t> quiet = silent_frames(a);
   ASSERT_GT(quiet.size(), 20u);
-  for (int k = 0; k < 2; ++k) {
-    const int j = 1 - k;
+  for (int k = 0; k < seats_of(a); ++k)
+  for (int j = 0; j < seats_of(a); ++j) {
+    if (j == k) continue;
     const std::vector<std::size_t> frames = single_talk_frames(a, j);
     ASSERT_GT(frames.size(), 50u) << "seat " << j << " never talks alone";
     const double in_k = mean_power(a.mix, k, frames) - mean_power(a.mix, k, quiet);
@@ -151,18 +182,19 @@ void expect_crosstalk(const ConversationAudio& a, double g_db) {
 }
 
 TEST(ConversationAudio, CrosstalkIsGDownInTheOtherMic) { expect_crosstalk(conversation(), -12.0); }
+TEST(ConversationAudio, CrosstalkIsGDownInEveryOtherMicWithThreeSeats) { expect_crosstalk(three_seats(), -12.0); }
 
 TEST(ConversationAudio, CrosstalkAtTheEdgesOfItsRange) {
   expect_crosstalk(make_conversation_audio(short_params(-6.0, 30.0)), -6.0);
   expect_crosstalk(make_conversation_audio(short_params(-30.0, 30.0)), -30.0);
 }
 
-// The lag of the peak of the cross-correlation between mic k and the other seat's dry voice,
-// over 0–10 ms, where only the other seat talks.
-TEST(ConversationAudio, CrosstalkArrivesTwoToSixMsLate) {
-  const ConversationAudio& a = conversation();
-  for (int k = 0; k < 2; ++k) {
-    const int j = 1 - k;
+// The lag of the peak of the cross-correlation between mic k and another seat's dry voice,
+// over 0–10 ms, where only that seat talks.
+void expect_crosstalk_delays(const ConversationAudio& a) {
+  for (int k = 0; k < seats_of(a); ++k)
+  for (int j = 0; j < seats_of(a); ++j) {
+    if (j == k) continue;
     const std::vector<std::size_t> frames = single_talk_frames(a, j);
     std::size_t best_lag = 0;
     double best = -1e30;
@@ -179,15 +211,18 @@ TEST(ConversationAudio, CrosstalkArrivesTwoToSixMsLate) {
     const double lag_ms = static_cast<double>(best_lag) / 48.0;
     EXPECT_GE(lag_ms, 2.0) << "mic " << k;
     EXPECT_LE(lag_ms, 6.0) << "mic " << k;
-    EXPECT_NEAR(lag_ms, a.crosstalk_delay_ms[k], 1.0 / 48.0) << "mic " << k;
+    EXPECT_NEAR(lag_ms, a.crosstalk_delay_ms[k][j], 1.0 / 48.0) << "mic " << k << " from seat " << j;
   }
 }
+
+TEST(ConversationAudio, CrosstalkArrivesTwoToSixMsLate) { expect_crosstalk_delays(conversation()); }
+TEST(ConversationAudio, CrosstalkArrivesTwoToSixMsLateWithThreeSeats) { expect_crosstalk_delays(three_seats()); }
 
 // Noise in silence against the own voice's active level in that mic (G_k · dry_k).
 void expect_snr(const ConversationAudio& a, double snr_db) {
   const std::vector<std::size_t> quiet = silent_frames(a);
   ASSERT_GT(quiet.size(), 20u);
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < seats_of(a); ++k) {
     const double speech = active_level_db(a.dry[k].samples, gain_of(a.mic_gain_db[k]));
     const double noise = db(mean_power(a.mix, k, quiet));
     EXPECT_NEAR(speech - noise, snr_db, 1.5) << "mic " << k;
@@ -195,6 +230,7 @@ void expect_snr(const ConversationAudio& a, double snr_db) {
 }
 
 TEST(ConversationAudio, NoiseIsSnrBelowTheOwnVoice) { expect_snr(conversation(), 20.0); }
+TEST(ConversationAudio, NoiseIsSnrBelowTheOwnVoiceWithThreeSeats) { expect_snr(three_seats(), 20.0); }
 
 TEST(ConversationAudio, SnrAtTheEdgesOfItsRange) {
   expect_snr(make_conversation_audio(short_params(-12.0, 10.0)), 10.0);
@@ -355,6 +391,19 @@ TEST(ConversationSummary, SharesFromTheLabels) {
   EXPECT_EQ(s.backchannels, 1);
 }
 
+// Three seats: seat0 0–2 s, seat1 1–3 s, seat2 2.5–4 s: someone speaks 4 s of it, two or more
+// 1.5 s (1–2 s and 2.5–3 s).
+TEST(ConversationSummary, OverlapWithThreeSeats) {
+  ConversationAudio a;
+  a.labels.length_s = 8.0;
+  a.labels.seat_names = {"seat0", "seat1", "seat2"};
+  a.labels.per_seat = {{{0.0, 2.0}}, {{1.0, 3.0}}, {{2.5, 4.0}}};
+  const ConversationSummary s = summarise(a);
+  ASSERT_EQ(s.speech_share.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.speech_share[2], 1.5 / 8.0);
+  EXPECT_DOUBLE_EQ(s.overlap_share, 1.5 / 4.0);
+}
+
 TEST(ConversationAudio, BadParametersNameTheProblem) {
   auto message_of = [](ConversationAudioParams p) {
     try {
@@ -368,8 +417,12 @@ TEST(ConversationAudio, BadParametersNameTheProblem) {
   p.crosstalk_db = 5.0;
   EXPECT_NE(message_of(p).find("crosstalk 5 dB"), std::string::npos) << message_of(p);
   p = short_params();
+  p.shape.seats = 5;
+  EXPECT_NE(message_of(p).find("5 seats; it is made for 2 to 4"), std::string::npos) << message_of(p);
+  p = short_params();
   p.shape.seats = 3;
-  EXPECT_NE(message_of(p).find("3 seats"), std::string::npos);
+  p.voices.resize(2);
+  EXPECT_NE(message_of(p).find("2 voices for 3 seats"), std::string::npos) << message_of(p);
   p = short_params();
   p.delay_min_ms = 7.0;
   p.delay_max_ms = 3.0;

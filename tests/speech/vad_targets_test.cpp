@@ -32,7 +32,7 @@ const ConversationAudio& audio_of(const Set& set) {
   ConversationAudioParams p;
   p.shape.length_s = 120.0;
   p.shape.seed = set.seed;
-  p.voices = set.voices;
+  p.voices.assign(set.voices.begin(), set.voices.end());
   p.crosstalk_db = set.crosstalk_db;
   p.snr_db = set.snr_db;
   return made.emplace(set.seed, make_conversation_audio(p)).first->second;

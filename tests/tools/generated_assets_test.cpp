@@ -281,7 +281,9 @@ TEST_P(DefaultAvatar, BlinkBringsTheLashLineBelowTheEyeCentre) {
 }
 
 TEST_P(DefaultAvatar, IsTheGeneratorsOutputByteForByte) {
-  const mesen::assets::CharacterSpec spec = GetParam() == "host" ? mesen::assets::host_spec() : mesen::assets::guest_spec();
+  const mesen::assets::CharacterSpec spec = GetParam() == "host"    ? mesen::assets::host_spec()
+                                            : GetParam() == "guest" ? mesen::assets::guest_spec()
+                                                                    : mesen::assets::panelist_spec();
   const std::vector<std::uint8_t> fresh = mesen::assets::avatar_vrm_bytes(mesen::assets::build_avatar(spec));
   const std::vector<std::uint8_t> committed = read_bytes(asset("avatars/" + GetParam() + ".vrm"));
   EXPECT_EQ(fresh.size(), committed.size());
@@ -289,7 +291,7 @@ TEST_P(DefaultAvatar, IsTheGeneratorsOutputByteForByte) {
   EXPECT_LT(committed.size(), 1500U * 1024U);
 }
 
-INSTANTIATE_TEST_SUITE_P(HostAndGuest, DefaultAvatar, ::testing::Values("host", "guest"));
+INSTANTIATE_TEST_SUITE_P(HostGuestAndPanelist, DefaultAvatar, ::testing::Values("host", "guest", "panelist"));
 
 TEST(StudioSet, SeatsFaceEachOtherTurnedTowardTheAudience) {
   const tinygltf::Model model = load(asset("set/studio.glb"));
@@ -320,8 +322,42 @@ TEST(StudioSet, SeatsFaceEachOtherTurnedTowardTheAudience) {
 }
 
 TEST(StudioSet, IsTheGeneratorsOutputByteForByte) {
-  const std::vector<std::uint8_t> fresh = mesen::assets::studio_glb_bytes(mesen::assets::make_studio());
+  const std::vector<std::uint8_t> fresh = mesen::assets::studio_glb_bytes(mesen::assets::make_studio(2));
   EXPECT_TRUE(fresh == read_bytes(asset("set/studio.glb"))) << "regenerate with mesen_make_assets --assets assets";
+  const std::vector<std::uint8_t> three = mesen::assets::studio_glb_bytes(mesen::assets::make_studio(3));
+  EXPECT_TRUE(three == read_bytes(asset("set/studio_three.glb"))) << "regenerate with mesen_make_assets --assets assets";
+}
+
+// The three-seat set: every seat sees both others within 60° of where it faces (a head turn the
+// gaze model splits between head and eyes), faces the audience's side, and has its anchors.
+TEST(StudioSet, ThreeSeatsSeeEachOther) {
+  const tinygltf::Model model = load(asset("set/studio_three.glb"));
+  const int seats[3] = {node_named(model, "seat_a"), node_named(model, "seat_b"), node_named(model, "seat_c")};
+  for (const int s : seats) ASSERT_GE(s, 0);
+  // glTF leaves out a default translation or rotation.
+  auto position = [&](int k) {
+    const auto& t = model.nodes[static_cast<std::size_t>(k)].translation;
+    return t.empty() ? glm::vec3(0.0F) : glm::vec3(t[0], t[1], t[2]);
+  };
+  auto forward = [&](int k) {
+    const auto& r = model.nodes[static_cast<std::size_t>(k)].rotation;
+    if (r.empty()) return glm::vec3(0.0F, 0.0F, 1.0F);
+    const glm::quat q(static_cast<float>(r[3]), static_cast<float>(r[0]), static_cast<float>(r[1]), static_cast<float>(r[2]));
+    return q * glm::vec3(0.0F, 0.0F, 1.0F);
+  };
+  for (int self = 0; self < 3; ++self) {
+    EXPECT_GT(forward(seats[self]).z, -0.1F) << "seat " << self << " turns its back on the audience";
+    for (int other = 0; other < 3; ++other) {
+      if (other == self) continue;
+      const glm::vec3 to_other = glm::normalize(position(seats[other]) - position(seats[self]));
+      const float off_deg = glm::degrees(std::acos(glm::dot(forward(seats[self]), to_other)));
+      EXPECT_LT(off_deg, 60.0F) << "seat " << self << " to seat " << other;
+      EXPECT_GT(glm::length(position(seats[other]) - position(seats[self])), 1.0F) << "armchairs overlap";
+    }
+  }
+  for (const char* name : {"seat_a_hips", "seat_b_hips", "seat_c_hips", "camera_wide", "camera_twoshot", "camera_closeup_a",
+                           "camera_closeup_b", "camera_closeup_c", "key_light_c", "back_light_c"})
+    EXPECT_GE(node_named(model, name), 0) << name;
 }
 
 }  // namespace

@@ -39,5 +39,6 @@ struct CharacterSpec {
 
 CharacterSpec host_spec();
 CharacterSpec guest_spec();
+CharacterSpec panelist_spec();  // the third seat's
 
 }  // namespace mesen::assets

@@ -1,6 +1,8 @@
-// The two default characters. The host: a neat dark side part, navy suit jacket over a white
-// shirt and red tie, charcoal trousers, brown shoes. The guest: a little smaller with a bigger
-// head, an auburn bob with a ponytail, a mustard hoodie, jeans and white trainers.
+// The default characters. The host: a neat dark side part, navy suit jacket over a white shirt
+// and red tie, charcoal trousers, brown shoes. The guest: a little smaller with a bigger head, an
+// auburn bob with a ponytail, a mustard hoodie, jeans and white trainers. The panelist (the third
+// seat of a three-seat show): silver hair in a side part, a forest-green jacket over a pale blue
+// shirt and a plum tie, stone trousers, black shoes.
 #include "character.hpp"
 
 namespace mesen::assets {
@@ -78,6 +80,33 @@ CharacterSpec guest_spec() {
   c.materials[slot_index(Slot::sole)] = mat("trainer_sole", {0.78F, 0.40F, 0.30F}, 0.70F);
   c.materials[slot_index(Slot::iris)] = mat("iris", {0.18F, 0.52F, 0.44F}, 0.70F);
   c.materials[slot_index(Slot::lash)] = mat("lash", {0.30F, 0.12F, 0.09F}, 1.0F);
+  return c;
+}
+
+CharacterSpec panelist_spec() {
+  CharacterSpec c;
+  c.id = "panelist";
+  c.title = "mesen panelist";
+  c.scale = 0.98F;
+  c.head_radius_m = 0.138F;
+  c.shoulder_width = 1.0F;
+  c.torso_girth = 1.04F;
+  c.hip_width = 0.98F;
+  c.limb_girth = 1.0F;
+  c.hair = HairStyle::short_side_part;
+  c.top = TopStyle::suit_jacket;
+  common_face(c);
+  c.materials[slot_index(Slot::skin)] = mat("skin", {0.62F, 0.44F, 0.33F}, 0.80F);
+  c.materials[slot_index(Slot::hair)] = mat("hair", {0.78F, 0.78F, 0.80F}, 0.70F);
+  c.materials[slot_index(Slot::top)] = mat("jacket", {0.16F, 0.36F, 0.25F}, 0.65F);
+  c.materials[slot_index(Slot::top_trim)] = mat("jacket_lapel", {0.11F, 0.27F, 0.18F}, 0.65F);
+  c.materials[slot_index(Slot::shirt)] = mat("shirt", {0.78F, 0.86F, 0.95F}, 0.80F);
+  c.materials[slot_index(Slot::tie)] = mat("tie", {0.45F, 0.18F, 0.40F}, 0.70F);
+  c.materials[slot_index(Slot::bottom)] = mat("trousers", {0.66F, 0.62F, 0.54F}, 0.65F);
+  c.materials[slot_index(Slot::shoes)] = mat("shoes", {0.08F, 0.08F, 0.09F}, 0.65F);
+  c.materials[slot_index(Slot::sole)] = mat("sole", {0.12F, 0.10F, 0.09F}, 0.70F);
+  c.materials[slot_index(Slot::iris)] = mat("iris", {0.25F, 0.17F, 0.10F}, 0.70F);
+  c.materials[slot_index(Slot::lash)] = mat("lash", {0.20F, 0.18F, 0.20F}, 1.0F);
   return c;
 }
 

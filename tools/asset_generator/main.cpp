@@ -38,7 +38,7 @@ void print_counts(const mesen::assets::BuiltAvatar& a) {
 int usage() {
   std::fprintf(stderr,
                "usage: mesen_make_assets [--assets DIR] [--previews DIR]\n"
-               "  --assets DIR    write DIR/avatars/host.vrm, DIR/avatars/guest.vrm, DIR/set/studio.glb\n"
+               "  --assets DIR    write DIR/avatars/{host,guest,panelist}.vrm, DIR/set/studio.glb, studio_three.glb\n"
                "  --previews DIR  write DIR/avatars_preview.png and DIR/studio_preview.png\n");
   return 2;
 }
@@ -57,14 +57,16 @@ int main(int argc, char** argv) {
   if (assets_dir.empty() && previews_dir.empty()) return usage();
   try {
     using namespace mesen::assets;
-    std::vector<BuiltAvatar> avatars = {build_avatar(host_spec()), build_avatar(guest_spec())};
-    const StudioSet studio = make_studio();
+    std::vector<BuiltAvatar> avatars = {build_avatar(host_spec()), build_avatar(guest_spec()),
+                                        build_avatar(panelist_spec())};
+    const StudioSet studio = make_studio(2);
     if (!assets_dir.empty()) {
       for (const BuiltAvatar& a : avatars) {
         write_file(assets_dir + "/avatars/" + a.spec.id + ".vrm", avatar_vrm_bytes(a));
         print_counts(a);
       }
       write_file(assets_dir + "/set/studio.glb", studio_glb_bytes(studio));
+      write_file(assets_dir + "/set/studio_three.glb", studio_glb_bytes(make_studio(3)));
     }
     if (!previews_dir.empty()) {
       write_avatars_preview(avatars, previews_dir + "/avatars_preview.png");

@@ -89,7 +89,7 @@ glm::mat4 side_view() { return glm::lookAtRH(glm::vec3(10.0F, 0.0F, 0.0F), glm::
 }  // namespace
 
 void write_avatars_preview(const std::vector<BuiltAvatar>& avatars, const std::string& png_path) {
-  const int width = 2000, height = 1800;
+  const int width = 1000 * static_cast<int>(avatars.size()), height = 1800;
   Canvas canvas(width, height, {0.93F, 0.93F, 0.95F}, {0.78F, 0.79F, 0.84F});
   const glm::vec3 light{-0.4F, 0.6F, 0.7F};  // from the upper left front, toward the light
   const float body_ppm = 455.0F;

@@ -2,6 +2,9 @@
 #include "studio.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 #include <numbers>
 #include <tuple>
 
@@ -51,9 +54,33 @@ Mesh armchair(const char* name) {
   return m;
 }
 
+// Where a seat stands and which way it faces (yaw about +y from +z).
+struct SeatPlace {
+  const char* name;
+  float x_m, z_m, yaw_rad;
+};
+
+// Two seats: 1.4 m apart, each turned 35° from face-to-face toward the audience. Three: a and b
+// 1.6 m apart and c 0.85 m behind their middle, each facing the middle of the other two, turned
+// 20° toward the audience (c faces it).
+std::vector<SeatPlace> seat_places(int seats) {
+  if (seats == 2) {
+    const float turn_rad = (90.0F - kSeatTurnTowardAudienceDeg) * kDeg;  // yaw from +z
+    const float half = 0.5F * kSeatSpacingM;
+    return {{"seat_a", -half, 0.0F, turn_rad}, {"seat_b", half, 0.0F, -turn_rad}};
+  }
+  const glm::vec2 a{-0.8F, 0.25F}, b{0.8F, 0.25F}, c{0.0F, -0.6F};
+  auto facing = [](glm::vec2 from, glm::vec2 to) { return std::atan2(to.x - from.x, to.y - from.y); };
+  const float turn_rad = kThreeSeatTurnTowardAudienceDeg * kDeg;
+  return {{"seat_a", a.x, a.y, facing(a, 0.5F * (b + c)) - turn_rad},
+          {"seat_b", b.x, b.y, facing(b, 0.5F * (a + c)) + turn_rad},
+          {"seat_c", c.x, c.y, facing(c, 0.5F * (a + b))}};
+}
+
 }  // namespace
 
-StudioSet make_studio() {
+StudioSet make_studio(int seat_count) {
+  if (seat_count != 2 && seat_count != 3) throw std::invalid_argument("make_studio: sets for 2 or 3 seats");
   StudioSet set;
   set.materials.resize(count);
   set.materials[floor_mat] = plain("studio_floor", {0.11F, 0.11F, 0.13F}, 0.6F);
@@ -123,32 +150,31 @@ StudioSet make_studio() {
   }
   set.pieces.push_back({"backdrop", back, -1});
 
-  // Seats: 1.4 m apart, each turned 35° from face-to-face toward the audience. An avatar's
-  // +z (VRM forward) maps to the seat's forward.
-  const float turn_rad = (90.0F - kSeatTurnTowardAudienceDeg) * kDeg;  // yaw from +z
-  const float half = 0.5F * kSeatSpacingM;
-  for (const auto& [name, x, yaw] : {std::tuple{"seat_a", -half, turn_rad}, std::tuple{"seat_b", half, -turn_rad}}) {
+  // Seats (seat_places). An avatar's +z (VRM forward) maps to the seat's forward.
+  const std::vector<SeatPlace> places = seat_places(seat_count);
+  for (const SeatPlace& place : places) {
+    const std::string name = place.name;
     Anchor seat;
     seat.name = name;
     seat.kind = Anchor::Kind::seat;
-    seat.position_m = {x, kStageHeightM, 0.0F};
-    seat.rotation = glm::angleAxis(yaw, glm::vec3(0.0F, 1.0F, 0.0F));
+    seat.position_m = {place.x_m, kStageHeightM, place.z_m};
+    seat.rotation = glm::angleAxis(place.yaw_rad, glm::vec3(0.0F, 1.0F, 0.0F));
     set.anchors.push_back(seat);
     const int seat_index = static_cast<int>(set.anchors.size() - 1);
     Anchor hips;
-    hips.name = std::string(name) + "_hips";
+    hips.name = name + "_hips";
     hips.kind = Anchor::Kind::seat_hips;
     hips.position_m = {0.0F, kSeatHeightM + 0.06F, -0.02F};  // where a seated avatar's hips bone sits
     hips.parent = seat_index;
     set.anchors.push_back(hips);
-    set.pieces.push_back({std::string(name) == "seat_a" ? "armchair_a" : "armchair_b",
-                          armchair(std::string(name) == "seat_a" ? "armchair_a" : "armchair_b"), seat_index});
+    const std::string chair = "armchair_" + name.substr(name.size() - 1);
+    set.pieces.push_back({chair, armchair(chair.c_str()), seat_index});
   }
 
   // A low round table between the seats, a little toward the audience, with two mugs.
   Mesh table;
   table.name = "table";
-  const glm::vec3 table_at{0.0F, kStageHeightM, 0.42F};
+  const glm::vec3 table_at{0.0F, kStageHeightM, seat_count == 2 ? 0.42F : 0.85F};
   add_cylinder(prim(table, table_base), table_at, 0.16F, 0.02F, 24);
   add_cylinder(prim(table, table_base), table_at, 0.035F, 0.38F, 12);
   add_cylinder(prim(table, table_top), table_at + glm::vec3(0.0F, 0.38F, 0.0F), 0.36F, 0.03F, 36);
@@ -178,14 +204,19 @@ StudioSet make_studio() {
   add_box(prim(rig, truss), {0.0F, 3.4F, 2.2F}, {3.4F, 0.08F, 0.08F});
   add_box(prim(rig, truss), {0.0F, 3.6F, -2.2F}, {2.6F, 0.08F, 0.08F});
   struct Fixture { const char* name; glm::vec3 at_m; glm::vec3 aim_m; StudioLight::Type type; glm::vec3 color; float intensity; float cone_deg; };
-  const glm::vec3 head_a{-half, 1.25F, 0.0F}, head_b{half, 1.25F, 0.0F};
-  const Fixture fixtures[] = {
+  auto head = [&](std::size_t k) { return glm::vec3(places[k].x_m, 1.25F, places[k].z_m); };
+  const glm::vec3 head_a = head(0), head_b = head(1);
+  std::vector<Fixture> fixtures = {
       {"key_light_a", {1.6F, 3.25F, 2.2F}, head_a, StudioLight::Type::spot, {1.0F, 0.95F, 0.88F}, 900.0F, 22.0F},
       {"key_light_b", {-1.6F, 3.25F, 2.2F}, head_b, StudioLight::Type::spot, {1.0F, 0.95F, 0.88F}, 900.0F, 22.0F},
       {"fill_light", {0.0F, 3.25F, 2.2F}, {0.0F, 0.8F, 0.2F}, StudioLight::Type::spot, {0.85F, 0.9F, 1.0F}, 450.0F, 40.0F},
       {"back_light_a", {-1.2F, 3.45F, -2.2F}, head_a, StudioLight::Type::spot, {0.8F, 0.85F, 1.0F}, 600.0F, 18.0F},
       {"back_light_b", {1.2F, 3.45F, -2.2F}, head_b, StudioLight::Type::spot, {0.8F, 0.85F, 1.0F}, 600.0F, 18.0F},
   };
+  if (seat_count == 3) {  // the third seat's key from the front, a little to its side, and a back light
+    fixtures.push_back({"key_light_c", {0.8F, 3.25F, 2.2F}, head(2), StudioLight::Type::spot, {1.0F, 0.95F, 0.88F}, 900.0F, 22.0F});
+    fixtures.push_back({"back_light_c", {0.0F, 3.55F, -2.2F}, head(2), StudioLight::Type::spot, {0.8F, 0.85F, 1.0F}, 600.0F, 18.0F});
+  }
   for (const Fixture& f : fixtures) {
     StudioLight light;
     light.name = f.name;
@@ -227,15 +258,17 @@ StudioSet make_studio() {
   set.pieces.push_back({"lighting_rig", rig, -1});
 
   // Broadcast cameras: nodes whose −z looks at the shot (glTF cameras, 16:9).
-  const glm::vec3 mid{0.0F, 1.05F, 0.0F};
+  const glm::vec3 mid{0.0F, 1.05F, seat_count == 2 ? 0.0F : -0.05F};
   struct Cam { const char* name; glm::vec3 at_m; glm::vec3 look_m; float yfov_deg; };
-  const Cam cams[] = {
+  std::vector<Cam> cams = {
       {"camera_wide", {0.0F, 1.9F, 6.2F}, {0.0F, 1.0F, 0.0F}, 40.0F},
-      {"camera_twoshot", {0.0F, 1.25F, 3.2F}, mid, 30.0F},
+      // With three seats the group shot: a little wider, so all three fit.
+      {"camera_twoshot", {0.0F, 1.25F, 3.2F}, mid, seat_count == 2 ? 30.0F : 36.0F},
       // Each close-up looks at its seat's face from the partner's side of the audience.
       {"camera_closeup_a", head_a + glm::vec3(1.5F, 0.05F, 1.5F), head_a, 18.0F},
       {"camera_closeup_b", head_b + glm::vec3(-1.5F, 0.05F, 1.5F), head_b, 18.0F},
   };
+  if (seat_count == 3) cams.push_back({"camera_closeup_c", head(2) + glm::vec3(0.0F, 0.05F, 2.1F), head(2), 18.0F});
   for (const Cam& c : cams) {
     Anchor a;
     a.name = c.name;

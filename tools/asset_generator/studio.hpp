@@ -1,5 +1,5 @@
 // The talk-show set (studio.glb): stage, curved backdrop, two armchairs angled toward each other
-// and the audience, a low table, light fixtures and KHR_lights_punctual lights, three rows of
+// and the audience (three in studio_three.glb), a low table, light fixtures and KHR_lights_punctual lights, three rows of
 // audience seats; anchor nodes for the seats and the broadcast cameras.
 #pragma once
 
@@ -53,7 +53,10 @@ constexpr float kSeatTurnTowardAudienceDeg = 35.0F;
 constexpr float kStageHeightM = 0.15F;
 constexpr float kSeatHeightM = 0.44F;  // cushion top above the stage
 
-StudioSet make_studio();
+constexpr float kThreeSeatTurnTowardAudienceDeg = 20.0F;  // studio_three.glb's outer seats
+
+// The set for 2 seats (studio.glb) or 3 (studio_three.glb: seat_c behind the middle of a and b).
+StudioSet make_studio(int seat_count = 2);
 std::vector<std::uint8_t> studio_glb_bytes(const StudioSet& set);
 
 }  // namespace mesen::assets

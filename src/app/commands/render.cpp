@@ -100,7 +100,7 @@ void add_render_command(CLI::App& app) {
       "--expression and --look-* apply to every avatar, over --time's. Cameras are the\n"
       "set's glTF camera nodes camera_<name> (closeup-a frames seat a). An existing --out file is replaced\n"
       "(re-rendering a frame is the usual case).");
-  cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar; give it twice for two (seat a, then seat b)");
+  cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar; once per seat to fill (seat a, then b, then c where the set has it)");
   cmd->add_option("--set", args->set, "the set (glTF with seat_a, seat_b and camera nodes)")->capture_default_str();
   cmd->add_option("--camera", args->camera, "wide, twoshot, closeup-a, closeup-b (the set's cameras)")->capture_default_str();
   cmd->add_option("--time", args->time_s,

@@ -22,7 +22,7 @@ constexpr int64_t kLockstepWaitUs = 2'000'000;
 }  // namespace
 
 StudioSeats::StudioSeats(StudioLink link, const std::vector<avatar::AvatarModel>& avatars,
-                         const std::array<glm::mat4, 2>& seats, std::function<int64_t()> now_us)
+                         const std::vector<glm::mat4>& seats, std::function<int64_t()> now_us)
     : link_(std::move(link)),
       avatars_(avatars),
       seats_(seats),

@@ -39,7 +39,7 @@ struct StudioLink {
 class StudioSeats : public SeatSource {
  public:
   // now_us: the participant's steady clock (microseconds), for the network's timing.
-  StudioSeats(StudioLink link, const std::vector<avatar::AvatarModel>& avatars, const std::array<glm::mat4, 2>& seats,
+  StudioSeats(StudioLink link, const std::vector<avatar::AvatarModel>& avatars, const std::vector<glm::mat4>& seats,
               std::function<int64_t()> now_us);
   void advance(double time_s) override;
   const gaze::GazeOutput* gaze(int seat) const override;
@@ -76,7 +76,7 @@ class StudioSeats : public SeatSource {
 
   StudioLink link_;
   const std::vector<avatar::AvatarModel>& avatars_;
-  std::array<glm::mat4, 2> seats_;
+  std::vector<glm::mat4> seats_;
   std::function<int64_t()> now_us_;
   std::unique_ptr<net::Transport> transport_;
   net::ParticipantSession session_;

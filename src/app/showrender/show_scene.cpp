@@ -11,20 +11,24 @@
 
 namespace mesen::app {
 
-std::string bundled_set_path() { return asset_dir().string() + "/set/studio.glb"; }
+std::string bundled_set_path(int seats) {
+  return asset_dir().string() + (seats == 3 ? "/set/studio_three.glb" : "/set/studio.glb");
+}
 std::string bundled_scenario_path(int seat) {
   return asset_dir().string() + "/simxr/seat_" + char('a' + seat) + ".toml";
 }
 
-std::vector<std::string> bundled_avatar_paths() {
-  return {asset_dir().string() + "/avatars/host.vrm", asset_dir().string() + "/avatars/guest.vrm"};
+std::vector<std::string> bundled_avatar_paths(int seats) {
+  std::vector<std::string> paths = {asset_dir().string() + "/avatars/host.vrm", asset_dir().string() + "/avatars/guest.vrm"};
+  if (seats >= 3) paths.push_back(asset_dir().string() + "/avatars/panelist.vrm");
+  return paths;
 }
 
 ShowModels load_show_models(const std::string& set_path, const std::vector<std::string>& avatar_paths) {
-  if (avatar_paths.size() > show::kSeatCount)
-    throw cli::UsageError("--avatar given " + std::to_string(avatar_paths.size()) + " times: the set has " +
-                             std::to_string(show::kSeatCount) + " seats");
   ShowModels models{cli::reading_input([&] { return show::load_studio_set(set_path); }), {}, {}};
+  if (avatar_paths.size() > static_cast<size_t>(models.set.seats()))
+    throw cli::UsageError("--avatar given " + std::to_string(avatar_paths.size()) + " times: the set '" + set_path +
+                          "' has " + std::to_string(models.set.seats()) + " seats");
   for (const std::string& path : avatar_paths) {
     models.avatars.push_back(cli::reading_input([&] { return avatar::load_avatar(path); }));
     if (show::looks_like_a_set(models.avatars.back()))

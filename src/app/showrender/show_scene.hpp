@@ -1,4 +1,4 @@
-// The talk show as one picture: the set and up to two seated avatars, loaded, posed and handed
+// The talk show as one picture: the set and an avatar in each of (some of) its seats, loaded, posed and handed
 // to the renderer. Shared by `mesen render`, `mesen render-bench` and their tests.
 #pragma once
 
@@ -17,9 +17,11 @@
 
 namespace mesen::app {
 
-// The bundled set and avatars (absolute paths into the source tree's assets/).
-std::string bundled_set_path();
-std::vector<std::string> bundled_avatar_paths();  // host, guest
+// The bundled set and avatars (paths into the assets/ found beside the program): the two-seat
+// set (studio.glb) or the three-seat one (studio_three.glb); host, guest and, with three seats,
+// panelist.
+std::string bundled_set_path(int seats = 2);
+std::vector<std::string> bundled_avatar_paths(int seats = 2);
 // The simulated runtime's scenario for a seat of the bundled show (assets/simxr/seat_<x>.toml).
 std::string bundled_scenario_path(int seat);
 
@@ -29,7 +31,7 @@ struct ShowModels {
   std::vector<broadcast::CameraPreset> cameras;
 };
 
-// Setup: throws naming the file and the problem; more than two avatars is an error.
+// Setup: throws naming the file and the problem; more avatars than the set has seats is an error.
 ShowModels load_show_models(const std::string& set_path, const std::vector<std::string>& avatar_paths);
 
 struct PoseOptions {

@@ -14,9 +14,10 @@
 
 namespace mesen::show {
 
-inline constexpr int kSeatCount = 2;
-// Node names the set file must have: seat k is seat_names[k], its hips anchor seat_names[k] + "_hips".
-inline constexpr std::array<const char*, kSeatCount> seat_names = {"seat_a", "seat_b"};
+// Seat k's node is seat_node_name(k): "seat_a", "seat_b", "seat_c", …; its hips anchor is that
+// name + "_hips". A set has seats a, b and as many more as it goes on naming (up to kMaxSeats).
+inline constexpr int kMaxSeats = 26;
+std::string seat_node_name(int seat);
 
 // A glTF camera node of the set: it looks down its −Z, +Y up (glTF 2.0 §3.10).
 struct SetCamera {
@@ -48,8 +49,10 @@ struct SetLight {
 
 struct StudioSet {
   avatar::AvatarModel model;  // its nodes' world frame is the set's world (model frame = world)
-  // Where seat k's avatar's hips go, facing as the avatar should face (+Z: toward the partner).
-  std::array<glm::mat4, kSeatCount> world_from_seat_hips{};
+  // Where seat k's avatar's hips go, facing as the avatar should face (+Z: toward the partners);
+  // one per seat the set has (at least two).
+  std::vector<glm::mat4> world_from_seat_hips;
+  int seats() const { return static_cast<int>(world_from_seat_hips.size()); }
   std::vector<SetCamera> cameras;  // in file order
   std::vector<SetLight> lights;    // in file order
 };

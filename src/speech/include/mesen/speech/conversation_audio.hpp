@@ -1,12 +1,13 @@
-// Labelled two-mic test conversations (issue 3, "Test data"): a generated turn-taking timeline
-// filled with espeak-ng speech, one dry track per seat, then two microphones that each hear
-// their own talker, the other talker down by a crosstalk gain and a delay, and noise; labels
-// come from the dry tracks, so they are the truth a VAD is scored against.
+// Labelled test conversations, one mic per seat (issue 3, "Test data"; N seats for the
+// three-seat show): a generated turn-taking timeline filled with espeak-ng speech, one dry track
+// per seat, then one microphone per seat that hears its own talker, every other talker down by
+// a crosstalk gain and a delay, and noise; labels come from the dry tracks, so they are the truth
+// a VAD is scored against.
 //
-//   mic k = G_k · (dry_k + g · dry_j(t − d_k)) + noise_k,   j = the other seat
+//   mic k = G_k · (dry_k + g · Σ_{j≠k} dry_j(t − d_kj)) + noise_k
 //
-// G_k: mic gain (the mics differ by up to mic_mismatch_db), g: crosstalk gain, d_k: the extra
-// path from the other mouth to mic k, noise_k: white or pink noise in the voices' band (up to
+// G_k: mic gain (the mics differ by up to mic_mismatch_db), g: crosstalk gain, d_kj: the extra
+// path from seat j's mouth to mic k, noise_k: white or pink noise in the voices' band (up to
 // espeak-ng's 11 kHz) at snr_db below the own voice's active speech level in that mic.
 // Deterministic for a seed: every random draw comes from random::Rng streams derived from
 // shape.seed, and synthesize() is a pure function.
@@ -38,8 +39,10 @@ struct SpeechLabelling {
 };
 
 struct ConversationAudioParams {
-  ConversationShape shape{.length_s = 120.0};  // seats must be 2; shape.seed seeds everything
-  std::array<VoiceSpec, 2> voices{VoiceSpec{"en-us", 40, 165}, VoiceSpec{"en-us+f3", 62, 185}};
+  ConversationShape shape{.length_s = 120.0};  // 2–4 seats; shape.seed seeds everything
+  // Seat k speaks with voices[k]; there must be one for every seat.
+  std::vector<VoiceSpec> voices{VoiceSpec{"en-us", 40, 165}, VoiceSpec{"en-us+f3", 62, 185},
+                                VoiceSpec{"en-us+m3", 52, 175}, VoiceSpec{"en-us+f2", 70, 170}};
   int sample_rate_hz = 48000;
   double speech_level_dbfs = -30.0;  // each dry track's active speech level
   double crosstalk_db = -12.0;       // g, the issue's range −30…−6 dB
@@ -65,14 +68,15 @@ struct RenderedTurn {
 };
 
 struct ConversationAudio {
-  AudioClip mix;                  // 2 channels at sample_rate_hz: channel k is mic k (seat k)
-  std::array<AudioClip, 2> dry;   // mono, each seat's voice alone at speech_level_dbfs
-  VoiceActivity labels;           // read off the dry tracks; seats seat0, seat1
+  AudioClip mix;                  // one channel per seat at sample_rate_hz: channel k is mic k (seat k)
+  std::vector<AudioClip> dry;     // mono, each seat's voice alone at speech_level_dbfs
+  VoiceActivity labels;           // read off the dry tracks; seats seat0, seat1, …
   VoiceActivity plan;             // the generated timeline the speech was fitted into
   std::vector<RenderedTurn> turns;  // in order of start
-  std::array<double, 2> mic_gain_db{};
-  std::array<double, 2> crosstalk_delay_ms{};  // into mic k from the other seat, whole samples
-  std::array<double, 2> noise_dbfs{};          // noise RMS in mic k
+  std::vector<double> mic_gain_db;
+  // [k][j]: the delay of seat j's voice into mic k, whole samples (0 for j = k).
+  std::vector<std::vector<double>> crosstalk_delay_ms;
+  std::vector<double> noise_dbfs;  // noise RMS in mic k
   double crosstalk_db = 0.0;
   double snr_db = 0.0;
 };
@@ -89,8 +93,8 @@ std::vector<Interval> label_speech(const AudioClip& dry, const SpeechLabelling& 
 
 struct ConversationSummary {
   double length_s = 0.0;
-  std::array<double, 2> speech_share{};  // labelled time of seat k / length
-  double overlap_share = 0.0;            // time both are labelled / time either is
+  std::vector<double> speech_share;  // labelled time of seat k / length
+  double overlap_share = 0.0;        // time two or more are labelled / time any is
   int turns = 0;                         // not counting backchannels
   int turns_over_5s = 0;
   int overlapping_turn_changes = 0;      // a turn that starts before the other's turn ends
