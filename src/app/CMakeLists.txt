@@ -84,10 +84,11 @@ add_library(mesen_studio
 # mesen demo: the studio and the participants as processes of their own, on one machine.
 add_library(mesen_demo
   demo/child_process.cpp
+  demo/demo_conversation.cpp
   demo/demo_run.cpp
 )
 target_include_directories(mesen_demo PUBLIC .)
-target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE fmt::fmt mesen_warnings)
+target_link_libraries(mesen_demo PUBLIC mesen_showrender mesen_cli PRIVATE mesen_speech fmt::fmt mesen_warnings)
 target_include_directories(mesen_studio PUBLIC .)
 target_link_libraries(mesen_studio PUBLIC mesen_show_file mesen_showlive mesen_net mesen_showrender mesen_broadcast mesen_cli
                       PRIVATE mesen_recording mesen_ui mesen_gazesim fmt::fmt mesen_warnings)

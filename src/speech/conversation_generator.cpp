@@ -3,6 +3,7 @@
 #include "mesen/speech/conversation_generator.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -20,6 +21,7 @@ VoiceActivity generate_conversation(const ConversationShape& shape) {
 
   int speaker = 0;
   double t = rng.uniform(shape.pause_min_s, shape.pause_max_s);
+  std::vector<double> last_turn_end_s(static_cast<std::size_t>(seats), -10.0);
   while (t < activity.length_s) {
     const bool long_turn = rng.chance(shape.long_turn_share);
     const double turn_s = long_turn ? rng.uniform(5.0, 20.0) : rng.uniform(1.0, 5.0);
@@ -41,10 +43,28 @@ VoiceActivity generate_conversation(const ConversationShape& shape) {
       }
     }
 
+    last_turn_end_s[static_cast<std::size_t>(speaker)] = end;
     int next = speaker;
-    if (seats > 1) {
+    if (seats == 2) {
       next = static_cast<int>(rng.uniform01() * (seats - 1));
       if (next >= speaker) ++next;
+    } else if (seats > 2) {
+      // With three or more, the floor goes to a seat with a chance that grows with the time since
+      // it last had it, so a short show hears everyone (a panel's host brings in the quiet one).
+      std::vector<double> weight(static_cast<std::size_t>(seats), 0.0);
+      double total = 0.0;
+      for (int k = 0; k < seats; ++k) {
+        if (k == speaker) continue;
+        weight[static_cast<std::size_t>(k)] = end - last_turn_end_s[static_cast<std::size_t>(k)] + 2.0;
+        total += weight[static_cast<std::size_t>(k)];
+      }
+      double pick = rng.uniform01() * total;
+      for (int k = 0; k < seats; ++k) {
+        if (k == speaker) continue;
+        next = k;
+        pick -= weight[static_cast<std::size_t>(k)];
+        if (pick < 0.0) break;
+      }
     }
     const bool overlap = seats > 1 && rng.chance(shape.overlap_share);
     t = overlap ? end - std::min(rng.uniform(shape.overlap_min_s, shape.overlap_max_s), 0.5 * turn_s)

@@ -1,5 +1,5 @@
 // mesen demo end to end (label e2e): the studio and two participant processes on the simulated
-// runtime, on the virtual clock, the bundled conversation. What the show did is read back from
+// runtime, on the virtual clock, the bundled conversation (and a show of three seats). What the show did is read back from
 // what it wrote: the states CSV against the conversation's labels, the eyes' frames for the other
 // avatar, the summary against the states, and a second run for the same bytes.
 #include <gmock/gmock.h>
@@ -31,8 +31,8 @@ struct Tick {
 };
 
 // states.csv: t_s,seat,state,speaking,target,head_yaw_deg,eye_yaw_deg → per seat, in time order.
-std::array<std::vector<Tick>, 2> read_states(const std::filesystem::path& path) {
-  std::array<std::vector<Tick>, 2> seats;
+std::vector<std::vector<Tick>> read_states(const std::filesystem::path& path, int seat_count = 2) {
+  std::vector<std::vector<Tick>> seats(static_cast<size_t>(seat_count));
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
@@ -45,7 +45,7 @@ std::array<std::vector<Tick>, 2> read_states(const std::filesystem::path& path) 
     std::getline(fields, state, ',');
     std::getline(fields, speaking, ',');
     std::getline(fields, target, ',');
-    if (seat != "a" && seat != "b") {
+    if (seat.size() != 1 || seat[0] < 'a' || seat[0] >= 'a' + seat_count) {
       ADD_FAILURE() << "a row for seat '" << seat << "': " << line;
       continue;
     }
@@ -74,6 +74,8 @@ std::array<double, 2> share_per_eye(const render::RgbaImage& image, bool (*is_it
 }
 bool guest_hoodie(const uint8_t* p) { return p[0] > 180 && p[1] > 100 && p[1] < 200 && p[2] < 90 && p[0] - p[1] > 30; }
 bool host_suit(const uint8_t* p) { return p[0] < 64 && p[1] >= 32 && p[1] < 72 && p[2] >= 80 && p[2] < 130; }
+// The panelist's forest-green jacket (nothing else in the set is green).
+bool panelist_jacket(const uint8_t* p) { return p[1] > p[0] + 25 && p[1] > p[2] + 10 && p[1] >= 45 && p[0] < 100; }
 
 std::vector<std::filesystem::path> frames_in(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> frames;
@@ -238,10 +240,77 @@ TEST(DemoEndToEnd, TheSameShowGivesTheSameBytes) {
   EXPECT_EQ(compared, 12);
 }
 
+// Three seats: the three-seat set, a third participant and a conversation made for three mics.
+// Every seat's speaking flag follows that conversation's labels, every performer sees both others,
+// and the summary's gaze shares are the states file's and the model's.
+TEST(DemoEndToEnd, ThreeSeats) {
+  const std::filesystem::path out = fresh_dir("demo_three");
+  const ParticipantRun run = run_mesen({"demo", "--seats", "3", "--seconds", "8", "--no-record", "--out", out.string()}, {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, testing::HasSubstr("demo: made a 3-mic conversation for the show"));
+  EXPECT_EQ(frames_in(out / "program").size(), 8u);
+  for (const char* seat : {"seat_a", "seat_b", "seat_c"}) EXPECT_EQ(frames_in(out / seat).size(), 8u) << seat;
+  for (const char seat : {'a', 'b', 'c'})
+    EXPECT_THAT(run.output, testing::ContainsRegex(std::string("seat ") + seat + " frames: 239 drawn of 240, 0 missed"));
+
+  const speech::VoiceActivity labels = speech::read_rttm((out / "conversation.rttm").string());
+  ASSERT_EQ(labels.seats(), 3);
+  const auto ticks = read_states(out / "states.csv", 3);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_GT(ticks[size_t(k)].size(), 230u);
+    int agree = 0, labelled_ticks = 0, at_partner = 0;
+    for (const Tick& t : ticks[size_t(k)]) {
+      agree += t.speaking == labelled(labels.per_seat[size_t(k)], t.t_s) ? 1 : 0;
+      labelled_ticks += labelled(labels.per_seat[size_t(k)], t.t_s) ? 1 : 0;
+      at_partner += t.target == "face" || t.target == "upper_body" ? 1 : 0;
+    }
+    const double agreement = double(agree) / double(ticks[size_t(k)].size());
+    std::printf("seat %c: speaks on %d ticks by the labels; the speaking flag agrees on %.1f%% of %zu ticks\n", 'a' + k,
+                labelled_ticks, 100.0 * agreement, ticks[size_t(k)].size());
+    EXPECT_GT(labelled_ticks, 15) << "the conversation lets seat " << char('a' + k) << " speak";
+    EXPECT_GE(agreement, 0.85) << "seat " << char('a' + k);
+    const double share_pct = 100.0 * at_partner / double(ticks[size_t(k)].size());
+    std::smatch m;
+    const std::regex line(std::string("seat ") + char('a' + k) +
+                          "[^\\n]*looked at a partner ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
+    ASSERT_TRUE(std::regex_search(run.output, m, line)) << run.output;
+    EXPECT_NEAR(std::stod(m[1]), share_pct, 1.0) << "seat " << char('a' + k);
+    EXPECT_LE(std::abs(std::stod(m[1]) - std::stod(m[2])), std::stod(m[3])) << "seat " << char('a' + k);
+  }
+
+  // Each performer sees the two others (in either eye: a seat at the side may be in one eye only).
+  const auto frames_showing = [&](const char* seat, bool (*is_it)(const uint8_t*)) {
+    int showing = 0;
+    for (const auto& frame : frames_in(out / seat)) {
+      const std::array<double, 2> share = share_per_eye(render::read_png(frame.string()), is_it);
+      showing += share[0] + share[1] > 0.005 ? 1 : 0;
+    }
+    return showing;
+  };
+  const struct {
+    const char* seat;
+    bool (*first)(const uint8_t*);
+    bool (*second)(const uint8_t*);
+  } views[] = {{"seat_a", guest_hoodie, panelist_jacket}, {"seat_b", host_suit, panelist_jacket},
+               {"seat_c", host_suit, guest_hoodie}};
+  for (const auto& v : views) {
+    const int first = frames_showing(v.seat, v.first), second = frames_showing(v.seat, v.second);
+    std::printf("%s sees one partner in %d of 8 frames, the other in %d\n", v.seat, first, second);
+    EXPECT_GE(first, 6) << v.seat;
+    EXPECT_GE(second, 6) << v.seat;
+  }
+  int program_panelist = 0;
+  for (const auto& frame : frames_in(out / "program")) {
+    const std::array<double, 2> share = share_per_eye(render::read_png(frame.string()), panelist_jacket);
+    program_panelist += share[0] + share[1] > 0.01 ? 1 : 0;
+  }
+  EXPECT_GE(program_panelist, 2) << "the program shows the third seat";
+}
+
 TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {
-  const ParticipantRun run = run_mesen({"demo", "--seats", "3", "--out", fresh_dir("demo3").string()}, {});
+  const ParticipantRun run = run_mesen({"demo", "--seats", "4", "--out", fresh_dir("demo4").string()}, {});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.output, testing::HasSubstr("--seats 3: the demo seats 2 for now"));
+  EXPECT_THAT(run.output, testing::HasSubstr("--seats 4: the demo seats 2 or 3"));
 }
 
 }  // namespace

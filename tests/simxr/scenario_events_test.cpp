@@ -268,5 +268,16 @@ TEST(ScenarioBundled, SeatsAAndBAreTwoPeople) {
   EXPECT_NEAR(a->pose("right_controller", 1.0).stage_from_device.position.y, 0.8f, 1e-6f);
 }
 
+TEST(ScenarioBundled, SeatCIsAThirdPerson) {
+  std::string error;
+  const auto c = Scenario::load(std::string(MESEN_SIMXR_ASSETS) + "/seat_c.toml", error);
+  ASSERT_TRUE(c) << error;
+  EXPECT_EQ(c->seat, "c");
+  EXPECT_EQ(c->trackers.at(0).serial, "MESEN-TRK-CHEST-C");
+  // Seated: the head at about 1.2 m above its stage, the hands at the lap.
+  EXPECT_NEAR(c->pose("hmd", 1.0).stage_from_device.position.y, 1.18f, 0.02f);
+  EXPECT_LT(c->pose("right_controller", 1.0).stage_from_device.position.y, 0.9f);
+}
+
 }  // namespace
 }  // namespace mesen::simxr::test

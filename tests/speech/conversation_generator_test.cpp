@@ -81,3 +81,20 @@ TEST(ConversationGenerator, ThreeSeatsAllTakeTurns) {
   ASSERT_EQ(a.seats(), 3);
   for (const auto& seat : a.per_seat) EXPECT_GT(total_s(seat), 0.15 * a.length_s);
 }
+
+// A minute of three seats: everyone holds the floor (a turn of 1 s or more) at least once, for
+// every seed tried; the floor goes more often to whoever has waited longest.
+TEST(ConversationGenerator, ThreeSeatsEachSpeakInAShortShow) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    ConversationShape shape;
+    shape.seats = 3;
+    shape.length_s = 60.0;
+    shape.seed = seed;
+    const VoiceActivity a = generate_conversation(shape);
+    for (int k = 0; k < 3; ++k) {
+      const auto& turns = a.per_seat[size_t(k)];
+      EXPECT_TRUE(std::any_of(turns.begin(), turns.end(), [](const Interval& i) { return i.length_s() >= 1.0; }))
+          << "seed " << seed << ": seat " << k << " never holds the floor";
+    }
+  }
+}

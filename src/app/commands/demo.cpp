@@ -34,7 +34,9 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--seconds", o->seconds, "show time to run [s]")->check(cli::finite_in(0.1, 3600.0))->capture_default_str();
   cmd->add_option("--out", o->out, "the folder for frames, the states CSV and the logs")->capture_default_str();
   cmd->add_flag("--real-time", o->real_time, "run on the wall clock (the headsets and the studio at their rate) instead of a virtual one");
-  cmd->add_option("--seats", o->seats, "seats in the show (2 for now)")->capture_default_str();
+  cmd->add_option("--seats", o->seats,
+                  "seats in the show: 2, or 3 (the three-seat set, a third avatar and a conversation made for three mics)")
+      ->capture_default_str();
   cmd->add_option("--headset-rate", o->headset_rate_hz, "the simulated headsets' display rate, and the studio's [Hz]")
       ->check(cli::finite_in(10.0, 500.0))
       ->capture_default_str();

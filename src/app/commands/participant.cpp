@@ -22,7 +22,8 @@ struct Args {
   std::string seat = "a";
   std::string conversation = bundled_conversation_path();
   std::uint64_t seed = 1;
-  std::string set = bundled_set_path();
+  std::string set;  // empty: the bundled set for --seats
+  int seats = 2;
   std::vector<std::string> avatars;
   std::string quality;
   std::string head = "hmd";
@@ -50,8 +51,9 @@ std::filesystem::path config_home() {
 }
 
 void run(const Args& a) {
-  if (a.seat.size() != 1 || a.seat[0] < 'a' || a.seat[0] > 'b')
-    throw cli::UsageError("--seat '" + a.seat + "': expected a or b");
+  const char last_seat = char('a' + a.seats - 1);
+  if (a.seat.size() != 1 || a.seat[0] < 'a' || a.seat[0] > last_seat)
+    throw cli::UsageError(fmt::format("--seat '{}': expected a letter from a to {} (--seats {})", a.seat, last_seat, a.seats));
   if (a.solo == !a.studio.empty())
     throw cli::UsageError(a.solo ? "--solo and --studio: one or the other (alone, or joined to a studio's show)"
                                  : "give --studio HOST:PORT to join a studio's show, or --solo to run alone with the other "
@@ -77,8 +79,8 @@ void run(const Args& a) {
   o.seat = a.seat[0] - 'a';
   o.conversation = a.conversation;
   o.seed = a.seed;
-  o.set = a.set;
-  o.avatars = a.avatars.empty() ? bundled_avatar_paths() : a.avatars;
+  o.set = a.set.empty() ? bundled_set_path(a.seats) : a.set;
+  o.avatars = a.avatars.empty() ? bundled_avatar_paths(a.seats) : a.avatars;
   if (!a.quality.empty()) {
     o.quality = render::parse_quality(a.quality);
     if (!o.quality) throw cli::UsageError("--quality '" + a.quality + "': expected full or fast");
@@ -133,11 +135,15 @@ void add_participant_command(CLI::App& app) {
   cmd->add_flag("--virtual-clock", args->virtual_clock,
                 "with --studio: the show on the runtime's virtual clock, in step with a studio on --virtual-clock (join "
                 "first, then each frame waits for the studio's answer to the one before): deterministic, as in mesen demo");
-  cmd->add_option("--seat", args->seat, "which seat this performer takes: a or b")->capture_default_str();
+  cmd->add_option("--seat", args->seat, "which seat this performer takes: a, b (or c with --seats 3)")->capture_default_str();
+  cmd->add_option("--seats", args->seats,
+                  "seats in the show: 2, or 3 (the bundled three-seat set and avatars; the studio's show must have as many)")
+      ->check(cli::integer_in(2, 3))
+      ->capture_default_str();
   cmd->add_option("--conversation", args->conversation, "audio with channel k = seat k's mic")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
-  cmd->add_option("--set", args->set, "the set (glTF with seat and camera nodes)")->capture_default_str();
-  cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar per seat (twice: seat a, then seat b)");
+  cmd->add_option("--set", args->set, "the set (glTF with seat and camera nodes; default: the bundled one for --seats)");
+  cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar per seat (seat a, then b, …; default: the bundled ones)");
   cmd->add_option("--quality", args->quality, "full or fast (render's); default fast on a software device, else full");
   cmd->add_option("--head", args->head,
                   "model (head and eyes from the gaze model), hmd (head from the headset, eyes from the model), blend")

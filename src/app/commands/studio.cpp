@@ -1,4 +1,5 @@
 // `mesen studio`: the show's authority, which the participants join (mesen participant --studio).
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "mesen/render/quality.hpp"
 #include "showrender/render_args.hpp"
 #include "showrender/show_moment.hpp"
+#include "showrender/show_scene.hpp"
 #include "studio/address.hpp"
 #include "studio/show_file.hpp"
 #include "studio/studio_run.hpp"
@@ -43,6 +45,7 @@ struct Args {
   std::string net_impair;
   std::string mics;
   std::string show_file;
+  int seats = 2;
   bool console = false;
   std::string program_window;
 };
@@ -50,8 +53,21 @@ struct Args {
 // What the command line gives explicitly wins over the show file; the file over the defaults.
 void run(const Args& a, const CLI::App& cmd) {
   StudioOptions o;
-  const ShowFile file = a.show_file.empty() ? default_show() : read_show_file(a.show_file);
   const auto given = [&cmd](const char* option) { return cmd.count(option) > 0; };
+  const ShowFile file = a.show_file.empty() ? default_show(a.seats) : read_show_file(a.show_file);
+  if (given("--seats") && !a.show_file.empty() && size_t(a.seats) != file.seats.size())
+    throw cli::UsageError(fmt::format("--seats {}: the show file '{}' has {} seats ([[seats]] tables)", a.seats, a.show_file,
+                                      file.seats.size()));
+  const int seats = int(file.seats.size());
+  if (!given("--conversation") && !given("--mics") && file.conversation.empty() && !file.mics && seats != 2)
+    throw cli::UsageError(fmt::format("{} seats: the bundled conversation has two mics; give --conversation with a channel a "
+                                      "seat (`mesen make-conversation --seats {}` makes one) or --mics",
+                                      seats, seats));
+  o.set_path = file.set.empty() ? bundled_set_path(seats) : file.set;
+  const std::vector<std::string> bundled = bundled_avatar_paths(std::min(seats, 3));
+  o.avatar_paths.clear();
+  for (int k = 0; k < seats; ++k)
+    o.avatar_paths.push_back(file.seats[size_t(k)].avatar.empty() ? bundled[size_t(k)] : file.seats[size_t(k)].avatar);
   const HostPort hp = parse_host_port("--listen", a.listen, true);
   o.listen_host = hp.host;
   o.port = hp.port;
@@ -119,8 +135,10 @@ void add_studio_command(CLI::App& app) {
       "  source = \"file\"          # file or interface\n"
       "  file = \"talk.flac\"       # file: channel k is seat k's mic (relative to the show file)\n"
       "  device = \"Scarlett\"      # interface: a device's name (part of it) or index; channel k = seat k\n"
-      "  [[seats]]                # one table a seat, a then b (two for now)\n"
+      "  set = \"my_set.glb\"       # the set (relative to the show file); default: the bundled one for 2 or 3\n"
+      "  [[seats]]                # one table a seat, a then b then c ... (2 to 8; more than 3 need a set)\n"
       "  name = \"Host\"            # display name, 1 to 32 characters\n"
+      "  avatar = \"host.vrm\"      # VRM/glTF (relative to the show file); default: host, guest, panelist\n"
       "  alpha = 1.0              # eye share, 0 to 1.5 (GAZE_MODEL.md section 1)\n"
       "  beta = 1.0               # head gain, 0 to 1.5\n"
       "  sigma = 0.0              # spread of alpha and beta per shift, 0 to 0.5\n"
@@ -137,8 +155,12 @@ void add_studio_command(CLI::App& app) {
       "  wide_every_s = 40        # a turn after this long without a group shot opens wide\n"
       "Mistakes are refused as FILE:LINE:COL: what; an unknown key is one.");
   cmd->add_option("--show-file", args->show_file,
-                  "the show (TOML): name, rate_hz, seed, preset, [audio] source/file/device, [[seats]] name/alpha/beta/"
-                  "sigma/host; what the command line gives wins (see the footer)");
+                  "the show (TOML): name, rate_hz, seed, preset, set, [audio] source/file/device, [[seats]] name/avatar/"
+                  "alpha/beta/sigma/host; what the command line gives wins (see the footer)");
+  cmd->add_option("--seats", args->seats,
+                  "seats in the show without a show file: 2, or 3 (the bundled three-seat set and a third avatar)")
+      ->check(cli::integer_in(2, 3))
+      ->capture_default_str();
   cmd->add_option("--listen", args->listen, "HOST:PORT to listen on (127.0.0.1 without a secret; * for every address; port 0: any free one)")
       ->capture_default_str();
   cmd->add_option("--show", args->show, "the show's name, which participants join by")->capture_default_str();

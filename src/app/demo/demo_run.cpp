@@ -16,6 +16,7 @@
 
 #include "cli/usage_error.hpp"
 #include "demo/child_process.hpp"
+#include "demo/demo_conversation.hpp"
 #include "showrender/show_scene.hpp"
 
 namespace mesen::app {
@@ -79,9 +80,8 @@ std::optional<int> studio_port(const std::filesystem::path& log) {
 }  // namespace
 
 void run_demo(const DemoOptions& o) {
-  if (o.seats != 2)
-    throw cli::UsageError(fmt::format("--seats {}: the demo seats 2 for now (the bundled set has two seat anchors; "
-                                      "shows of more seats are not built yet)", o.seats));
+  if (o.seats != 2 && o.seats != 3)
+    throw cli::UsageError(fmt::format("--seats {}: the demo seats 2 or 3 (the bundled sets have two and three seats)", o.seats));
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   clear_frames(out / "program", "program_");
   for (int k = 0; k < o.seats; ++k) clear_frames(out / fmt::format("seat_{}", seat_letter(k)), "frame_");
@@ -93,6 +93,13 @@ void run_demo(const DemoOptions& o) {
   fmt::print("demo: {:g} s of show, {} seats, {} clock, headsets at {} Hz; writing into {}\n", o.seconds, o.seats,
              o.real_time ? "real" : "virtual", rate, out.string());
   std::fflush(stdout);
+  // The bundled conversation has two mics; a show of three gets one made for it.
+  std::filesystem::path conversation;
+  if (o.seats != 2 && o.show_file.empty()) {
+    conversation = make_demo_conversation(o.seats, o.seconds, o.seed, out);
+    fmt::print("demo: made a {}-mic conversation for the show: {}\n", o.seats, conversation.string());
+    std::fflush(stdout);
+  }
   std::vector<std::string> studio_args = {exe, "studio", "--listen", "127.0.0.1:0", "--show", "demo", "--rate", rate,
                                           "--seconds", fmt::format("{:g}", o.seconds), "--seed", std::to_string(o.seed),
                                           "--program-dir", (out / "program").string(), "--program-camera", o.program_camera,
@@ -108,6 +115,8 @@ void run_demo(const DemoOptions& o) {
   if (!o.real_time) studio_args.push_back("--virtual-clock");
   if (!o.net_impair.empty()) studio_args.insert(studio_args.end(), {"--net-impair", o.net_impair});
   if (!o.show_file.empty()) studio_args.insert(studio_args.end(), {"--show-file", std::filesystem::absolute(o.show_file).string()});
+  studio_args.insert(studio_args.end(), {"--seats", std::to_string(o.seats)});
+  if (!conversation.empty()) studio_args.insert(studio_args.end(), {"--conversation", conversation.string()});
 
   demo_stop = false;
   const auto previous_int = std::signal(SIGINT, on_demo_stop);
@@ -132,7 +141,8 @@ void run_demo(const DemoOptions& o) {
     for (int k = 0; k < o.seats; ++k) {
       const std::string seat(1, seat_letter(k));
       std::vector<std::string> args = {exe, "participant", "--studio", fmt::format("127.0.0.1:{}", *port), "--show", "demo",
-                                       "--seat", seat, "--resolution-scale", fmt::format("{:g}", o.resolution_scale)};
+                                       "--seat", seat, "--seats", std::to_string(o.seats),
+                                       "--resolution-scale", fmt::format("{:g}", o.resolution_scale)};
       // On the virtual clock a participant draws the show's frames, all of them; on the real one
       // it runs until the studio ends the show (it may not draw every frame in time).
       if (!o.real_time) args.insert(args.end(), {"--frames", std::to_string(frames)});

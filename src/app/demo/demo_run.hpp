@@ -1,6 +1,7 @@
 // `mesen demo`: a whole show on one machine with no hardware. The studio and one participant
 // per seat run as processes of their own (as on a LAN), each participant on the simulated OpenXR
-// runtime with its seat's scenario, the bundled two-mic conversation as the studio's audio, on a
+// runtime with its seat's scenario, the bundled two-mic conversation as the studio's audio (with
+// three seats, the three-seat set and a conversation made for three mics), on a
 // virtual clock by default: the same show gives the same pictures. It records the program (the
 // director's cameras, the mixed mics) to OUT/show.mp4 with its cut list, writes each participant's
 // eye view and the program's frames as PNG now and then, shows its progress, and at the end says

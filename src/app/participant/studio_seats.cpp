@@ -134,9 +134,16 @@ void StudioSeats::pump_rest(std::vector<net::Outgoing>& out) {
   }
   if (session_.state() != reported_) {
     reported_ = session_.state();
-    if (reported_ == net::ParticipantSession::State::joined)
+    if (reported_ == net::ParticipantSession::State::joined) {
       news_ += fmt::format("studio: joined show '{}' at {}:{} in seat {}\n", link_.show, link_.host, link_.port,
                            char('a' + session_.seat()));
+      // Seats this participant has no avatar for are not drawn; seats it has and the show has
+      // not stay where they sit, silent.
+      if (session_.seat_count() != int(avatars_.size()))
+        news_ += fmt::format("studio: the show has {} seats and this participant {} (give --seats {}, or --set and an "
+                             "--avatar a seat, to see them all)\n",
+                             session_.seat_count(), avatars_.size(), session_.seat_count());
+    }
     else if (reported_ == net::ParticipantSession::State::refused)
       news_ += fmt::format("studio: refused ({})\n", net::refused_reason_name(session_.refused_because().value_or(net::RefusedReason::wrong_secret)));
   }

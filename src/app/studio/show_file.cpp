@@ -7,13 +7,14 @@
 #include <toml++/toml.h>
 
 #include "cli/usage_error.hpp"
+#include "mesen/net/messages.hpp"
 #include "studio/address.hpp"
 
 namespace mesen::app {
 namespace {
 
-// The set has seat anchors for two seats (more come with a set that has them).
-constexpr size_t kSeats = 2;
+// The bundled sets have 2 and 3 seats; a set of the show's own may have up to the session's most.
+constexpr size_t kMaxBundledSeats = 3;
 
 struct Reader {
   std::string file;
@@ -57,9 +58,11 @@ struct Reader {
 
 }  // namespace
 
-ShowFile default_show() {
+ShowFile default_show(int seats) {
   ShowFile show;
-  show.seats = {{"Host", {}}, {"Guest", {}}};
+  const char* names[] = {"Host", "Guest", "Panelist"};
+  for (int k = 0; k < seats; ++k)
+    show.seats.push_back({k < 3 ? names[k] : fmt::format("Seat {}", char('A' + k)), {}, {}});
   return show;
 }
 
@@ -73,7 +76,7 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     if (at.begin.line == 0) throw cli::UsageError(fmt::format("{}: cannot read the show file ({})", path.string(), e.description()));
     r.fail(at, std::string(e.description()));
   }
-  r.only(root, {"name", "rate_hz", "seed", "preset", "audio", "seats", "director"}, "the show");
+  r.only(root, {"name", "rate_hz", "seed", "preset", "set", "audio", "seats", "director"}, "the show");
   ShowFile show = default_show();
   if (const auto name = r.text(root, "name")) {
     try {
@@ -91,6 +94,8 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     if (!gaze::preset_by_name(*preset)) r.fail(root.get("preset")->source(), fmt::format("preset '{}': expected paper or natural", *preset));
     show.preset = *preset;
   }
+  const auto relative = [&](const std::string& file) { return (path.parent_path() / file).lexically_normal().string(); };
+  if (const auto set = r.text(root, "set")) show.set = relative(*set);
   if (const toml::node* audio_node = root.get("audio")) {
     const toml::table* audio = audio_node->as_table();
     if (audio == nullptr) r.fail(audio_node->source(), "'audio' must be a table ([audio])");
@@ -100,7 +105,7 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     const auto device = r.text(*audio, "device");
     if (source == "file") {
       if (device) r.fail(audio->get("device")->source(), "'device' is for source = \"interface\"");
-      if (file) show.conversation = (path.parent_path() / *file).lexically_normal().string();
+      if (file) show.conversation = relative(*file);
     } else if (source == "interface") {
       if (file) r.fail(audio->get("file")->source(), "'file' is for source = \"file\"");
       if (!device) r.fail(audio->source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
@@ -113,14 +118,20 @@ ShowFile read_show_file(const std::filesystem::path& path) {
   if (const toml::node* seats_node = root.get("seats")) {
     const toml::array* seats = seats_node->as_array();
     if (seats == nullptr || !seats->is_array_of_tables()) r.fail(seats_node->source(), "'seats' must be tables ([[seats]])");
-    if (seats->size() != kSeats)
-      r.fail(seats_node->source(), fmt::format("{} seats: the set has seats for {} (more come with a set that has them)",
-                                               seats->size(), kSeats));
+    if (seats->size() < 2 || seats->size() > size_t(net::kMaxSeats))
+      r.fail(seats_node->source(), fmt::format("{} seats: a show has 2 to {}", seats->size(), net::kMaxSeats));
+    if (show.set.empty() && seats->size() > kMaxBundledSeats)
+      r.fail(seats_node->source(), fmt::format("{} seats: the bundled sets have 2 or 3; give set = \"…\" with a set of {} seats",
+                                               seats->size(), seats->size()));
+    show.seats = default_show(int(seats->size())).seats;
     for (size_t k = 0; k < seats->size(); ++k) {
       const toml::table& t = *(*seats)[k].as_table();
-      r.only(t, {"name", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      r.only(t, {"name", "avatar", "alpha", "beta", "sigma", "host"}, "[[seats]]");
       ShowSeat& seat = show.seats[k];
       seat.name = r.text(t, "name").value_or(seat.name);
+      if (const auto avatar = r.text(t, "avatar")) seat.avatar = relative(*avatar);
+      if (seat.avatar.empty() && k >= kMaxBundledSeats)
+        r.fail(t.source(), fmt::format("seat {} needs avatar = \"…\" (the bundled avatars are for three seats)", k + 1));
       if (seat.name.empty() || seat.name.size() > 32) r.fail(t.source(), "a seat's name must be 1 to 32 characters");
       seat.personality.alpha = r.number(t, "alpha", 0.0, 1.5).value_or(seat.personality.alpha);
       seat.personality.beta = r.number(t, "beta", 0.0, 1.5).value_or(seat.personality.beta);

@@ -1,19 +1,21 @@
 // The show file (TOML) the studio runs a show by: its name, rate and seed, the gaze preset, the
-// studio's audio (a conversation file or its own interface), and each seat's display name and
-// personality (GAZE_MODEL.md §1's α and β, and σ, their spread per shift). With no file, the
-// built-in show: two seats, the bundled conversation, preset natural. Every mistake is refused as
+// set, the studio's audio (a conversation file or its own interface), and each seat's display
+// name, avatar and personality (GAZE_MODEL.md §1's α and β, and σ, their spread per shift). With
+// no file, the built-in show: two seats, the bundled set, avatars and conversation, preset natural. Every mistake is refused as
 // "FILE:LINE:COL: what", and an unknown key is one.
 //
 //   name = "late-night"        # what participants join by (their --show)
 //   rate_hz = 90               # seat states a second (the headsets' rate)
 //   seed = 1                   # the gaze's random seed
 //   preset = "natural"         # paper | natural
+//   set = "my_set.glb"         # the set (relative to this file); default: the bundled set for 2 or 3 seats
 //   [audio]
 //   source = "file"            # file | interface
 //   file = "talk.flac"         # file: channel k is seat k's mic (relative to this file)
 //   device = "Scarlett"        # interface: a device's name (part of it) or index; channel k = seat k
-//   [[seats]]                  # one table a seat, in seat order (a, b); two for now
+//   [[seats]]                  # one table a seat, in seat order (a, b, c, …); 2 to 8
 //   name = "Host"
+//   avatar = "host.vrm"        # VRM/glTF (relative to this file); default: the bundled host, guest, panelist
 //   alpha = 1.0                # 0…1.5
 //   beta = 1.0                 # 0…1.5
 //   sigma = 0.05               # 0…0.5
@@ -43,7 +45,8 @@
 namespace mesen::app {
 
 struct ShowSeat {
-  std::string name;  // display name
+  std::string name;    // display name
+  std::string avatar;  // the avatar file; empty: the bundled one for its seat
   gaze::Personality personality;
 };
 
@@ -52,14 +55,16 @@ struct ShowFile {
   double rate_hz = 90.0;
   std::uint64_t seed = 1;
   std::string preset = "natural";
+  std::string set;                          // empty: the bundled set for the number of seats
   std::string conversation;                 // audio = file (empty: the bundled conversation)
   std::optional<speech::CaptureDevice> mics;  // audio = interface
-  std::vector<ShowSeat> seats;              // two
+  std::vector<ShowSeat> seats;              // 2 to net::kMaxSeats
   broadcast::DirectorRules director;        // [director]: the automatic director's thresholds
 };
 
-// The built-in show: seats "Host" and "Guest", α = β = 1, σ = 0, no camera awareness.
-ShowFile default_show();
+// The built-in show: seats "Host", "Guest" (and "Panelist", then "Seat D", …), α = β = 1, σ = 0,
+// no camera awareness.
+ShowFile default_show(int seats = 2);
 // Throws cli::UsageError "FILE:LINE:COL: what" for anything wrong in it (a missing file too).
 ShowFile read_show_file(const std::filesystem::path& path);
 

@@ -252,8 +252,8 @@ void StudioShow::summary() {
                                  st.time_s);
     }
     if (total_s <= 0.0) continue;
-    fmt::print("seat {} ({}): {}; looked at its partner {:.0f}% of the time (the model: {:.0f}% ± {:.0f}% for these states)\n",
-               seat_letter(k), seat_name(k), states_text, 100.0 * at_s / total_s, 100.0 * expected_s / total_s,
+    fmt::print("seat {} ({}): {}; looked at {} {:.0f}% of the time (the model: {:.0f}% ± {:.0f}% for these states)\n",
+               seat_letter(k), seat_name(k), states_text, seat_count() == 2 ? "its partner" : "a partner", 100.0 * at_s / total_s, 100.0 * expected_s / total_s,
                400.0 * std::sqrt(variance_s2) / total_s);
   }
 }
@@ -268,7 +268,9 @@ void run_studio(const StudioOptions& options) {
   net::StudioConfig config;
   config.show = options.show;
   config.secret = net::SharedSecret::from_passphrase(options.secret);
-  ShowModels models = load_show_models(bundled_set_path(), bundled_avatar_paths());
+  ShowModels models = load_show_models(options.set_path, options.avatar_paths);
+  if (models.avatars.size() != options.seats.size())
+    throw cli::UsageError(fmt::format("{} avatars for {} seats", models.avatars.size(), options.seats.size()));
   config.seats = int(models.avatars.size());
   StudioShow show(options, config, std::move(models));
   const int seats = show.seat_count();

@@ -17,6 +17,7 @@
 
 #include "mesen/net/impairment.hpp"
 #include "mesen/speech/capture.hpp"
+#include "showrender/show_scene.hpp"
 #include "studio/program.hpp"
 #include "studio/show_file.hpp"
 
@@ -44,6 +45,9 @@ struct StudioOptions {
   // The gaze preset and each seat's display name and personality (the show file's).
   std::string preset = "natural";
   std::vector<ShowSeat> seats = default_show().seats;
+  // The set and each seat's avatar (avatar_paths[k] sits in seat k; one a seat).
+  std::string set_path = bundled_set_path();
+  std::vector<std::string> avatar_paths = bundled_avatar_paths();
 };
 
 // Throws cli::UsageError for options that cannot work (a secretless studio beyond loopback, an
