@@ -95,7 +95,7 @@ class Voices {
   const Line& get(int seat, std::size_t id) {
     const auto key = std::make_pair(seat, id);
     if (auto found = cache_.find(key); found != cache_.end()) return found->second;
-    const auto sentences = lines::sentences();
+    const auto sentences = lines::sentences(params_.lines);
     const std::string text(id < sentences.size() ? sentences[id] : lines::backchannels()[id - sentences.size()]);
     const Utterance u = synthesize(params_.voices[seat], text, params_.espeak_data_path);
     if (rate_hz_ == 0) rate_hz_ = u.audio.sample_rate_hz;
@@ -105,7 +105,7 @@ class Voices {
     return cache_.emplace(key, trimmed(u, text)).first->second;
   }
   int rate_hz() {
-    if (rate_hz_ == 0) get(0, lines::sentences().size());  // a backchannel: quick to say
+    if (rate_hz_ == 0) get(0, lines::sentences(params_.lines).size());  // a backchannel: quick to say
     return rate_hz_;
   }
 
@@ -117,8 +117,8 @@ class Voices {
 
 // About how long espeak-ng takes to say a sentence: its rate is in words per minute, and its
 // words come out a little shorter than that on average; commas and full stops add pauses.
-double guess_length_s(std::size_t id, const VoiceSpec& voice) {
-  const std::string_view text = lines::sentences()[id];
+double guess_length_s(std::size_t id, const VoiceSpec& voice, LineSet set) {
+  const std::string_view text = lines::sentences(set)[id];
   const auto words = 1 + std::count(text.begin(), text.end(), ' ');
   const auto pauses = std::count_if(text.begin(), text.end(), [](char c) { return c == ',' || c == '.'; });
   return 0.8 * 60.0 * static_cast<double>(words) / voice.rate_wpm + 0.15 * static_cast<double>(pauses);
@@ -169,7 +169,7 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
   const int rate = voices.rate_hz();
   SeatRender out;
   out.track.assign(static_cast<std::size_t>(std::ceil(plan.length_s * rate)), 0.0f);
-  const std::size_t n_sentences = lines::sentences().size();
+  const std::size_t n_sentences = lines::sentences(p.lines).size();
   Deck deck(n_sentences, random::derive_seed(p.shape.seed, kLinesPart + static_cast<std::uint64_t>(seat)));
   random::Rng rng(random::derive_seed(p.shape.seed, kPausePart + static_cast<std::uint64_t>(seat)));
   const auto fade = static_cast<std::size_t>(kFade_s * rate);
@@ -212,9 +212,9 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
       // The first of a few sentences from the deck that should fit, else the first of them
       // (guessed from the text, so that only the sentence used is synthesized).
       std::size_t id = deck.next();
-      for (int tries = 1; tries < kFitTries && guess_length_s(id, p.voices[seat]) > room_s; ++tries) {
+      for (int tries = 1; tries < kFitTries && guess_length_s(id, p.voices[seat], p.lines) > room_s; ++tries) {
         const std::size_t other = deck.next();
-        if (guess_length_s(other, p.voices[seat]) <= room_s) id = other;
+        if (guess_length_s(other, p.voices[seat], p.lines) <= room_s) id = other;
       }
       const Line* line = &voices.get(seat, id);
       const double length_s = static_cast<double>(line->samples.size()) / rate;
@@ -254,6 +254,9 @@ SeatRender render_seat(int seat, const ConversationAudioParams& p, const VoiceAc
 // SNR is the SNR where the speech is (white noise up to 24 kHz would put half its power where
 // espeak-ng has none, above 11 kHz). Pink-ish: white noise through Paul Kellet's "economy"
 // three-pole filter (music-dsp mailing list, 1999; about −3 dB/octave over the speech band).
+// Brown: white noise through a leaky integrator, −6 dB/octave above its corner; the pole (0.96 at
+// espeak-ng's 22 050 Hz) puts the corner near 140 Hz, so the power is a room's rumble in the
+// 100–500 Hz band a detector's 100 Hz high-pass keeps, not below it.
 std::vector<float> make_noise(std::size_t frames, int band_rate_hz, int rate_hz, NoiseColour colour, double rms,
                               std::uint64_t seed) {
   random::Rng rng(seed);
@@ -265,6 +268,11 @@ std::vector<float> make_noise(std::size_t frames, int band_rate_hz, int rate_hz,
     const double white = rng.normal(0.0, 1.0);
     if (colour == NoiseColour::White) {
       x = static_cast<float>(white);
+      continue;
+    }
+    if (colour == NoiseColour::Brown) {
+      b0 = 0.96 * b0 + white;
+      x = static_cast<float>(b0);
       continue;
     }
     b0 = 0.99765 * b0 + white * 0.0990460;

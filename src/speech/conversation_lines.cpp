@@ -104,13 +104,49 @@ constexpr std::string_view kSentences[] = {
     "So, what's next on the list?",
 };
 
+// Every sentence begins with an unvoiced fricative (/s/, /ʃ/, /h/, /f/, /θ/), the onsets a
+// broadband detector finds late under low-frequency noise (issue 13).
+constexpr std::string_view kFricativeStarts[] = {
+    "So, what happened next?",
+    "Honestly, I think so.",
+    "Fine, let's move on.",
+    "She said the shop was closed.",
+    "Sometimes it rains all week here.",
+    "Have you seen the new bridge yet?",
+    "Four of us went fishing on the lake.",
+    "Seriously, that is what he told me.",
+    "Few people know that about the town.",
+    "Summer is my favourite time of year.",
+    "Shall we start again from the top?",
+    "History was always my best subject at school.",
+    "Fortunately, the bakery was still open.",
+    "Surely not, that cannot be right.",
+    "Here is the thing, nobody asked us.",
+    "Six hours on the train, can you imagine?",
+    "Thanks, that helps a lot.",
+    "First, we need a better plan.",
+    "Silence is golden, or so they say.",
+    "Funny you should mention it.",
+    "Heavy rain is on the way, they said.",
+    "Sadly, it did not work out in the end.",
+    "Frankly, I was surprised by the result.",
+    "Shopping takes me forever on Saturdays.",
+    "Soup is the best lunch in winter.",
+    "Half the street came out to watch.",
+    "Thinking about it now, I would do it again.",
+    "Seven of them were still waiting at the door.",
+};
+
 constexpr std::string_view kBackchannels[] = {
     "uh-huh", "yeah", "right", "okay", "I see", "sure", "hmm", "true", "oh really", "exactly",
 };
 
 }  // namespace
 
-std::span<const std::string_view> sentences() { return kSentences; }
+std::span<const std::string_view> sentences(LineSet set) {
+  return set == LineSet::fricative_starts ? std::span<const std::string_view>(kFricativeStarts)
+                                          : std::span<const std::string_view>(kSentences);
+}
 std::span<const std::string_view> backchannels() { return kBackchannels; }
 
 }  // namespace mesen::speech::lines

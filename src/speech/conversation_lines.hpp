@@ -5,9 +5,11 @@
 #include <span>
 #include <string_view>
 
+#include "mesen/speech/conversation_audio.hpp"
+
 namespace mesen::speech::lines {
 
-std::span<const std::string_view> sentences();
+std::span<const std::string_view> sentences(LineSet set = LineSet::small_talk);
 std::span<const std::string_view> backchannels();
 
 }  // namespace mesen::speech::lines

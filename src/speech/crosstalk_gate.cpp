@@ -19,19 +19,25 @@ CrosstalkGate::CrosstalkGate(int channels, CrosstalkGateConfig config)
              PairClusters{-config.initial_separation_db, config.initial_separation_db, 0, 0}),
       previous_power_(channels, 0.0) {}
 
-void CrosstalkGate::push(std::span<const double> power, std::span<const double> floor_power,
-                         std::span<double> own_power) {
+void CrosstalkGate::remove_leakage(std::span<const double> power, std::span<const double> previous_power,
+                                   std::span<const double> floor_power, std::span<double> own_power) const {
   const int n = channels_;
   for (int k = 0; k < n; ++k) {
     double leak = 0.0;
     for (int j = 0; j < n; ++j) {
       if (j == k) continue;
       // The delay (2–6 ms) smears a sound of mic j over this frame and the last one.
-      const double reference = std::max(power[j], previous_power_[j]);
+      const double reference = std::max(power[j], previous_power[j]);
       leak += reference * db_to_power(leakage_db(k, j) + config_.safety_margin_db);
     }
     own_power[k] = std::max(0.0, power[k] - leak - floor_power[k]);
   }
+}
+
+void CrosstalkGate::push(std::span<const double> power, std::span<const double> floor_power,
+                         std::span<double> own_power) {
+  const int n = channels_;
+  remove_leakage(power, previous_power_, floor_power, own_power);
   // Learn after using, so a frame never explains itself away.
   for (int j = 0; j < n; ++j) {
     for (int k = j + 1; k < n; ++k) {

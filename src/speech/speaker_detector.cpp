@@ -18,12 +18,17 @@ SpeakerDetector::SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig c
       power_now_(seats),
       floor_now_(seats),
       own_now_(seats),
+      high_power_now_(seats),
+      high_previous_power_(seats),
+      high_floor_now_(seats),
+      high_own_now_(seats),
       others_(seats, OthersSpeech::Silent),
       onset_frame_(seats, 0),
       frames_(seats) {
   for (int k = 0; k < seats; ++k) {
     power_.emplace_back(sample_rate_hz);
     floor_.emplace_back(config.noise_window_s);
+    high_floor_.emplace_back(config.noise_window_s);
     vad_.emplace_back(config.vad);
     lips_.emplace_back(sample_rate_hz);
   }
@@ -40,11 +45,18 @@ std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<cons
   for (int k = 0; k < seats_; ++k) {
     power_now_[k] = k < static_cast<int>(hops.size()) ? power_[k].push(hops[k]) : 0.0;
     floor_now_[k] = std::max(floor_[k].push(power_now_[k]), min_floor);
+    high_power_now_[k] = k < static_cast<int>(hops.size()) ? power_[k].high_band() : 0.0;
+    high_floor_now_[k] = std::max(high_floor_[k].push(high_power_now_[k]), min_floor);
   }
   if (config_.gate_enabled) {
+    // The high band first: the gate learns from this frame's full band as it pushes it.
+    gate_.remove_leakage(high_power_now_, high_previous_power_, high_floor_now_, high_own_now_);
     gate_.push(power_now_, floor_now_, own_now_);
   } else {
-    for (int k = 0; k < seats_; ++k) own_now_[k] = std::max(0.0, power_now_[k] - floor_now_[k]);
+    for (int k = 0; k < seats_; ++k) {
+      own_now_[k] = std::max(0.0, power_now_[k] - floor_now_[k]);
+      high_own_now_[k] = std::max(0.0, high_power_now_[k] - high_floor_now_[k]);
+    }
   }
   for (int k = 0; k < seats_; ++k) {
     // From the previous frame's decisions: did someone begin speaking after k went quiet?
@@ -63,13 +75,17 @@ std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<cons
     f.level_dbfs = power_to_db(power_now_[k]);
     f.noise_floor_dbfs = power_to_db(floor_now_[k]);
     f.own_snr_db = power_to_db(own_now_[k] / floor_now_[k]);
+    f.high_snr_db = power_to_db(high_own_now_[k] / high_floor_now_[k]);
+    const double vad_snr_db =
+        config_.high_band ? std::max(f.own_snr_db, f.high_snr_db - config_.high_band_margin_db) : f.own_snr_db;
     const bool was_speaking = f.speaking;
-    f.speaking = vad_[k].push(f.own_snr_db, others_[k]);
-    if (f.speaking && f.own_snr_db >= config_.vad.off_snr_db) f.voiced_until_s = f.t_s + kFrameS;
+    f.speaking = vad_[k].push(vad_snr_db, others_[k]);
+    if (f.speaking && vad_snr_db >= config_.vad.off_snr_db) f.voiced_until_s = f.t_s + kFrameS;
     if (f.speaking && !was_speaking) onset_frame_[k] = frame_;
     if (config_.lip_sync && k < static_cast<int>(hops.size()))
       f.visemes = lips_[k].push(hops[k], f.speaking, f.own_snr_db);
   }
+  high_previous_power_ = high_power_now_;  // same size: no allocation
   ++frame_;
   return frames_;
 }

@@ -143,7 +143,7 @@ mesen_cli_test(make_conversation_needs_labels FAILS ${MESEN} make-conversation -
 mesen_cli_test(make_conversation_bad_format FAILS ${MESEN} make-conversation --out-audio x.mp3 --out-labels x.rttm
                MATCH "--out-audio 'x.mp3': name it \\*.flac or \\*.wav")
 mesen_cli_test(make_conversation_bad_voices FAILS ${MESEN} make-conversation --out-audio x.flac --out-labels x.rttm
-               --voices en-us MATCH "--voices 'en-us': give two espeak-ng voices")
+               --voices en-us MATCH "--voices 'en-us': give 2 espeak-ng voices, one per seat")
 mesen_cli_test(make_conversation_unknown_voice FAILS ${MESEN} make-conversation --minutes 0.05
                --out-audio ${CMAKE_CURRENT_BINARY_DIR}/mc_bad.flac --out-labels ${CMAKE_CURRENT_BINARY_DIR}/mc_bad.rttm
                --voices en-us,xx-nope MATCH "espeak-ng voice 'xx-nope'")
@@ -291,7 +291,7 @@ gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 3
 # mesen participant's arguments and its live mic, on the simulated headset (tiny eyes, 20 frames).
 mesen_cli_test(participant_needs_solo EXIT2 ${MESEN} participant MATCH "or --solo to run alone")
 mesen_cli_test(participant_bad_head EXIT2 ${MESEN} participant --solo --head sideways MATCH "--head 'sideways': expected model, hmd or blend")
-mesen_cli_test(participant_bad_seat EXIT2 ${MESEN} participant --solo --seat c MATCH "--seat 'c': expected a or b")
+mesen_cli_test(participant_bad_seat EXIT2 ${MESEN} participant --solo --seat c MATCH "--seat 'c': expected a letter from a to b \\(--seats 2\\)")
 mesen_cli_test(participant_mic_channel_alone EXIT2 ${MESEN} participant --solo --mic-channel 1 MATCH "--mic-channel cannot take effect without --mic")
 mesen_cli_test(participant_live_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic mesen_cli_mic
                MATCH "mic: seat a from 'mesen_cli_mic' at 48000 Hz.*frames: 19 drawn of 20")

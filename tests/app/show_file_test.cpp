@@ -79,6 +79,27 @@ beta = 0.5
   EXPECT_EQ(read_show_file(write_show("index.toml", "[audio]\nsource = \"interface\"\ndevice = \"3\"\n")).mics->index, 3);
 }
 
+// Three seats with a set and an avatar of the show's own, relative to the file; the seats left
+// without an avatar take the bundled one (empty here), and default names go on past Guest.
+TEST(ShowFile, ThreeSeatsWithASetAndAvatars) {
+  const std::filesystem::path path = write_show("three.toml", R"(set = "sets/round.glb"
+[[seats]]
+avatar = "people/ann.vrm"
+[[seats]]
+name = "Bo"
+[[seats]]
+)");
+  const ShowFile show = read_show_file(path);
+  ASSERT_EQ(show.seats.size(), 3u);
+  EXPECT_EQ(show.set, (path.parent_path() / "sets/round.glb").string());
+  EXPECT_EQ(show.seats[0].avatar, (path.parent_path() / "people/ann.vrm").string());
+  EXPECT_EQ(show.seats[0].name, "Host");
+  EXPECT_EQ(show.seats[1].name, "Bo");
+  EXPECT_TRUE(show.seats[1].avatar.empty());
+  EXPECT_EQ(show.seats[2].name, "Panelist");
+  EXPECT_EQ(default_show(3).seats.size(), 3u);
+}
+
 TEST(ShowFile, TheDirectorsThresholdsComeFromIt) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "director_show.toml";
   std::ofstream(path) << "seed = 7\n[director]\nmin_shot_s = 3\nmax_shot_s = 20\nreaction_chance = 0\n";
@@ -91,7 +112,7 @@ TEST(ShowFile, TheDirectorsThresholdsComeFromIt) {
 }
 
 TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
-  EXPECT_THAT(refusal("rate = 90\n"), testing::EndsWith("bad.toml:1:1: unknown key 'rate' in the show (expected name, rate_hz, seed, preset, audio, seats, director)"));
+  EXPECT_THAT(refusal("rate = 90\n"), testing::EndsWith("bad.toml:1:1: unknown key 'rate' in the show (expected name, rate_hz, seed, preset, set, audio, seats, director)"));
   EXPECT_THAT(refusal("rate_hz = 5000\n"), testing::EndsWith("bad.toml:1:11: 'rate_hz' must be a number from 10 to 500"));
   EXPECT_THAT(refusal("name = 3\n"), testing::EndsWith("bad.toml:1:8: 'name' must be text in quotes"));
   EXPECT_THAT(refusal("preset = \"lively\"\n"), testing::EndsWith("bad.toml:1:10: preset 'lively': expected paper or natural"));
@@ -99,7 +120,11 @@ TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
   EXPECT_THAT(refusal("[audio]\nsource = \"radio\"\n"), testing::EndsWith("bad.toml:2:10: source 'radio': expected file or interface"));
   EXPECT_THAT(refusal("[audio]\nsource = \"interface\"\n"), testing::HasSubstr("bad.toml:1:1: source = \"interface\" needs device"));
   EXPECT_THAT(refusal("[audio]\ndevice = \"x\"\n"), testing::EndsWith("bad.toml:2:10: 'device' is for source = \"interface\""));
-  EXPECT_THAT(refusal("[[seats]]\nname = \"A\"\n[[seats]]\n[[seats]]\n"), testing::HasSubstr("3 seats: the set has seats for 2"));
+  EXPECT_THAT(refusal("[[seats]]\nname = \"A\"\n"), testing::HasSubstr("1 seats: a show has 2 to 8"));
+  EXPECT_THAT(refusal("[[seats]]\n[[seats]]\n[[seats]]\n[[seats]]\n"),
+              testing::HasSubstr("4 seats: the bundled sets have 2 or 3; give set = \"…\" with a set of 4 seats"));
+  EXPECT_THAT(refusal("set = \"big.glb\"\n[[seats]]\n[[seats]]\n[[seats]]\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:5:1: seat 4 needs avatar = \"…\" (the bundled avatars are for three seats)"));
   EXPECT_THAT(refusal("[[seats]]\nalpha = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'alpha' must be a number from 0 to 1.5"));
   EXPECT_THAT(refusal("[[seats]]\nmood = \"happy\"\n[[seats]]\n"), testing::HasSubstr("bad.toml:2:1: unknown key 'mood' in [[seats]]"));
   EXPECT_THAT(refusal("[[seats]]\nhost = \"yes\"\n[[seats]]\n"), testing::EndsWith("bad.toml:2:8: 'host' must be true or false"));

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 
 #include "mesen/speech/speaker_detector.hpp"
 #include "mesen/speech/vad.hpp"
@@ -39,7 +42,84 @@ double detected_s(const Detection& d, int k, double a, double b) {
   return t;
 }
 
+double rms(const std::vector<float>& x) {
+  double sum = 0.0;
+  for (const float v : x) sum += double(v) * v;
+  return std::sqrt(sum / double(std::max<std::size_t>(x.size(), 1)));
+}
+
+// Utterances that open with 250 ms of /s/ (white noise above 4 kHz, 24 dB under the vowel that
+// follows) under a room's rumble (brown noise 20 dB under the vowels, nearly all of it below
+// 500 Hz, so louder than the /s/ over the whole band): seat 0 speaks, mic 1 hears it 12 dB down
+// and 4 ms late. Returns the clip; starts_s gets each /s/'s start.
+AudioClip fricative_onsets(std::vector<double>& starts_s) {
+  const double length_s = 15.0;
+  const auto n = std::size_t(length_s * kRate);
+  std::vector<float> talker(n, 0.0f);
+  mesen::random::Rng rng(7);
+  starts_s = {4.0, 6.5, 9.0, 11.5, 14.0};  // after 3 s of noise alone: the floors have settled
+  for (const double start_s : starts_s) {
+    HighPass2 hp1(4000.0, kRate), hp2(4000.0, kRate);
+    std::vector<float> hiss(std::size_t(0.25 * kRate));
+    for (float& x : hiss) x = float(hp2.push(hp1.push(rng.normal(0.0, 1.0))));
+    const std::vector<float> vowel_part = vowel(700.0, 1200.0, 0.6);
+    const double hiss_gain = 0.063 * rms(vowel_part) / rms(hiss);  // −24 dB
+    const auto at = std::size_t(start_s * kRate);
+    for (std::size_t i = 0; i < hiss.size(); ++i) talker[at + i] += float(hiss_gain * hiss[i]);
+    for (std::size_t i = 0; i < vowel_part.size(); ++i) talker[at + hiss.size() + i] += vowel_part[i];
+  }
+  const double voice_rms = 0.03;
+  const double scale = voice_rms / rms(vowel(700.0, 1200.0, 0.6));
+  for (float& x : talker) x = float(x * scale);
+  AudioClip clip;
+  clip.sample_rate_hz = kRate;
+  clip.channels = 2;
+  clip.samples.resize(2 * n);
+  const double g = std::pow(10.0, -12.0 / 20.0);
+  const auto delay = std::size_t(0.004 * kRate);
+  constexpr double kPole = 0.982;  // brown: −6 dB/octave above 140 Hz
+  std::array<double, 2> rumble = {rng.normal(0.0, 1.0 / std::sqrt(1.0 - kPole * kPole)),
+                                  rng.normal(0.0, 1.0 / std::sqrt(1.0 - kPole * kPole))};  // already steady
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 2; ++k) {
+      rumble[k] = kPole * rumble[k] + rng.normal(0.0, 1.0);
+      const double noise = 0.00057 * rumble[k];             // RMS 0.003, 20 dB under the vowels
+      const double own = k == 0 ? talker[i] : (i >= delay ? g * talker[i - delay] : 0.0);
+      clip.at(i, k) = float(own + noise);
+    }
+  return clip;
+}
+
+// The first frame of speech at or after t_s (−1 if none within 1 s).
+double onset_after(const Detection& d, int seat, double t_s) {
+  for (const VoiceFrame& f : d.frames[size_t(seat)])
+    if (f.t_s >= t_s - 0.05 && f.t_s < t_s + 1.0 && f.speaking) return f.t_s;
+  return -1.0;
+}
+
 }  // namespace
+
+// The high band finds a fricative onset under low rumble as it starts; the full band alone only
+// at its vowel, 250 ms on. The other mic, hearing the same hiss 12 dB down, stays off either way.
+TEST(SpeakerDetector, FricativeOnsetsUnderRumbleAreFoundByTheHighBand) {
+  std::vector<double> starts_s;
+  const AudioClip clip = fricative_onsets(starts_s);
+  DetectorConfig full_band_only;
+  full_band_only.high_band = false;
+  const Detection with = detect(clip), without = detect(clip, full_band_only);
+  for (const double start_s : starts_s) {
+    const double found_s = onset_after(with, 0, start_s), late_s = onset_after(without, 0, start_s);
+    std::printf("/s/ at %.2f s: found %.0f ms on with the high band, %.0f ms on with the full band alone\n", start_s,
+                1e3 * (found_s - start_s), 1e3 * (late_s - start_s));
+    ASSERT_GE(found_s, 0.0) << start_s;
+    EXPECT_LE(found_s - start_s, 0.04) << start_s;
+    ASSERT_GE(late_s, 0.0) << start_s;
+    EXPECT_GE(late_s - start_s, 0.2) << "the full band alone finds it at the vowel: " << start_s;
+  }
+  for (const Detection* d : {&with, &without})
+    for (const VoiceFrame& f : d->frames[1])
+      if (f.t_s >= 3.0) EXPECT_FALSE(f.speaking) << "crosstalk turned the silent seat on at " << f.t_s;
+}
 
 TEST(Vad, UnconfirmedSpikeEndsAtOnceConfirmedSpeechHoldsTheHangover) {
   Vad vad(VadConfig{8.0, 4.0, 3, 0.25});

@@ -1,4 +1,4 @@
-// Issue 3's detection targets on generated two-mic conversations (espeak-ng voices, mixed with
+// Issue 3's detection targets (and issue 13's for fricative onsets) on generated two-mic conversations (espeak-ng voices, mixed with
 // crosstalk, delay, noise and mic mismatch; labels from the dry tracks): F1 ≥ 0.97 per seat,
 // crosstalk false alarm ≤ 0.5%, onset latency median ≤ 30 ms and p95 ≤ 80 ms, at −12 dB
 // crosstalk and 20 dB SNR, on voices other than the bundled sample's. Prints every figure.
@@ -22,6 +22,8 @@ struct Set {
   std::uint64_t seed;
   double crosstalk_db;
   double snr_db;
+  NoiseColour noise = NoiseColour::Pink;
+  LineSet lines = LineSet::small_talk;
 };
 
 // Each set is made once per run (synthesis is most of the time).
@@ -35,13 +37,15 @@ const ConversationAudio& audio_of(const Set& set) {
   p.voices.assign(set.voices.begin(), set.voices.end());
   p.crosstalk_db = set.crosstalk_db;
   p.snr_db = set.snr_db;
+  p.noise = set.noise;
+  p.lines = set.lines;
   return made.emplace(set.seed, make_conversation_audio(p)).first->second;
 }
 
-std::vector<SeatScore> evaluate(const Set& set, const char* method_name = "mesen") {
+std::vector<SeatScore> evaluate(const Set& set, const char* method_name = "mesen", const DetectorConfig& config = {}) {
   const ConversationAudio& audio = audio_of(set);
   const std::string method = method_name;
-  const VoiceActivity detected = method == "mesen"          ? detect(audio.mix).activity
+  const VoiceActivity detected = method == "mesen" || method == "full band" ? detect(audio.mix, config).activity
                                  : method == "loudest-wins" ? loudest_channel_wins(audio.mix)
                                                             : webrtc_vad(audio.mix);
   const auto scores = score(audio.labels, detected, audio.mix.length_s());
@@ -96,4 +100,28 @@ TEST(VadTargets, HarderSetsStillWork) {
       EXPECT_GE(s.f1, 0.85);
       EXPECT_LE(s.crosstalk_false_alarm, 0.03);
     }
+}
+
+// Issue 13: turns that open with an unvoiced fricative ("So…", "Honestly…", "Fine…"), under pink
+// noise and under a room's low rumble (brown noise) at 20 dB SNR: onsets p95 ≤ 80 ms with the
+// crosstalk false alarm still ≤ 0.5%. The full band alone is printed beside them.
+TEST(VadTargets, FricativeOnsetsUnderPinkAndBrownNoise) {
+  const Set sets[] = {
+      {"fricatives, pink noise", kHeldOut[0].voices, 606, -12.0, 20.0, NoiseColour::Pink, LineSet::fricative_starts},
+      {"fricatives, brown noise", kHeldOut[1].voices, 707, -12.0, 20.0, NoiseColour::Brown, LineSet::fricative_starts},
+      {"small talk, brown noise", kHeldOut[2].voices, 808, -12.0, 20.0, NoiseColour::Brown, LineSet::small_talk},
+  };
+  DetectorConfig full_band_only;
+  full_band_only.high_band = false;
+  for (const Set& set : sets) {
+    evaluate(set, "full band", full_band_only);
+    const bool fricatives = set.lines == LineSet::fricative_starts;
+    for (const SeatScore& s : evaluate(set)) {
+      EXPECT_LE(s.onset_p95_ms, 80.0) << set.name;
+      EXPECT_GE(s.f1, 0.95) << set.name;
+      // Small talk under brown noise: the full band alone has 0.56% on one seat already (the
+      // noise floor under a strong rumble); the high band must not make it much worse.
+      EXPECT_LE(s.crosstalk_false_alarm, fricatives ? 0.005 : 0.008) << set.name;
+    }
+  }
 }

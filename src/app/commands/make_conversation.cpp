@@ -24,7 +24,7 @@ namespace mesen::app {
 namespace {
 
 struct Args {
-  std::string out_audio, out_labels, voices, dry_dir, noise = "pink";
+  std::string out_audio, out_labels, voices, dry_dir, noise = "pink", lines = "small-talk";
   double minutes = 2.0, crosstalk_db = -12.0, snr_db = 20.0, delay_ms = 0.0;
   std::uint64_t seed = 1;
   int seats = 2;
@@ -95,6 +95,10 @@ void write_dry(const std::string& dir, const speech::ConversationAudio& audio) {
                              speech::AudioFormat::Flac16);
 }
 
+const char* noise_name(speech::NoiseColour c) {
+  return c == speech::NoiseColour::Pink ? "pink" : c == speech::NoiseColour::Brown ? "brown" : "white";
+}
+
 std::string summary_of(const speech::ConversationAudio& audio, const speech::ConversationAudioParams& params) {
   const speech::ConversationSummary s = speech::summarise(audio);
   std::vector<std::string> voices, shares;
@@ -113,7 +117,7 @@ std::string summary_of(const speech::ConversationAudio& audio, const speech::Con
       s.length_s, listed(voices), shares_text, shares.size() == 2 ? "both" : "two or more", 100.0 * s.overlap_share,
       s.overlapping_turn_changes, std::max(s.turns - 1, 0), s.turns, s.turns_over_5s, s.backchannels,
       slashed(audio.mic_gain_db, "{:+.1f}"), audio.crosstalk_db, delays_of(audio), audio.snr_db,
-      params.noise == speech::NoiseColour::Pink ? "pink" : "white", slashed(audio.noise_dbfs, "{:.1f}"),
+      noise_name(params.noise), slashed(audio.noise_dbfs, "{:.1f}"),
       params.speech_level_dbfs);
 }
 
@@ -129,8 +133,11 @@ void run(const Args& args) {
   params.crosstalk_db = args.crosstalk_db;
   params.snr_db = args.snr_db;
   if (args.delay_ms > 0.0) params.delay_min_ms = params.delay_max_ms = args.delay_ms;
-  params.noise = args.noise == "white" ? speech::NoiseColour::White : speech::NoiseColour::Pink;
+  params.noise = args.noise == "white"   ? speech::NoiseColour::White
+                 : args.noise == "brown" ? speech::NoiseColour::Brown
+                                         : speech::NoiseColour::Pink;
   set_voices(params, args.voices, args.seats);
+  params.lines = args.lines == "fricative-starts" ? speech::LineSet::fricative_starts : speech::LineSet::small_talk;
 
   cli::Progress progress = cli::Progress::on_stderr("make-conversation", args.quiet);
   params.on_progress = [&](double fraction) { progress.update(fraction); };
@@ -166,10 +173,16 @@ void add_make_conversation_command(CLI::App& app) {
       ->check(cli::finite_in(0.0, 60.0))->capture_default_str();
   cmd->add_option("--delay-ms", args->delay_ms, "crosstalk delay [ms] (default: drawn per mic in 2–6 ms)")
       ->check(cli::finite_in(2.0, 6.0));
-  cmd->add_option("--noise", args->noise, "noise colour")->check(CLI::IsMember({"pink", "white"}))
+  cmd->add_option("--noise", args->noise, "noise colour (brown: a room's low rumble)")
+      ->check(CLI::IsMember({"pink", "white", "brown"}))
       ->capture_default_str();
   cmd->add_option("--voices", args->voices,
                   "an espeak-ng voice per seat, seat0,seat1,… (default en-us,en-us+f3,en-us+m3,en-us+f2)");
+  cmd->add_option("--lines", args->lines,
+                  "what they say: small-talk, or fricative-starts (every sentence begins with /s/, /h/, /f/: late "
+                  "onsets for a broadband detector)")
+      ->check(CLI::IsMember({"small-talk", "fricative-starts"}))
+      ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
   cmd->add_option("--dry-dir", args->dry_dir, "also write each seat's dry voice there (seat0.flac, seat1.flac, …)");
   cli::examples(cmd, {"mesen make-conversation --out-audio talk.flac --out-labels talk.rttm --minutes 2", "mesen make-conversation --out-audio talk.wav --out-labels talk.rttm --snr-db 20 --seed 3",

@@ -26,7 +26,13 @@
 
 namespace mesen::speech {
 
-enum class NoiseColour { White, Pink };
+// Pink: about −3 dB/octave over the speech band. Brown: −6 dB/octave, a room's rumble, HVAC and
+// traffic, most of its power below 500 Hz (where a fricative has none).
+enum class NoiseColour { White, Pink, Brown };
+
+// What the talkers say: everyday small talk, or sentences that all begin with an unvoiced
+// fricative ("So…", "Honestly…", "Fine…"), for testing onsets a broadband detector finds late.
+enum class LineSet { small_talk, fricative_starts };
 
 // How speech labels are read off a dry track: 10 ms frames whose RMS is above the track's
 // active level − below_active_db (and above floor_dbfs), short gaps filled, short islands dropped.
@@ -51,6 +57,7 @@ struct ConversationAudioParams {
   double mic_mismatch_db = 6.0;      // G_k drawn in ±mismatch/2, so |G_0 − G_1| ≤ mismatch
   double snr_db = 20.0;              // own voice's active level in the mic over the noise RMS
   NoiseColour noise = NoiseColour::Pink;
+  LineSet lines = LineSet::small_talk;
   double sentence_pause_min_s = 0.15;  // between sentences within a turn
   double sentence_pause_max_s = 0.45;
   SpeechLabelling labelling;

@@ -24,6 +24,11 @@ class CrosstalkGate {
   // One frame: each mic's power (mean square) and noise floor power. Returns each mic's own
   // voice power above the floor, with the other mics' predicted leakage removed (≥ 0).
   void push(std::span<const double> power, std::span<const double> floor_power, std::span<double> own_power);
+  // The leakage learned so far taken out of another band's powers (the coupling between mics is a
+  // gain and a delay, the same in every band), without learning from them: previous_power is
+  // that band's powers of the frame before.
+  void remove_leakage(std::span<const double> power, std::span<const double> previous_power,
+                      std::span<const double> floor_power, std::span<double> own_power) const;
 
   // Learned leakage of mic j into mic k, in dB (mic k's power over mic j's while only j speaks).
   double leakage_db(int k, int j) const;

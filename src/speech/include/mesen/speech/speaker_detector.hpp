@@ -1,5 +1,9 @@
 // Who is speaking, every 10 ms, from one mic per seat: frame power → noise floor → crosstalk
-// gate → VAD per seat, and lip-sync weights from each seat's own mic. Time comes in with the
+// gate → VAD per seat, and lip-sync weights from each seat's own mic. The high band (above
+// 3 kHz) has a noise floor of its own, and the leakage the gate learns on the full band is taken
+// out of it too; the VAD takes whichever band says more (less a margin for the high band): an
+// unvoiced fricative that starts a turn ("So…") under a room's low rumble is found at once, not
+// at its vowel. Time comes in with the
 // samples (frame index × 10 ms); nothing here reads a clock.
 #pragma once
 
@@ -24,6 +28,11 @@ struct DetectorConfig {
   double min_floor_dbfs = -100.0;  // digital silence does not make every sound speech
   bool gate_enabled = true;        // off: each channel on its own (for comparison)
   bool lip_sync = true;
+  bool high_band = true;             // off: the full band alone (for comparison)
+  // The high band must be this much further over its floor than the full band. 0 measured best
+  // (tests/speech/vad_targets_test.cpp: onsets p95 90 → 70 ms under pink noise, 82 → 20 ms under
+  // brown, crosstalk false alarms unchanged within 0.05%); 3 and 6 dB give back part of the gain.
+  double high_band_margin_db = 0.0;
   double end_pad_s = 0.03;  // detect(): an utterance ends this long after its last voiced frame
 };
 
@@ -47,6 +56,8 @@ class SpeakerDetector {
   std::vector<Vad> vad_;
   std::vector<LipSync> lips_;
   std::vector<double> power_now_, floor_now_, own_now_;
+  std::vector<NoiseFloor> high_floor_;
+  std::vector<double> high_power_now_, high_previous_power_, high_floor_now_, high_own_now_;
   std::vector<OthersSpeech> others_;
   std::vector<long> onset_frame_;
   std::vector<VoiceFrame> frames_;

@@ -16,6 +16,7 @@ struct VoiceFrame {
   double level_dbfs = -120.0;  // the seat's mic, full band
   double noise_floor_dbfs = -120.0;
   double own_snr_db = 0.0;     // the seat's own voice over the noise floor, crosstalk removed
+  double high_snr_db = 0.0;    // the same above 3 kHz (its own floor, its own crosstalk gate)
   bool speaking = false;       // after VAD, crosstalk gate and hangover (live: what gaze uses)
   // The end of the last frame with the seat's own voice over the VAD's off threshold: when a
   // hangover runs out, the utterance is known to have ended here (the offset's timestamp is
