@@ -70,7 +70,7 @@ add_library(mesen_show_file
   studio/show_file.cpp
 )
 target_include_directories(mesen_show_file PUBLIC .)
-target_link_libraries(mesen_show_file PUBLIC mesen_net mesen_speech mesen_gaze mesen_director mesen_cli
+target_link_libraries(mesen_show_file PUBLIC mesen_net mesen_speech mesen_gaze mesen_show mesen_director mesen_cli
                       PRIVATE PkgConfig::TOMLPLUSPLUS fmt::fmt mesen_warnings)
 
 add_library(mesen_studio

@@ -5,6 +5,7 @@
 
 #include <sodium.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mesen/net/quantize.hpp"
@@ -64,6 +65,7 @@ size_t fixed_payload(MessageType t) {
     case MessageType::seat_state: return 4 + 1 + 1 + 4 + 4 + 10 + 10 + 1 + 4 + 8 + 1 + 5 + 1;
     case MessageType::clock_ping: return 4 + 8;
     case MessageType::clock_pong: return 4 + 8 + 8 + 8;
+    case MessageType::show_config: return 1 + 2 * kMaxSeats;
     case MessageType::hello: return 0;
   }
   return 0;
@@ -118,6 +120,13 @@ void write_payload(Writer& w, const SeatState& m) {
 void write_payload(Writer& w, const ClockPing& m) {
   w.u32(m.id);
   w.i64(m.participant_send_us);
+}
+void write_payload(Writer& w, const ShowConfig& m) {
+  w.u8(m.seat_count);
+  for (size_t k = 0; k < size_t(kMaxSeats); ++k) {
+    w.u8(m.head_mode[k]);
+    w.u8(uint8_t(std::lround(std::clamp(m.blend_weight[k], 0.0, 1.0) * 100.0)));
+  }
 }
 void write_payload(Writer& w, const ClockPong& m) {
   w.u32(m.id);
@@ -221,6 +230,20 @@ DecodeError read_payload(Reader& r, MessageType type, Message& out) {
       out = m;
       break;
     }
+    case MessageType::show_config: {
+      ShowConfig m;
+      m.seat_count = r.u8();
+      bool in_range = m.seat_count >= 1 && m.seat_count <= kMaxSeats;
+      for (size_t k = 0; k < size_t(kMaxSeats); ++k) {
+        m.head_mode[k] = r.u8();
+        const uint8_t hundredths = r.u8();
+        m.blend_weight[k] = hundredths / 100.0;
+        in_range = in_range && m.head_mode[k] < kHeadModeCount && hundredths <= 100;
+      }
+      if (!in_range) return DecodeError::out_of_range;
+      out = m;
+      break;
+    }
     case MessageType::clock_pong: {
       ClockPong m;
       m.id = r.u32();
@@ -249,7 +272,7 @@ MessageType type_of(const Message& m) { return MessageType(uint8_t(m.index() + 1
 
 const char* message_name(MessageType type) {
   static constexpr const char* names[] = {"?", "hello", "challenge", "proof", "welcome", "refused",
-                                          "tracking", "seat_state", "clock_ping", "clock_pong"};
+                                          "tracking", "seat_state", "clock_ping", "clock_pong", "show_config"};
   return uint8_t(type) <= kLastMessageType ? names[uint8_t(type)] : "?";
 }
 

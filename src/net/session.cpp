@@ -20,7 +20,12 @@ int64_t microseconds(double s) { return int64_t(std::llround(s * 1e6)); }
 
 }  // namespace
 
-StudioSession::StudioSession(StudioConfig config) : config_(std::move(config)), seats_(size_t(std::clamp(config_.seats, 1, kMaxSeats))) {}
+StudioSession::StudioSession(StudioConfig config) : config_(std::move(config)), seats_(size_t(std::clamp(config_.seats, 1, kMaxSeats))) {
+  // Until the show says otherwise, every head follows its headset (the participants' default).
+  show_config_.seat_count = uint8_t(seats_.size());
+  show_config_.head_mode.fill(1);
+  show_config_.blend_weight.fill(0.5);
+}
 
 void StudioSession::refuse(uint32_t peer, RefusedReason reason, std::vector<Outgoing>& out) {
   ++refused_;
@@ -85,6 +90,14 @@ void StudioSession::on_proof(uint32_t peer, const Proof& proof, std::vector<Outg
   seats_[size_t(seat)].performer = p.hello.performer;
   seats_[size_t(seat)].peer = peer;
   put(Welcome{uint8_t(seat), uint8_t(seats_.size())}, peer, Channel::reliable, &p.key, out);
+  put(show_config_, peer, Channel::reliable, &p.key, out);
+}
+
+void StudioSession::set_show_config(const ShowConfig& config, std::vector<Outgoing>& out) {
+  show_config_ = config;
+  show_config_.seat_count = uint8_t(seats_.size());
+  for (const auto& [peer, p] : peers_)
+    if (p.state == Peer::State::joined) put(show_config_, peer, Channel::reliable, &p.key, out);
 }
 
 void StudioSession::receive(uint32_t peer, std::span<const uint8_t> packet, double now_s, std::vector<Outgoing>& out) {
@@ -181,6 +194,10 @@ void ParticipantSession::receive(std::span<const uint8_t> packet, int64_t now_lo
     seat_count_ = w->seat_count;
   } else if (const SeatState* s = std::get_if<SeatState>(&m)) {
     if (state_ == State::joined && s->seat < seat_count_) states_[s->seat] = *s;
+  } else if (const ShowConfig* c = std::get_if<ShowConfig>(&m)) {
+    if (state_ != State::joined) return;
+    show_config_ = *c;
+    ++show_configs_;
   } else if (const ClockPong* p = std::get_if<ClockPong>(&m)) {
     if (state_ == State::joined)
       clock_.add({p->participant_send_us, p->studio_receive_us, p->studio_send_us, now_local_us});

@@ -131,6 +131,11 @@ BodySolver::BodySolver(const avatar::AvatarModel& model, const BodySetup& setup)
   place();
 }
 
+void BodySolver::set_head_mode(HeadMode mode, double blend_weight) {
+  setup_.head_mode = mode;
+  setup_.blend_weight = blend_weight;
+}
+
 void BodySolver::set_calibration(const Calibration& calibration) {
   setup_.calibration = calibration;
   place();

@@ -93,6 +93,17 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
     edited = ImGui::SliderFloat("beta (head gain)", &beta, 0.0f, 1.5f, "%.2f") || edited;
     edited = ImGui::SliderFloat("sigma (spread)", &sigma, 0.0f, 0.5f, "%.2f") || edited;
     if (edited) actions.push_back({ConsoleAction::Kind::personality, -1, k, alpha, beta, sigma});
+    // The head mode, live, for everyone who draws the seat: the model's head, the headset's, or both.
+    int head_mode = seat.head_mode;
+    float blend = seat.blend;
+    bool head_edited = ImGui::Combo("head", &head_mode, "model\0hmd\0blend\0");
+    if (head_mode == 2) head_edited = ImGui::SliderFloat("blend (model's share)", &blend, 0.0f, 1.0f, "%.2f") || head_edited;
+    if (head_edited) {
+      ConsoleAction action{ConsoleAction::Kind::head_mode, -1, k};
+      action.head_mode = head_mode;
+      action.blend = blend;
+      actions.push_back(action);
+    }
     ImGui::End();
   }
 

@@ -307,6 +307,19 @@ TEST(DemoEndToEnd, ThreeSeats) {
   EXPECT_GE(program_panelist, 2) << "the program shows the third seat";
 }
 
+// The show file's head mode for seat a reaches seat a's participant (and the others, who draw
+// seat a with it); seat b keeps the headset's.
+TEST(DemoEndToEnd, TheShowFilesHeadModeReachesTheParticipants) {
+  const std::filesystem::path out = fresh_dir("demo_head_mode");
+  const std::filesystem::path show = out / "show.toml";
+  std::ofstream(show) << "[[seats]]\nhead = \"model\"\n[[seats]]\n";
+  const ParticipantRun run =
+      run_mesen({"demo", "--seconds", "2", "--no-record", "--show-file", show.string(), "--out", out.string()}, {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(bytes_of(out / "seat_a.log"), testing::HasSubstr("seat a's head: model (the show's)"));
+  EXPECT_THAT(bytes_of(out / "seat_b.log"), testing::Not(testing::HasSubstr("seat b's head:")));
+}
+
 TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {
   const ParticipantRun run = run_mesen({"demo", "--seats", "4", "--out", fresh_dir("demo4").string()}, {});
   EXPECT_EQ(run.exit_code, 2);

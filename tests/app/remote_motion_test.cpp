@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <glm/gtc/quaternion.hpp>
@@ -26,7 +27,11 @@ glm::dquat head_at(double t_s) {
   return glm::angleAxis(yaw, glm::dvec3(0, 1, 0)) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0));
 }
 
-double angle_deg(const glm::dquat& a, const glm::dquat& b) { return glm::degrees(glm::angle(a * glm::inverse(b))); }
+// The angle between two rotations, 0…180° (q and −q are the same rotation).
+double angle_deg(const glm::dquat& a, const glm::dquat& b) {
+  const double deg = glm::degrees(glm::angle(a * glm::inverse(b)));
+  return deg > 180.0 ? 360.0 - deg : deg;
+}
 
 struct Played {
   double largest_step_deg = 0.0;
@@ -126,6 +131,38 @@ TEST(RemoteMotion, ASeatWhoseBodyIsGoneIsHeldThenEasedToItsSeat) {
   EXPECT_GT(angle_deg(upper_arm(pose), *raised_arm), 30.0) << "eased down by 5 s";
   EXPECT_LT(angle_deg(upper_arm(pose), upper_arm(rest)), 0.5 * angle_deg(*raised_arm, upper_arm(rest)));
   EXPECT_LT(angle_deg(upper_arm(pose), *before_last), 0.05) << "and still";
+}
+
+// The show's head mode for another seat (ShowConfig): hmd turns its head with the headset, model
+// takes the gaze model's head, here looking straight ahead; switched live, the next pose follows.
+TEST(RemoteMotion, TheShowsHeadModeDecidesWhoseHeadIsDrawn) {
+  const avatar::AvatarModel host = avatar::load_avatar(std::string(MESEN_ASSET_DIR) + "/avatars/host.vrm");
+  const glm::mat4 seat(1.0f);
+  net::SeatState state;
+  // World rotations of a headset and a chest that look down their −Z (OpenXR's), the seat facing
+  // +Z: the chest square to the seat, the headset turned 30° to the left of it.
+  state.head = glm::angleAxis(glm::radians(180.0 + 30.0), glm::dvec3(0, 1, 0));
+  state.chest = glm::angleAxis(glm::radians(180.0), glm::dvec3(0, 1, 0));
+  state.head_yaw_deg = 0.0;  // the model: straight ahead
+  const auto head_turn = [](const avatar::AvatarPose& p) {
+    const auto bone = [&](avatar::HumanoidBone b) {
+      return glm::dquat(p.bone_rotations[size_t(b)].value_or(glm::quat(1, 0, 0, 0)));
+    };
+    return bone(avatar::HumanoidBone::neck) * bone(avatar::HumanoidBone::head);
+  };
+  RemoteSeat hmd(host, seat), model(host, seat), switched(host, seat);
+  model.set_head_mode(show::HeadMode::model, 0.5);
+  avatar::AvatarPose with_hmd, with_model, after_switch;
+  hmd.pose(state, 0.0, with_hmd);
+  model.pose(state, 0.0, with_model);
+  switched.pose(state, 0.0, after_switch);
+  switched.set_head_mode(show::HeadMode::model, 0.5);
+  switched.pose(state, 1.0 / kRateHz, after_switch);
+  const double between_deg = angle_deg(head_turn(with_hmd), head_turn(with_model));
+  std::printf("the head with hmd and with model: %.1f degrees apart\n", between_deg);
+  EXPECT_GT(between_deg, 20.0);
+  EXPECT_LT(angle_deg(head_turn(with_model), glm::dquat(1, 0, 0, 0)), 5.0);
+  EXPECT_LT(angle_deg(head_turn(after_switch), head_turn(with_model)), 1.0);
 }
 
 }  // namespace

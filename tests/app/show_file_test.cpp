@@ -85,8 +85,11 @@ TEST(ShowFile, ThreeSeatsWithASetAndAvatars) {
   const std::filesystem::path path = write_show("three.toml", R"(set = "sets/round.glb"
 [[seats]]
 avatar = "people/ann.vrm"
+head = "model"
 [[seats]]
 name = "Bo"
+head = "blend"
+blend = 0.25
 [[seats]]
 )");
   const ShowFile show = read_show_file(path);
@@ -97,6 +100,10 @@ name = "Bo"
   EXPECT_EQ(show.seats[1].name, "Bo");
   EXPECT_TRUE(show.seats[1].avatar.empty());
   EXPECT_EQ(show.seats[2].name, "Panelist");
+  EXPECT_EQ(show.seats[0].head_mode, show::HeadMode::model);
+  EXPECT_EQ(show.seats[1].head_mode, show::HeadMode::blend);
+  EXPECT_DOUBLE_EQ(show.seats[1].blend_weight, 0.25);
+  EXPECT_EQ(show.seats[2].head_mode, show::HeadMode::hmd);  // the default
   EXPECT_EQ(default_show(3).seats.size(), 3u);
 }
 
@@ -128,6 +135,9 @@ TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
   EXPECT_THAT(refusal("[[seats]]\nalpha = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'alpha' must be a number from 0 to 1.5"));
   EXPECT_THAT(refusal("[[seats]]\nmood = \"happy\"\n[[seats]]\n"), testing::HasSubstr("bad.toml:2:1: unknown key 'mood' in [[seats]]"));
   EXPECT_THAT(refusal("[[seats]]\nhost = \"yes\"\n[[seats]]\n"), testing::EndsWith("bad.toml:2:8: 'host' must be true or false"));
+  EXPECT_THAT(refusal("[[seats]]\nhead = \"eyes\"\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:2:8: head 'eyes': expected model, hmd or blend"));
+  EXPECT_THAT(refusal("[[seats]]\nblend = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'blend' must be a number from 0 to 1"));
   EXPECT_THAT(refusal("[director]\nmax_shot_s = 2\n"),
               testing::EndsWith("bad.toml:1:1: director: max_shot_s must be longer than min_shot_s"));
   EXPECT_THAT(refusal("[director]\nreaction_chance = 2\n"),

@@ -66,10 +66,19 @@ SeatState sample_seat_state() {
   return s;
 }
 
+ShowConfig sample_show_config() {
+  ShowConfig c;
+  c.seat_count = 3;
+  c.head_mode = {0, 1, 2, 1, 1, 1, 1, 1};
+  c.blend_weight = {0.5, 0.5, 0.25, 0.5, 0.5, 0.5, 0.5, 0.5};
+  return c;
+}
+
 std::vector<Message> every_message() {
   Hello hello{"friday-show", "alice", 1, fresh_nonce()};
   return {hello, Challenge{fresh_nonce()}, Proof{{1, 2, 3}}, Welcome{1, 2}, Refused{RefusedReason::seat_taken},
-          sample_tracking(), sample_seat_state(), ClockPing{7, -42}, ClockPong{7, -42, 1000, 1010}};
+          sample_tracking(), sample_seat_state(), ClockPing{7, -42}, ClockPong{7, -42, 1000, 1010},
+          sample_show_config()};
 }
 
 std::vector<uint8_t> packet_of(const Message& m, const SessionKey& key) {
@@ -118,6 +127,29 @@ TEST(NetCodec, EveryMessageRoundTrips) {
   EXPECT_NEAR(t.gaze_yaw_pitch_deg->x, 12.5, 0.01);
   ASSERT_EQ(decode(packet_of(sample_seat_state(), key), &key, back), DecodeError::none);
   EXPECT_NEAR(std::get<SeatState>(back).avatar_scale, 1.12, 0.5 / 255);
+  ASSERT_EQ(decode(packet_of(sample_show_config(), key), &key, back), DecodeError::none);
+  EXPECT_EQ(std::get<ShowConfig>(back).seat_count, 3);
+  EXPECT_EQ(std::get<ShowConfig>(back).head_mode[2], 2);
+  EXPECT_DOUBLE_EQ(std::get<ShowConfig>(back).blend_weight[2], 0.25);
+}
+
+// A ShowConfig of no seats or too many, a head mode past the last, a blend over 100%: out of
+// range under a valid MAC.
+TEST(NetCodec, ShowConfigOutOfRangeIsRejected) {
+  const SessionKey key = test_key();
+  const std::vector<uint8_t> packet = packet_of(sample_show_config(), key);
+  const auto patched = [&](size_t at, uint8_t value) {
+    std::vector<uint8_t> q = packet;
+    q[kHeaderBytes + at] = value;
+    EXPECT_TRUE(seal(q, key));
+    Message out;
+    return decode(q, &key, out);
+  };
+  EXPECT_EQ(patched(0, 0), DecodeError::out_of_range);
+  EXPECT_EQ(patched(0, uint8_t(kMaxSeats + 1)), DecodeError::out_of_range);
+  EXPECT_EQ(patched(1, kHeadModeCount), DecodeError::out_of_range);
+  EXPECT_EQ(patched(2, 101), DecodeError::out_of_range);
+  EXPECT_EQ(patched(2, 100), DecodeError::none);  // the control
 }
 
 TEST(NetCodec, ThePerFrameMessagesFitTheBudget) {

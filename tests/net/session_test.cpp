@@ -66,6 +66,33 @@ TEST(NetSession, TwoPerformersJoinTheirSeatsAndAThirdFindsTheShowFull) {
   EXPECT_EQ(carol.refused_because(), RefusedReason::show_full);
 }
 
+// Each joining participant gets the show's config after its Welcome (every head following its
+// headset until the show says otherwise), and every joined one gets a change.
+TEST(NetSession, TheShowConfigComesWithTheWelcomeAndWithEveryChange) {
+  Wire wire;
+  ParticipantSession& alice = wire.join(1, "alice");
+  ASSERT_TRUE(alice.show_config().has_value());
+  EXPECT_EQ(alice.show_config()->seat_count, 2);
+  EXPECT_EQ(alice.show_config()->head_mode[0], 1);  // hmd
+  EXPECT_EQ(alice.show_configs_received(), 1u);
+  ShowConfig config = wire.studio.show_config();
+  config.head_mode[1] = 2;  // blend
+  config.blend_weight[1] = 0.3;
+  config.seat_count = 5;  // the show's own count wins
+  std::vector<Outgoing> down;
+  wire.studio.set_show_config(config, down);
+  ASSERT_EQ(down.size(), 1u);  // alice only: bob has not joined
+  std::vector<Outgoing> up;
+  alice.receive(std::span(down[0].bytes).first(down[0].size), 0, up);
+  EXPECT_EQ(alice.show_configs_received(), 2u);
+  EXPECT_EQ(alice.show_config()->head_mode[1], 2);
+  EXPECT_DOUBLE_EQ(alice.show_config()->blend_weight[1], 0.3);
+  EXPECT_EQ(alice.show_config()->seat_count, 2);
+  ParticipantSession& bob = wire.join(2, "bob");
+  ASSERT_TRUE(bob.show_config().has_value());
+  EXPECT_EQ(bob.show_config()->head_mode[1], 2);
+}
+
 TEST(NetSession, AWrongSecretOrAnotherShowNeverJoins) {
   Wire wire;
   ParticipantSession& mallory = wire.join(1, "mallory", kAnySeat, SharedSecret::from_passphrase("guess"));

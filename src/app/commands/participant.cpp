@@ -146,7 +146,8 @@ void add_participant_command(CLI::App& app) {
   cmd->add_option("--avatar", args->avatars, "a VRM/glTF avatar per seat (seat a, then b, …; default: the bundled ones)");
   cmd->add_option("--quality", args->quality, "full or fast (render's); default fast on a software device, else full");
   cmd->add_option("--head", args->head,
-                  "model (head and eyes from the gaze model), hmd (head from the headset, eyes from the model), blend")
+                  "model (head and eyes from the gaze model), hmd (head from the headset, eyes from the model), blend; "
+                  "joined to a studio, the show's head mode for the seat wins")
       ->capture_default_str();
   cmd->add_option("--blend", args->blend, "with --head blend: the share of the model's head turn added to the headset's")
       ->check(cli::finite_in(0.0, 1.0))

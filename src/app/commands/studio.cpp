@@ -139,6 +139,8 @@ void add_studio_command(CLI::App& app) {
       "  [[seats]]                # one table a seat, a then b then c ... (2 to 8; more than 3 need a set)\n"
       "  name = \"Host\"            # display name, 1 to 32 characters\n"
       "  avatar = \"host.vrm\"      # VRM/glTF (relative to the show file); default: host, guest, panelist\n"
+      "  head = \"hmd\"             # model, hmd or blend: how everyone draws this seat's head\n"
+      "  blend = 0.5              # blend: the share of the gaze model's head turn, 0 to 1\n"
       "  alpha = 1.0              # eye share, 0 to 1.5 (GAZE_MODEL.md section 1)\n"
       "  beta = 1.0               # head gain, 0 to 1.5\n"
       "  sigma = 0.0              # spread of alpha and beta per shift, 0 to 0.5\n"

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <functional>
 #include <memory>
@@ -153,6 +154,14 @@ void Show::pose_seats(const show::TrackingSample& sample) {
     pose.bone_rotations = {};
     pose.expression_weights.clear();
     pose.look.reset();
+    // The show's head mode for this seat, where the studio says one (it wins over --head).
+    if (const auto mode = source.head_mode(options.seat);
+        mode && (mode->first != body->head_mode() || std::abs(mode->second - body->blend_weight()) > 1e-9)) {
+      body->set_head_mode(mode->first, mode->second);
+      fmt::print("t={:.2f} s: seat {}'s head: {}{} (the show's)\n", sample.time_s, seat_letter(options.seat),
+                 show::head_mode_name(mode->first),
+                 mode->first == show::HeadMode::blend ? fmt::format(", {:.2f} of the model's turn", mode->second) : "");
+    }
     body->solve(sample, source.gaze(options.seat), pose);
     if (const auto* v = source.visemes(options.seat)) show::apply_visemes(*v, models.avatars[own], pose);
     source.send_own(body->to_world(sample), body->avatar_scale());

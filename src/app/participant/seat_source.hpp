@@ -5,11 +5,14 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesen/avatar/pose.hpp"
 #include "mesen/gaze/types.hpp"
+#include "mesen/show/body_solver.hpp"
 #include "mesen/show/tracking_sample.hpp"
 #include "mesen/speech/voice_frame.hpp"
 
@@ -29,6 +32,12 @@ class SeatSource {
   virtual void send_own(const show::TrackingSample& world_sample, double avatar_scale) {
     (void)world_sample;
     (void)avatar_scale;
+  }
+  // How the show poses a seat's head (mode, blend weight), where the show says (the studio's
+  // ShowConfig); none: the participant's own --head.
+  virtual std::optional<std::pair<show::HeadMode, double>> head_mode(int seat) const {
+    (void)seat;
+    return std::nullopt;
   }
   // A line for the status output when something changed ("studio: joined seat a"), else empty.
   virtual std::string take_news() { return {}; }

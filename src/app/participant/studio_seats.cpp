@@ -149,9 +149,22 @@ void StudioSeats::pump_rest(std::vector<net::Outgoing>& out) {
   }
 }
 
+std::optional<std::pair<show::HeadMode, double>> StudioSeats::head_mode(int seat) const {
+  const std::optional<net::ShowConfig>& config = session_.show_config();
+  if (!config || seat < 0 || seat >= int(config->seat_count)) return std::nullopt;
+  return std::pair{show::HeadMode(config->head_mode[size_t(seat)]), config->blend_weight[size_t(seat)]};
+}
+
 void StudioSeats::advance(double time_s) {
   show_time_s_ = time_s;
   pump();
+  // A new ShowConfig: every other seat's head posed as the show says (the performer's own body
+  // takes it through head_mode()).
+  if (session_.show_configs_received() != show_configs_applied_) {
+    show_configs_applied_ = session_.show_configs_received();
+    for (size_t k = 0; k < remotes_.size(); ++k)
+      if (const auto mode = head_mode(int(k))) remotes_[k].seat.set_head_mode(mode->first, mode->second);
+  }
   if (!link_.virtual_clock || !joined() || !sent_ticks_ || answered(*sent_ticks_)) return;
   // Virtual clock: the studio's tick for the last frame sent comes before this frame.
   const int64_t start_us = now_us_();

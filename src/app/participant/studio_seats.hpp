@@ -47,6 +47,7 @@ class StudioSeats : public SeatSource {
   void pose(double time_s, int own_seat, std::vector<avatar::AvatarPose*>& poses) override;
   void send_own(const show::TrackingSample& world_sample, double avatar_scale) override;
   std::string take_news() override;
+  std::optional<std::pair<show::HeadMode, double>> head_mode(int seat) const override;
   std::string report() const override;
 
   // Virtual clock: connects and joins before the show starts; false (and news saying why) when
@@ -76,6 +77,7 @@ class StudioSeats : public SeatSource {
 
   StudioLink link_;
   const std::vector<avatar::AvatarModel>& avatars_;
+  uint64_t show_configs_applied_ = 0;  // the studio's ShowConfigs taken into the remote seats
   std::vector<glm::mat4> seats_;
   std::function<int64_t()> now_us_;
   std::unique_ptr<net::Transport> transport_;

@@ -76,12 +76,20 @@ void RemoteSeat::take_face(const net::SeatState& state) {
   has_face_ = true;
 }
 
+void RemoteSeat::set_head_mode(show::HeadMode mode, double blend_weight) {
+  head_mode_ = mode;
+  blend_weight_ = blend_weight;
+  if (body_) body_->set_head_mode(mode, blend_weight);
+}
+
 void RemoteSeat::pose(const net::SeatState& state, double time_s, avatar::AvatarPose& pose) {
   take_face(state);
   if (!body_ || std::abs(body_scale_ - state.avatar_scale) > 0.005) {
     show::BodySetup setup;
     setup.world_from_seat_hips = world_from_seat_hips_;
     setup.avatar_scale = state.avatar_scale;
+    setup.head_mode = head_mode_;
+    setup.blend_weight = blend_weight_;
     body_.emplace(*avatar_, setup);
     body_scale_ = state.avatar_scale;
   }

@@ -35,6 +35,8 @@ class RemoteSeat {
   void pose(const net::SeatState& state, double time_s, avatar::AvatarPose& pose);
   // The face alone (the performer's own seat: its body is the performer's own).
   void take_face(const net::SeatState& state);
+  // How this seat's head is posed (the show's ShowConfig): as its own participant poses it.
+  void set_head_mode(show::HeadMode mode, double blend_weight);
 
   bool has_face() const { return has_face_; }
   const gaze::GazeOutput& gaze() const { return gaze_; }
@@ -45,6 +47,8 @@ class RemoteSeat {
   glm::mat4 world_from_seat_hips_;
   std::optional<show::BodySolver> body_;
   double body_scale_ = 0.0;
+  show::HeadMode head_mode_ = show::HeadMode::hmd;
+  double blend_weight_ = 0.5;
   gaze::GazeOutput gaze_;
   std::array<float, speech::kVisemeCount> visemes_{};
   bool has_face_ = false;

@@ -90,6 +90,15 @@ class Program {
     double alpha, beta, sigma;
   };
   std::vector<PersonalityEdit> take_personality_edits();
+  // How seat k's head is posed in the program (the show's ShowConfig, as the participants pose it).
+  void set_head_mode(int seat, show::HeadMode mode, double blend_weight);
+  // The operator's changes of a seat's head mode since the last call.
+  struct HeadModeEdit {
+    int seat;
+    show::HeadMode mode;
+    double blend_weight;
+  };
+  std::vector<HeadModeEdit> take_head_mode_edits();
   // The studio's mixed mics, following what came before (the recording's sound), the hop ending
   // at end_s of show time.
   void add_audio(std::span<const float> mono, double end_s);
@@ -150,6 +159,7 @@ class Program {
   std::vector<ui::ConsolePreview> console_previews_;  // each preview's target and camera name
   std::vector<ui::ConsoleSeat> console_seats_;
   std::vector<PersonalityEdit> edits_;
+  std::vector<HeadModeEdit> head_edits_;
   int selected_preview_ = -1;
   double next_console_s_ = 0.0, console_every_s_ = 0.2, last_console_s_ = 0.0;
   bool console_ready_said_ = false;

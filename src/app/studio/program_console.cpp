@@ -20,6 +20,16 @@ std::vector<Program::PersonalityEdit> Program::take_personality_edits() {
   return edits;
 }
 
+std::vector<Program::HeadModeEdit> Program::take_head_mode_edits() {
+  std::vector<HeadModeEdit> edits;
+  edits.swap(head_edits_);
+  return edits;
+}
+
+void Program::set_head_mode(int seat, show::HeadMode mode, double blend_weight) {
+  if (seat >= 0 && size_t(seat) < seats_.size()) seats_[size_t(seat)].set_head_mode(mode, blend_weight);
+}
+
 void Program::set_console_seats(std::vector<ui::ConsoleSeat> seats) { console_seats_ = std::move(seats); }
 
 void Program::show_console(double time_s) {
@@ -66,6 +76,10 @@ void Program::show_console(double time_s) {
         break;
       case ui::ConsoleAction::Kind::personality:
         edits_.push_back(PersonalityEdit{action.seat, action.alpha, action.beta, action.sigma});
+        break;
+      case ui::ConsoleAction::Kind::head_mode:
+        if (action.head_mode >= 0 && action.head_mode < net::kHeadModeCount)
+          head_edits_.push_back(HeadModeEdit{action.seat, show::HeadMode(action.head_mode), action.blend});
         break;
       case ui::ConsoleAction::Kind::director_on:
         // A: the director on, or off (the program then stays where it is until the operator cuts).

@@ -126,10 +126,16 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     show.seats = default_show(int(seats->size())).seats;
     for (size_t k = 0; k < seats->size(); ++k) {
       const toml::table& t = *(*seats)[k].as_table();
-      r.only(t, {"name", "avatar", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      r.only(t, {"name", "avatar", "head", "blend", "alpha", "beta", "sigma", "host"}, "[[seats]]");
       ShowSeat& seat = show.seats[k];
       seat.name = r.text(t, "name").value_or(seat.name);
       if (const auto avatar = r.text(t, "avatar")) seat.avatar = relative(*avatar);
+      if (const auto head = r.text(t, "head")) {
+        const std::optional<show::HeadMode> mode = show::head_mode_from_name(*head);
+        if (!mode) r.fail(t.get("head")->source(), fmt::format("head '{}': expected model, hmd or blend", *head));
+        seat.head_mode = *mode;
+      }
+      seat.blend_weight = r.number(t, "blend", 0.0, 1.0).value_or(seat.blend_weight);
       if (seat.avatar.empty() && k >= kMaxBundledSeats)
         r.fail(t.source(), fmt::format("seat {} needs avatar = \"…\" (the bundled avatars are for three seats)", k + 1));
       if (seat.name.empty() || seat.name.size() > 32) r.fail(t.source(), "a seat's name must be 1 to 32 characters");

@@ -16,6 +16,8 @@
 //   [[seats]]                  # one table a seat, in seat order (a, b, c, …); 2 to 8
 //   name = "Host"
 //   avatar = "host.vrm"        # VRM/glTF (relative to this file); default: the bundled host, guest, panelist
+//   head = "hmd"               # model | hmd | blend: the gaze model's head, the headset's, or both
+//   blend = 0.5                # blend: the share of the model's head turn, 0…1
 //   alpha = 1.0                # 0…1.5
 //   beta = 1.0                 # 0…1.5
 //   sigma = 0.05               # 0…0.5
@@ -40,6 +42,7 @@
 
 #include "mesen/broadcast/director.hpp"
 #include "mesen/gaze/preset.hpp"
+#include "mesen/show/body_solver.hpp"
 #include "mesen/speech/capture.hpp"
 
 namespace mesen::app {
@@ -48,6 +51,9 @@ struct ShowSeat {
   std::string name;    // display name
   std::string avatar;  // the avatar file; empty: the bundled one for its seat
   gaze::Personality personality;
+  // How its head is posed, by everyone who draws it (show::HeadMode): the headset's by default.
+  show::HeadMode head_mode = show::HeadMode::hmd;
+  double blend_weight = 0.5;  // blend: the share of the model's head turn over the headset's
 };
 
 struct ShowFile {

@@ -189,6 +189,8 @@ void StudioShow::tick(double t_s) {
         panel.beta = float(who.beta);
         panel.sigma = float(who.sigma_alpha);
       }
+      panel.head_mode = session.show_config().head_mode[size_t(k)];
+      panel.blend = float(session.show_config().blend_weight[size_t(k)]);
       if (seen[size_t(k)]) {
         // Who, how far away (the network's round trip) and which of their devices are tracked.
         const std::optional<net::Tracking>& t = session.tracking(k);
@@ -212,6 +214,19 @@ void StudioShow::tick(double t_s) {
     const uint64_t failures = program->failures();
     program->tick(t_s, states, std::span<const bool>(speaking).first(size_t(seat_count())));
     if (failures == 0 && program->failures() > 0) fmt::print("t={:.2f} s: program: {}\n", t_s, program->last_error());
+    for (const Program::HeadModeEdit& edit : program->take_head_mode_edits()) {
+      if (edit.seat < 0 || edit.seat >= seat_count()) continue;
+      net::ShowConfig config = session.show_config();
+      config.head_mode[size_t(edit.seat)] = uint8_t(edit.mode);
+      config.blend_weight[size_t(edit.seat)] = edit.blend_weight;
+      out.clear();
+      session.set_show_config(config, out);  // to every joined participant, on the reliable channel
+      for (const net::Outgoing& o : out) transport->send(o);
+      transport->flush();
+      program->set_head_mode(edit.seat, edit.mode, edit.blend_weight);
+      fmt::print("t={:.2f} s: console: seat {}'s head: {}{}\n", t_s, seat_letter(edit.seat), show::head_mode_name(edit.mode),
+                 edit.mode == show::HeadMode::blend ? fmt::format(" ({:.2f} of the model's turn)", edit.blend_weight) : "");
+    }
     for (const Program::PersonalityEdit& edit : program->take_personality_edits()) {
       if (edit.seat < 0 || edit.seat >= seat_count() || !feed->started()) continue;
       gaze::Personality who = feed->driver().personality(edit.seat);
@@ -274,6 +289,13 @@ void run_studio(const StudioOptions& options) {
   config.seats = int(models.avatars.size());
   StudioShow show(options, config, std::move(models));
   const int seats = show.seat_count();
+  // How each seat's head is posed, as the show file says: told to each participant as it joins.
+  net::ShowConfig show_config = show.session.show_config();
+  for (int k = 0; k < seats; ++k) {
+    show_config.head_mode[size_t(k)] = uint8_t(options.seats[size_t(k)].head_mode);
+    show_config.blend_weight[size_t(k)] = options.seats[size_t(k)].blend_weight;
+  }
+  show.session.set_show_config(show_config, show.out);  // nobody has joined: nothing to send yet
   const std::vector<avatar::AvatarPose> seated = seated_poses(show.models, {});
   speech::AudioClip clip = read_conversation(options.conversation, size_t(seats));
   const int rate_hz = clip.sample_rate_hz;
@@ -307,6 +329,8 @@ void run_studio(const StudioOptions& options) {
       throw cli::UsageError(fmt::format("--record-fps {}: more frames a second than the show's --rate {:g}", program.record->fps,
                                         options.rate_hz));
     show.program = std::make_unique<Program>(show.models, program, rate_hz);
+    for (int k = 0; k < seats; ++k)
+      show.program->set_head_mode(k, options.seats[size_t(k)].head_mode, options.seats[size_t(k)].blend_weight);
     // The recording's sound: the seats' mics mixed, hop by hop as they go into the speech pipeline.
     show.feed->on_hop([&show](std::span<const std::span<const float>> mics) {
       if (mics.empty()) return;

@@ -6,7 +6,8 @@
 // studio → Challenge (its nonce); participant → Proof (HMAC of both nonces and the names under
 // the shared secret, auth.hpp); studio → Welcome (the seat, under the session key) or Refused.
 // Then, at the headset's rate (unreliable sequenced): Tracking up, SeatState down for every other
-// seat; ClockPing/ClockPong for the clock sync.
+// seat; ClockPing/ClockPong for the clock sync. ShowConfig (reliable) after the Welcome and
+// whenever the operator changes it: how every seat's head is posed.
 #pragma once
 
 #include <array>
@@ -19,7 +20,7 @@
 
 namespace mesen::net {
 
-inline constexpr uint8_t kProtocolVersion = 1;
+inline constexpr uint8_t kProtocolVersion = 2;  // 2: ShowConfig
 inline constexpr size_t kNonceBytes = 16;
 inline constexpr size_t kMaxNameBytes = 32;  // a show's or a performer's name
 inline constexpr int kMaxSeats = 8;
@@ -28,9 +29,9 @@ inline constexpr uint8_t kAnySeat = 0xff;
 using Nonce = std::array<uint8_t, kNonceBytes>;
 
 enum class MessageType : uint8_t {
-  hello = 1, challenge, proof, welcome, refused, tracking, seat_state, clock_ping, clock_pong,
+  hello = 1, challenge, proof, welcome, refused, tracking, seat_state, clock_ping, clock_pong, show_config,
 };
-inline constexpr uint8_t kLastMessageType = uint8_t(MessageType::clock_pong);
+inline constexpr uint8_t kLastMessageType = uint8_t(MessageType::show_config);
 
 struct Hello {
   std::string show, performer;  // each at most kMaxNameBytes, printable ASCII
@@ -93,7 +94,17 @@ struct ClockPong {
   int64_t participant_send_us = 0, studio_receive_us = 0, studio_send_us = 0;
 };
 
-using Message = std::variant<Hello, Challenge, Proof, Welcome, Refused, Tracking, SeatState, ClockPing, ClockPong>;
+// How each seat's head is posed (show::HeadMode's order: 0 model, the gaze model's head; 1 hmd,
+// the headset's; 2 blend, the headset's plus blend_weight of the model's turn). Everyone who draws
+// a seat (its own participant, the others, the studio's program) poses it the same way.
+inline constexpr uint8_t kHeadModeCount = 3;
+struct ShowConfig {
+  uint8_t seat_count = 2;
+  std::array<uint8_t, kMaxSeats> head_mode{};
+  std::array<double, kMaxSeats> blend_weight{};  // 0…1, in hundredths on the wire
+};
+
+using Message = std::variant<Hello, Challenge, Proof, Welcome, Refused, Tracking, SeatState, ClockPing, ClockPong, ShowConfig>;
 MessageType type_of(const Message& m);
 const char* message_name(MessageType type);
 // After the handshake every message carries a MAC under the session key.

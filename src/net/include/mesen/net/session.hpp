@@ -60,6 +60,10 @@ class StudioSession {
   const std::string& performer_in_seat(int seat) const { return seats_[size_t(seat)].performer; }
   const RejectCounts& rejects() const { return rejects_; }
   uint64_t refused_joins() const { return refused_; }
+  // How the seats' heads are posed: sent to each participant as it joins, and to every joined
+  // one when it changes (seat_count is the show's, whatever is given).
+  void set_show_config(const ShowConfig& config, std::vector<Outgoing>& out);
+  const ShowConfig& show_config() const { return show_config_; }
   // Peers whose seat a new connection of the same performer took over since the last call: the
   // transport should drop them.
   std::vector<uint32_t> take_replaced() { return std::exchange(replaced_, {}); }
@@ -89,6 +93,7 @@ class StudioSession {
   RejectCounts rejects_;
   uint64_t refused_ = 0;
   std::vector<uint32_t> replaced_;
+  ShowConfig show_config_;
 };
 
 class ParticipantSession {
@@ -110,6 +115,9 @@ class ParticipantSession {
   const ClockSync& clock() const { return clock_; }
   // The newest state of each other seat, by seat (none until one arrives).
   const std::optional<SeatState>& seat_state(int seat) const { return states_[size_t(seat)]; }
+  // The studio's newest ShowConfig (none until one arrives), and how many have come.
+  const std::optional<ShowConfig>& show_config() const { return show_config_; }
+  uint64_t show_configs_received() const { return show_configs_; }
   const RejectCounts& rejects() const { return rejects_; }
 
  private:
@@ -122,6 +130,8 @@ class ParticipantSession {
   ClockSync clock_;
   uint32_t next_ping_ = 1;
   std::array<std::optional<SeatState>, kMaxSeats> states_{};
+  std::optional<ShowConfig> show_config_;
+  uint64_t show_configs_ = 0;
   RejectCounts rejects_;
 };
 

@@ -52,6 +52,10 @@ class BodySolver {
   // A new calibration (the performer calibrated or recentred): the stage placed and the avatar
   // scaled anew, the devices' losses and eases carried on as they were.
   void set_calibration(const Calibration& calibration);
+  // How the head is posed from the next solve on (the show's operator may change it live).
+  void set_head_mode(HeadMode mode, double blend_weight);
+  HeadMode head_mode() const { return setup_.head_mode; }
+  double blend_weight() const { return setup_.blend_weight; }
 
   // The performer's stage in the show's world (rigid, metres).
   const glm::dmat4& world_from_stage() const { return world_from_stage_; }
