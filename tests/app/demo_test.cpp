@@ -77,6 +77,20 @@ bool host_suit(const uint8_t* p) { return p[0] < 64 && p[1] >= 32 && p[1] < 72 &
 // The panelist's forest-green jacket (nothing else in the set is green).
 bool panelist_jacket(const uint8_t* p) { return p[1] > p[0] + 25 && p[1] > p[2] + 10 && p[1] >= 45 && p[0] < 100; }
 
+// The summary's line for seat k says it looked at `whom` ("its partner", "a partner") as often as
+// the states file has it, within the model's figure for that much time.
+void expect_summary_share(const std::string& output, const std::vector<Tick>& ticks, int k, const std::string& whom) {
+  int at_partner = 0;
+  for (const Tick& t : ticks) at_partner += t.target == "face" || t.target == "upper_body" ? 1 : 0;
+  const double share_pct = 100.0 * at_partner / double(ticks.size());
+  std::smatch m;
+  const std::regex line(std::string("seat ") + char('a' + k) + "[^\\n]*looked at " + whom +
+                        " ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
+  ASSERT_TRUE(std::regex_search(output, m, line)) << output;
+  EXPECT_NEAR(std::stod(m[1]), share_pct, 1.0) << "seat " << char('a' + k);
+  EXPECT_LE(std::abs(std::stod(m[1]) - std::stod(m[2])), std::stod(m[3])) << "seat " << char('a' + k);
+}
+
 std::vector<std::filesystem::path> frames_in(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> frames;
   for (const auto& e : std::filesystem::directory_iterator(dir)) frames.push_back(e.path());
@@ -135,17 +149,7 @@ TEST(DemoEndToEnd, TwentySecondsOfShow) {
   }
 
   // The summary's gaze share is the states file's, and within the model's for that much time.
-  for (int k = 0; k < 2; ++k) {
-    int at_partner = 0;
-    for (const Tick& t : ticks[size_t(k)]) at_partner += t.target == "face" || t.target == "upper_body" ? 1 : 0;
-    const double share_pct = 100.0 * at_partner / double(ticks[size_t(k)].size());
-    std::smatch m;
-    const std::regex line(std::string("seat ") + char('a' + k) +
-                          "[^\\n]*looked at its partner ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
-    ASSERT_TRUE(std::regex_search(run.output, m, line)) << run.output;
-    EXPECT_NEAR(std::stod(m[1]), share_pct, 1.0) << "seat " << char('a' + k);
-    EXPECT_LE(std::abs(std::stod(m[1]) - std::stod(m[2])), std::stod(m[3])) << "seat " << char('a' + k);
-  }
+  for (int k = 0; k < 2; ++k) expect_summary_share(run.output, ticks[size_t(k)], k, "its partner");
 
   // Each performer sees the other avatar: seat a the guest's hoodie, seat b the host's suit, in
   // both eyes, in most frames (seat b's scenario looks down and away at times).
@@ -258,24 +262,17 @@ TEST(DemoEndToEnd, ThreeSeats) {
   const auto ticks = read_states(out / "states.csv", 3);
   for (int k = 0; k < 3; ++k) {
     ASSERT_GT(ticks[size_t(k)].size(), 230u);
-    int agree = 0, labelled_ticks = 0, at_partner = 0;
+    int agree = 0, labelled_ticks = 0;
     for (const Tick& t : ticks[size_t(k)]) {
       agree += t.speaking == labelled(labels.per_seat[size_t(k)], t.t_s) ? 1 : 0;
       labelled_ticks += labelled(labels.per_seat[size_t(k)], t.t_s) ? 1 : 0;
-      at_partner += t.target == "face" || t.target == "upper_body" ? 1 : 0;
     }
     const double agreement = double(agree) / double(ticks[size_t(k)].size());
     std::printf("seat %c: speaks on %d ticks by the labels; the speaking flag agrees on %.1f%% of %zu ticks\n", 'a' + k,
                 labelled_ticks, 100.0 * agreement, ticks[size_t(k)].size());
     EXPECT_GT(labelled_ticks, 15) << "the conversation lets seat " << char('a' + k) << " speak";
     EXPECT_GE(agreement, 0.85) << "seat " << char('a' + k);
-    const double share_pct = 100.0 * at_partner / double(ticks[size_t(k)].size());
-    std::smatch m;
-    const std::regex line(std::string("seat ") + char('a' + k) +
-                          "[^\\n]*looked at a partner ([0-9]+)% of the time \\(the model: ([0-9]+)% ± ([0-9]+)%");
-    ASSERT_TRUE(std::regex_search(run.output, m, line)) << run.output;
-    EXPECT_NEAR(std::stod(m[1]), share_pct, 1.0) << "seat " << char('a' + k);
-    EXPECT_LE(std::abs(std::stod(m[1]) - std::stod(m[2])), std::stod(m[3])) << "seat " << char('a' + k);
+    expect_summary_share(run.output, ticks[size_t(k)], k, "a partner");
   }
 
   // Each performer sees the two others (in either eye: a seat at the side may be in one eye only).
