@@ -79,6 +79,7 @@ add_library(mesen_studio
   studio/program.cpp
   studio/program_console.cpp
   studio/program_recording.cpp
+  studio/seat_audio.cpp
 )
 
 # mesen demo: the studio and the participants as processes of their own, on one machine.

@@ -365,3 +365,5 @@ set_tests_properties(cli.installed_runs_from_another_folder PROPERTIES LABELS cl
 # The show file (label unit).
 mesen_test(show_file_tests unit show_file_test.cpp)
 target_link_libraries(show_file_tests PRIVATE mesen_show_file)
+mesen_test(seat_audio_tests unit seat_audio_test.cpp)
+target_link_libraries(seat_audio_tests PRIVATE mesen_studio)

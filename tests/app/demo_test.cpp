@@ -317,6 +317,26 @@ TEST(DemoEndToEnd, TheShowFilesHeadModeReachesTheParticipants) {
   EXPECT_THAT(bytes_of(out / "seat_b.log"), testing::Not(testing::HasSubstr("seat b's head:")));
 }
 
+// Each seat's own mic from the show file: the bundled conversation's channels swapped, so seat a
+// hears what the labels say seat 1 said, and seat b seat 0.
+TEST(DemoEndToEnd, TheShowFilesOwnMicsAreHeard) {
+  const std::filesystem::path out = fresh_dir("demo_own_mics");
+  const std::string conversation = std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.flac";
+  std::ofstream(out / "show.toml") << "[[seats]]\naudio = { source = \"file\", file = \"" << conversation
+                                   << "\", channel = 1 }\n[[seats]]\naudio = { source = \"file\", file = \"" << conversation
+                                   << "\", channel = 0 }\n";
+  const ParticipantRun run = run_mesen(
+      {"demo", "--seconds", "4", "--no-record", "--show-file", (out / "show.toml").string(), "--out", out.string()}, {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const speech::VoiceActivity labels = speech::read_rttm(std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.rttm");
+  const auto ticks = read_states(out / "states.csv");
+  for (int k = 0; k < 2; ++k) {
+    int agree = 0;
+    for (const Tick& t : ticks[size_t(k)]) agree += t.speaking == labelled(labels.per_seat[size_t(1 - k)], t.t_s) ? 1 : 0;
+    EXPECT_GE(double(agree) / double(ticks[size_t(k)].size()), 0.85) << "seat " << char('a' + k) << " hears the other channel";
+  }
+}
+
 TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {
   const ParticipantRun run = run_mesen({"demo", "--seats", "4", "--out", fresh_dir("demo4").string()}, {});
   EXPECT_EQ(run.exit_code, 2);

@@ -86,10 +86,12 @@ TEST(ShowFile, ThreeSeatsWithASetAndAvatars) {
 [[seats]]
 avatar = "people/ann.vrm"
 head = "model"
+audio = { source = "file", file = "mics/ann.flac", channel = 1 }
 [[seats]]
 name = "Bo"
 head = "blend"
 blend = 0.25
+audio = { source = "interface", device = "Scarlett", channel = 3 }
 [[seats]]
 )");
   const ShowFile show = read_show_file(path);
@@ -104,6 +106,15 @@ blend = 0.25
   EXPECT_EQ(show.seats[1].head_mode, show::HeadMode::blend);
   EXPECT_DOUBLE_EQ(show.seats[1].blend_weight, 0.25);
   EXPECT_EQ(show.seats[2].head_mode, show::HeadMode::hmd);  // the default
+  ASSERT_TRUE(show.seats[0].audio.has_value());
+  EXPECT_EQ(show.seats[0].audio->source, SeatAudio::Source::file);
+  EXPECT_EQ(show.seats[0].audio->file, (path.parent_path() / "mics/ann.flac").string());
+  EXPECT_EQ(show.seats[0].audio->channel, 1);
+  ASSERT_TRUE(show.seats[1].audio.has_value());
+  EXPECT_EQ(show.seats[1].audio->source, SeatAudio::Source::interface);
+  EXPECT_EQ(show.seats[1].audio->device->name, "Scarlett");
+  EXPECT_EQ(show.seats[1].audio->channel, 3);
+  EXPECT_FALSE(show.seats[2].audio.has_value());
   EXPECT_EQ(default_show(3).seats.size(), 3u);
 }
 
@@ -138,6 +149,12 @@ TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
   EXPECT_THAT(refusal("[[seats]]\nhead = \"eyes\"\n[[seats]]\n"),
               testing::EndsWith("bad.toml:2:8: head 'eyes': expected model, hmd or blend"));
   EXPECT_THAT(refusal("[[seats]]\nblend = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'blend' must be a number from 0 to 1"));
+  EXPECT_THAT(refusal("[[seats]]\naudio = { source = \"file\" }\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:2:9: source = \"file\" needs file = \"…\""));
+  EXPECT_THAT(refusal("[[seats]]\naudio = { source = \"file\", file = \"a.wav\", channel = 1.5 }\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:2:54: 'channel' must be a whole number"));
+  EXPECT_THAT(refusal("[[seats]]\naudio = { source = \"radio\" }\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:2:20: source 'radio': expected file or interface"));
   EXPECT_THAT(refusal("[director]\nmax_shot_s = 2\n"),
               testing::EndsWith("bad.toml:1:1: director: max_shot_s must be longer than min_shot_s"));
   EXPECT_THAT(refusal("[director]\nreaction_chance = 2\n"),

@@ -59,7 +59,8 @@ void run(const Args& a, const CLI::App& cmd) {
     throw cli::UsageError(fmt::format("--seats {}: the show file '{}' has {} seats ([[seats]] tables)", a.seats, a.show_file,
                                       file.seats.size()));
   const int seats = int(file.seats.size());
-  if (!given("--conversation") && !given("--mics") && file.conversation.empty() && !file.mics && seats != 2)
+  const bool every_seat_own = std::all_of(file.seats.begin(), file.seats.end(), [](const ShowSeat& s) { return s.audio.has_value(); });
+  if (!given("--conversation") && !given("--mics") && file.conversation.empty() && !file.mics && seats != 2 && !every_seat_own)
     throw cli::UsageError(fmt::format("{} seats: the bundled conversation has two mics; give --conversation with a channel a "
                                       "seat (`mesen make-conversation --seats {}` makes one) or --mics",
                                       seats, seats));
@@ -139,6 +140,8 @@ void add_studio_command(CLI::App& app) {
       "  [[seats]]                # one table a seat, a then b then c ... (2 to 8; more than 3 need a set)\n"
       "  name = \"Host\"            # display name, 1 to 32 characters\n"
       "  avatar = \"host.vrm\"      # VRM/glTF (relative to the show file); default: host, guest, panelist\n"
+      "  audio = { source = \"file\", file = \"ann.flac\", channel = 0 }  # its own mic; or source =\n"
+      "                           # \"interface\" with device and channel (else [audio]'s channel k)\n"
       "  head = \"hmd\"             # model, hmd or blend: how everyone draws this seat's head\n"
       "  blend = 0.5              # blend: the share of the gaze model's head turn, 0 to 1\n"
       "  alpha = 1.0              # eye share, 0 to 1.5 (GAZE_MODEL.md section 1)\n"

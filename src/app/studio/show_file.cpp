@@ -126,7 +126,34 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     show.seats = default_show(int(seats->size())).seats;
     for (size_t k = 0; k < seats->size(); ++k) {
       const toml::table& t = *(*seats)[k].as_table();
-      r.only(t, {"name", "avatar", "head", "blend", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      r.only(t, {"name", "avatar", "audio", "head", "blend", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      if (const toml::node* audio_node = t.get("audio")) {
+        const toml::table* audio = audio_node->as_table();
+        if (audio == nullptr) r.fail(audio_node->source(), "a seat's 'audio' must be a table: { source = \"file\", file = \"…\" }");
+        r.only(*audio, {"source", "file", "device", "channel"}, "a seat's audio");
+        SeatAudio own;
+        const std::string source = r.text(*audio, "source").value_or("file");
+        const auto file = r.text(*audio, "file");
+        const auto device = r.text(*audio, "device");
+        if (source == "file") {
+          if (!file) r.fail(audio->source(), "source = \"file\" needs file = \"…\"");
+          if (device) r.fail(audio->get("device")->source(), "'device' is for source = \"interface\"");
+          own.file = relative(*file);
+        } else if (source == "interface") {
+          if (!device) r.fail(audio->source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
+          if (file) r.fail(audio->get("file")->source(), "'file' is for source = \"file\"");
+          own.source = SeatAudio::Source::interface;
+          const bool index = device->find_first_not_of("0123456789") == std::string::npos && !device->empty();
+          own.device = index ? speech::CaptureDevice::at_index(std::stoi(*device)) : speech::CaptureDevice::named(*device);
+        } else {
+          r.fail(audio->get("source")->source(), fmt::format("source '{}': expected file or interface", source));
+        }
+        if (const auto channel = r.number(*audio, "channel", 0.0, 255.0)) {
+          if (*channel != std::floor(*channel)) r.fail(audio->get("channel")->source(), "'channel' must be a whole number");
+          own.channel = int(*channel);
+        }
+        show.seats[k].audio = own;
+      }
       ShowSeat& seat = show.seats[k];
       seat.name = r.text(t, "name").value_or(seat.name);
       if (const auto avatar = r.text(t, "avatar")) seat.avatar = relative(*avatar);

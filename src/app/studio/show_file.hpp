@@ -16,6 +16,8 @@
 //   [[seats]]                  # one table a seat, in seat order (a, b, c, …); 2 to 8
 //   name = "Host"
 //   avatar = "host.vrm"        # VRM/glTF (relative to this file); default: the bundled host, guest, panelist
+//   audio = { source = "file", file = "host.flac", channel = 0 }   # its own mic (else [audio]'s channel k)
+//   audio = { source = "interface", device = "Scarlett", channel = 1 }
 //   head = "hmd"               # model | hmd | blend: the gaze model's head, the headset's, or both
 //   blend = 0.5                # blend: the share of the model's head turn, 0…1
 //   alpha = 1.0                # 0…1.5
@@ -44,6 +46,7 @@
 #include "mesen/gaze/preset.hpp"
 #include "mesen/show/body_solver.hpp"
 #include "mesen/speech/capture.hpp"
+#include "studio/seat_audio.hpp"
 
 namespace mesen::app {
 
@@ -54,6 +57,7 @@ struct ShowSeat {
   // How its head is posed, by everyone who draws it (show::HeadMode): the headset's by default.
   show::HeadMode head_mode = show::HeadMode::hmd;
   double blend_weight = 0.5;  // blend: the share of the model's head turn over the headset's
+  std::optional<SeatAudio> audio;  // its own mic; none: channel k of the show's [audio]
 };
 
 struct ShowFile {

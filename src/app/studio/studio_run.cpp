@@ -18,6 +18,7 @@
 #include "showlive/conversation_feed.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
+#include "studio/seat_audio.hpp"
 #include "studio/seat_state_of.hpp"
 
 namespace mesen::app {
@@ -51,7 +52,8 @@ struct StudioShow {
   std::array<bool, net::kMaxSeats> speaking{};  // who holds a turn, for the director
   std::vector<float> mix;                        // a hop of the mics mixed, for the recording
   std::ofstream states_csv;
-  std::unique_ptr<speech::AudioCapture> mics;     // the studio's own, live; none: the file
+  std::unique_ptr<speech::AudioCapture> mics;     // the studio's own, live; none: the files
+  std::vector<int> capture_seat;                  // seat k's index in mics' seats (−1: from a file)
   std::vector<std::optional<speech::SeatState>> mic_states;  // what was said of each seat's mic
   uint64_t ticks = 0, states_sent = 0, tracking_received = 0;
   double next_progress_s = 0.0, last_tick_s = 0.0;
@@ -117,12 +119,14 @@ void StudioShow::watch_mics(double t_s) {
   if (!mics) return;
   mics->update(t_s);
   for (int k = 0; k < seat_count(); ++k) {
-    const speech::SeatStatus& status = mics->status(k);
+    const int c = capture_seat[size_t(k)];
+    if (c < 0) continue;
+    const speech::SeatStatus& status = mics->status(c);
     if (mic_states[size_t(k)] == status.state) continue;
     mic_states[size_t(k)] = status.state;
     if (status.state == speech::SeatState::Running)
-      fmt::print("t={:.2f} s: mic: seat {} from '{}' channel {} at {} Hz\n", t_s, seat_letter(k), status.device, k,
-                 status.device_rate_hz);
+      fmt::print("t={:.2f} s: mic: seat {} from '{}' channel {} at {} Hz\n", t_s, seat_letter(k), status.device,
+                 mics->config().seats[size_t(c)].channel, status.device_rate_hz);
     else
       fmt::print("t={:.2f} s: mic: seat {} silent ({}): {}\n", t_s, seat_letter(k), speech::to_string(status.state),
                  status.message);
@@ -297,7 +301,14 @@ void run_studio(const StudioOptions& options) {
   }
   show.session.set_show_config(show_config, show.out);  // nobody has joined: nothing to send yet
   const std::vector<avatar::AvatarPose> seated = seated_poses(show.models, {});
-  speech::AudioClip clip = read_conversation(options.conversation, size_t(seats));
+  // Each seat's mic: its own (the show file's), else channel k of the conversation or of --mics.
+  std::vector<std::optional<SeatAudio>> own_audio;
+  for (const ShowSeat& seat : options.seats) own_audio.push_back(seat.audio);
+  std::vector<std::optional<SeatAudio>> from_files = own_audio;
+  if (options.mics)  // every seat without its own hears the interface: none of the file
+    for (std::optional<SeatAudio>& a : from_files)
+      if (!a) a = SeatAudio{SeatAudio::Source::interface, {}, options.mics, 0};
+  speech::AudioClip clip = seats_audio_from_files(options.conversation, from_files);
   const int rate_hz = clip.sample_rate_hz;
   show::ConversationSetup setup = conversation_setup(show.models.set, show.models.avatars, seated, rate_hz, options.seed);
   setup.preset = *gaze::preset_by_name(options.preset);  // checked where it was read
@@ -306,16 +317,23 @@ void run_studio(const StudioOptions& options) {
   show.feed = std::make_unique<ConversationFeed>(std::move(clip), std::move(setup));
   const Clock::time_point start = Clock::now();
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  if (options.mics) {
+  LiveMics live = live_mics(options.mics, own_audio);
+  if (!live.config.seats.empty()) {
     // The mics live: each seat's 10 ms hops as the show's time goes; a mic that is missing or
     // goes away leaves its seat silent, says why, and is tried again.
+    if (options.virtual_clock)
+      throw cli::UsageError("a seat's audio interface runs on the real clock, not with --virtual-clock");
+    live.config.rate_hz = rate_hz;
     try {
-      show.mics = std::make_unique<speech::AudioCapture>(speech::CaptureConfig::one_device(*options.mics, seats), wall_s());
+      show.mics = std::make_unique<speech::AudioCapture>(live.config, wall_s());
     } catch (const speech::CaptureError& e) {
-      throw cli::UsageError(fmt::format("--mics {}: {}", options.mics->describe(), e.what()));
+      throw cli::UsageError(fmt::format("{}: {}", options.mics ? "--mics " + options.mics->describe() : std::string("the seats' audio"),
+                                        e.what()));
     }
+    show.capture_seat = live.capture_seat;
     for (int k = 0; k < seats; ++k)
-      show.feed->set_live_seat(k, [&show, k](std::span<float> hop) { return show.mics->read(k, hop); });
+      if (const int c = live.capture_seat[size_t(k)]; c >= 0)
+        show.feed->set_live_seat(k, [&show, c](std::span<float> hop) { return show.mics->read(c, hop); });
     show.mic_states.resize(size_t(seats));
   }
   show.seen.resize(size_t(seats));
