@@ -14,6 +14,7 @@
 #include "mesen/net/impairment.hpp"
 #include "mesen/net/jitter_buffer.hpp"
 #include "showlive/remote_seat.hpp"
+#include "showlive/tracking_playout.hpp"
 
 namespace mesen::app {
 namespace {
@@ -131,6 +132,72 @@ TEST(RemoteMotion, ASeatWhoseBodyIsGoneIsHeldThenEasedToItsSeat) {
   EXPECT_GT(angle_deg(upper_arm(pose), *raised_arm), 30.0) << "eased down by 5 s";
   EXPECT_LT(angle_deg(upper_arm(pose), upper_arm(rest)), 0.5 * angle_deg(*raised_arm, upper_arm(rest)));
   EXPECT_LT(angle_deg(upper_arm(pose), *before_last), 0.05) << "and still";
+}
+
+// The studio's side (issue 13): a participant's tracking through 10% loss and 0–50 ms of jitter,
+// played through the studio's TrackingPlayout at 90 Hz, against the newest message as it comes.
+TEST(RemoteMotion, TheStudioPlaysTrackingThroughItsJitterBuffer) {
+  net::ImpairmentSpec spec;
+  spec.loss = 0.1;
+  spec.jitter_ms = 50.0;
+  spec.seed = 4;
+  net::Impairment network(spec);
+  TrackingPlayout playout;
+  std::vector<net::Tracking> sent;
+  std::optional<net::Tracking> newest;
+  std::optional<glm::dquat> last_played, last_newest;
+  double largest_played_deg = 0.0, largest_newest_deg = 0.0, error_sum = 0.0;
+  int frames = 0;
+  uint32_t peer = 0;
+  std::vector<uint8_t> bytes;
+  for (int k = 0; k < int(60.0 * kRateHz); ++k) {
+    const double t_s = k / kRateHz;
+    const auto t_us = int64_t(std::llround(t_s * 1e6));
+    net::Tracking t;
+    t.time_ticks = uint32_t(std::llround(t_s * 1e4));
+    t.head = gaze::Pose{{0.0, 1.2, 0.0}, head_at(t_s)};
+    sent.push_back(t);
+    network.arrive(0, std::vector<uint8_t>{uint8_t(k), uint8_t(k >> 8), uint8_t(k >> 16)}, t_us);
+    while (network.take_due(t_us, peer, bytes)) {
+      const net::Tracking& got = sent[size_t(bytes[0]) | size_t(bytes[1]) << 8 | size_t(bytes[2]) << 16];
+      if (!newest || got.time_ticks > newest->time_ticks) newest = got;  // the studio's session keeps the newest
+      playout.offer(*newest, t_s);
+    }
+    const std::optional<net::Tracking> played = playout.at(t_s);
+    if (!played || !newest) continue;
+    if (last_played) largest_played_deg = std::max(largest_played_deg, angle_deg(played->head->orientation, *last_played));
+    if (last_newest) largest_newest_deg = std::max(largest_newest_deg, angle_deg(newest->head->orientation, *last_newest));
+    error_sum += angle_deg(played->head->orientation, head_at(t_s - playout.delay_s()));
+    last_played = played->head->orientation;
+    last_newest = newest->head->orientation;
+    ++frames;
+  }
+  std::printf("the studio's playout: largest step %.2f° a frame (the newest as it comes: %.2f°), mean error %.2f°, "
+              "%llu of %d ticks held, delay %.0f ms\n",
+              largest_played_deg, largest_newest_deg, error_sum / frames, static_cast<unsigned long long>(playout.held()),
+              frames, 1e3 * playout.delay_s());
+  EXPECT_LE(largest_played_deg, 10.0);
+  EXPECT_LT(largest_played_deg, largest_newest_deg);
+  EXPECT_LT(error_sum / frames, 3.0);
+}
+
+TEST(RemoteMotion, TrackingBlendsHalfwayAndCarriesGripsOn) {
+  net::Tracking a, b;
+  a.time_ticks = 100;
+  b.time_ticks = 200;
+  a.head = gaze::Pose{{0.0, 1.0, 0.0}, glm::dquat(1, 0, 0, 0)};
+  b.head = gaze::Pose{{0.2, 1.0, 0.0}, glm::angleAxis(glm::radians(40.0), glm::dvec3(0, 1, 0))};
+  a.right_grip = gaze::Pose{{0.3, 0.8, -0.3}, glm::dquat(1, 0, 0, 0)};
+  b.right_grip = gaze::Pose{{0.3, 1.0, -0.3}, glm::dquat(1, 0, 0, 0)};
+  a.trigger = {0.0, 1.0};
+  b.trigger = {1.0, 1.0};
+  const net::Tracking half = blend_tracking(a, b, 0.5);
+  EXPECT_NEAR(half.head->position_m.x, 0.1, 1e-9);
+  EXPECT_NEAR(angle_deg(half.head->orientation, glm::dquat(1, 0, 0, 0)), 20.0, 1e-6);
+  EXPECT_NEAR(half.trigger[0], 0.5, 1e-9);
+  const net::Tracking beyond = blend_tracking(a, b, 1.5);  // extrapolated: positions carried on
+  EXPECT_NEAR(beyond.right_grip->position_m.y, 1.1, 1e-9);
+  EXPECT_NEAR(angle_deg(beyond.head->orientation, b.head->orientation), 0.0, 1e-6);
 }
 
 // The show's head mode for another seat (ShowConfig): hmd turns its head with the headset, model

@@ -7,36 +7,17 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "mesen/show/face_from_show.hpp"
+#include "showlive/blend.hpp"
 
 namespace mesen::app {
-namespace {
-
-glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double u) {
-  if (glm::dot(a, b) < 0.0) b = -b;
-  return glm::normalize(glm::slerp(a, b, u));
-}
-
-template <typename T>
-std::optional<T> blend_optional(const std::optional<T>& a, const std::optional<T>& b, double u,
-                                const std::function<T(const T&, const T&, double)>& f) {
-  if (a && b) return f(*a, *b, u);
-  return u < 0.5 ? a : b;
-}
-
-}  // namespace
 
 net::SeatState blend_states(const net::SeatState& a, const net::SeatState& b, double u) {
   const double clamped = std::clamp(u, 0.0, 1.0);
   net::SeatState s = b;
-  const std::function<glm::dquat(const glm::dquat&, const glm::dquat&, double)> rot = slerp_short;
-  const std::function<gaze::Pose(const gaze::Pose&, const gaze::Pose&, double)> pose = [](const gaze::Pose& p,
-                                                                                         const gaze::Pose& q, double t) {
-    return gaze::Pose{p.position_m + (q.position_m - p.position_m) * t, slerp_short(p.orientation, q.orientation, std::clamp(t, 0.0, 1.0))};
-  };
-  s.head = blend_optional(a.head, b.head, clamped, rot);
-  s.chest = blend_optional(a.chest, b.chest, clamped, rot);
-  s.left_grip = blend_optional(a.left_grip, b.left_grip, u, pose);
-  s.right_grip = blend_optional(a.right_grip, b.right_grip, u, pose);
+  s.head = blend_optional(a.head, b.head, clamped, slerp_short);
+  s.chest = blend_optional(a.chest, b.chest, clamped, slerp_short);
+  s.left_grip = blend_optional(a.left_grip, b.left_grip, u, blend_pose);
+  s.right_grip = blend_optional(a.right_grip, b.right_grip, u, blend_pose);
   const auto mix = [&](double x, double y) { return x + (y - x) * clamped; };
   for (size_t i = 0; i < s.curls.size(); ++i) s.curls[i] = mix(a.curls[i], b.curls[i]);
   s.head_yaw_deg = mix(a.head_yaw_deg, b.head_yaw_deg);

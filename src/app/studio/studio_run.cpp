@@ -16,6 +16,7 @@
 #include "mesen/net/enet_transport.hpp"
 #include "mesen/ui/console.hpp"
 #include "showlive/conversation_feed.hpp"
+#include "showlive/tracking_playout.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
 #include "studio/seat_audio.hpp"
@@ -47,6 +48,7 @@ struct StudioShow {
   std::vector<std::optional<uint32_t>> seen;  // the peer in each seat at the last tick
   std::vector<bool> in_step;                  // virtual clock: the seats a tick waits for
   std::vector<SeatRecorder> recorders;
+  std::vector<TrackingPlayout> playouts;  // the real clock: each seat's tracking through a jitter buffer
   std::vector<net::SeatState> states;
   std::unique_ptr<Program> program;
   std::array<bool, net::kMaxSeats> speaking{};  // who holds a turn, for the director
@@ -76,7 +78,11 @@ void StudioShow::handle(const net::Transport::Event& event, double at_s) {
   out.clear();
   if (event.kind == net::Transport::Event::Kind::received) {
     session.receive(event.peer, event.packet, at_s, out);
-    if (event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking)) ++tracking_received;
+    if (event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking)) {
+      ++tracking_received;
+      if (const std::optional<int> seat = session.seat_of(event.peer); seat && session.tracking(*seat))
+        playouts[size_t(*seat)].offer(*session.tracking(*seat), at_s);
+    }
   } else if (event.kind == net::Transport::Event::Kind::disconnected) {
     session.disconnected(event.peer);
   }
@@ -135,7 +141,7 @@ void StudioShow::watch_mics(double t_s) {
 }
 
 void StudioShow::tick(double t_s) {
-  static const std::optional<net::Tracking> no_tracking;
+  std::optional<net::Tracking> played;
   ++ticks;
   watch_mics(t_s);
   feed->advance_to(t_s);
@@ -154,7 +160,12 @@ void StudioShow::tick(double t_s) {
   for (int k = 0; k < seat_count(); ++k) {
     // A seat whose participant has gone goes out without a body: each receiver's solver holds it,
     // then eases it to the seat, until its performer comes back.
-    states[size_t(k)] = seat_state_of(k, ticks_of(t_s), seen[size_t(k)] ? session.tracking(k) : no_tracking, *feed);
+    // On the real clock each seat's tracking is played through its jitter buffer (smooth, a few
+    // intervals behind); on the virtual one the step has exactly the tracking for this tick.
+    if (!seen[size_t(k)]) played = std::nullopt;
+    else if (options.virtual_clock) played = session.tracking(k);
+    else played = playouts[size_t(k)].at(t_s);
+    states[size_t(k)] = seat_state_of(k, ticks_of(t_s), played, *feed);
     for (size_t to = 0; to < seen.size(); ++to)
       if (seen[to] && session.send(*seen[to], states[size_t(k)], channel, out)) ++states_sent;
   }
@@ -337,6 +348,7 @@ void run_studio(const StudioOptions& options) {
     show.mic_states.resize(size_t(seats));
   }
   show.seen.resize(size_t(seats));
+  show.playouts.resize(size_t(seats));
   show.in_step.assign(size_t(seats), true);
   show.states.resize(size_t(seats));
   for (int k = 0; k < seats; ++k) show.recorders.emplace_back(show.preset, 1.0 / options.rate_hz);
