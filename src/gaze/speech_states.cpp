@@ -6,7 +6,7 @@
 namespace mesen::gaze {
 
 SpeechStateTracker::SpeechStateTracker(int seats, SpeechStateRules rules)
-    : rules_(rules),
+    : rules_(size_t(seats), rules),
       speaking_(seats, false),
       onset_s_(seats, 0.0),
       yield_until_s_(seats, -std::numeric_limits<double>::infinity()),
@@ -20,17 +20,17 @@ void SpeechStateTracker::update(double t_s, std::span<const bool> speaking) {
       onset_s_[k] = t_s;
       yield_until_s_[k] = -std::numeric_limits<double>::infinity();  // speaking again
     }
-    if (!now && speaking_[k] && rules_.turn_yielding &&
-        t_s - onset_s_[k] >= rules_.yielding_min_utterance_s)
-      yield_until_s_[k] = t_s + rules_.yielding_s;
+    if (!now && speaking_[k] && rules_[k].turn_yielding &&
+        t_s - onset_s_[k] >= rules_[k].yielding_min_utterance_s)
+      yield_until_s_[k] = t_s + rules_[k].yielding_s;
     speaking_[k] = now;
   }
 
   for (int k = 0; k < n; ++k) {
     if (speaking_[k]) {
       const double since_onset_s = t_s - onset_s_[k];
-      states_[k] = since_onset_s < rules_.speech_start_s ? SpeechState::SpeechStart
-                   : since_onset_s < rules_.long_after_s ? SpeechState::SpeakingShort
+      states_[k] = since_onset_s < rules_[k].speech_start_s ? SpeechState::SpeechStart
+                   : since_onset_s < rules_[k].long_after_s ? SpeechState::SpeakingShort
                                                          : SpeechState::SpeakingLong;
       continue;
     }

@@ -37,9 +37,16 @@ ConversationDriver::ConversationDriver(ConversationSetup setup)
       gaze_(setup_.seats.size()) {
   for (size_t k = 0; k < setup_.seats.size(); ++k) {
     const gaze::Personality who = k < setup_.personalities.size() ? setup_.personalities[k] : gaze::Personality{};
+    const gaze::GazePreset& preset = k < setup_.presets.size() ? setup_.presets[k] : setup_.preset;
     // The same per-seat streams as gaze-sim's (derive_seed(seed, 100 + seat)).
-    controllers_.emplace_back(setup_.preset, who, random::derive_seed(setup_.seed, 100 + static_cast<int>(k)));
+    controllers_.emplace_back(preset, who, random::derive_seed(setup_.seed, 100 + static_cast<int>(k)));
+    tracker_.set_rules(int(k), rules_of(preset));
   }
+}
+
+void ConversationDriver::set_preset(int seat, const gaze::GazePreset& preset) {
+  controllers_.at(size_t(seat)).set_preset(preset);
+  tracker_.set_rules(seat, rules_of(preset));
 }
 
 double ConversationDriver::hop_s() const { return double(detector_.hop_samples()) / double(setup_.sample_rate_hz); }

@@ -84,8 +84,7 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
     const float floor_x = bar_min.x + (bar_max.x - bar_min.x) * std::clamp((seat.noise_floor_dbfs + 80.0f) / 80.0f, 0.0f, 1.0f);
     ImGui::GetWindowDrawList()->AddLine(ImVec2(floor_x, bar_min.y), ImVec2(floor_x, bar_max.y), IM_COL32(255, 200, 0, 255), 2.0f);
     ImGui::TextColored(seat.speaking ? ImVec4(0.1f, 0.8f, 0.1f, 1) : ImVec4(0.4f, 0.4f, 0.4f, 1), seat.speaking ? "SPEAKING" : "silent");
-    ImGui::Text("state: %s", seat.state.c_str());
-    ImGui::Text("looks at: %s", seat.target.c_str());
+    ImGui::Text("state: %s, looks at: %s", seat.state.c_str(), seat.target.c_str());
     ImGui::Text("%s", seat.connection.c_str());
     // The personality, live: from the seat's next gaze shift on.
     float alpha = seat.alpha, beta = seat.beta, sigma = seat.sigma;
@@ -93,9 +92,21 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
     edited = ImGui::SliderFloat("beta (head gain)", &beta, 0.0f, 1.5f, "%.2f") || edited;
     edited = ImGui::SliderFloat("sigma (spread)", &sigma, 0.0f, 0.5f, "%.2f") || edited;
     if (edited) actions.push_back({ConsoleAction::Kind::personality, -1, k, alpha, beta, sigma});
+    // The gaze preset, live: the paper's table, or the natural one (GAZE_MODEL.md).
+    // Both on one line, half the panel each.
+    const float half_w = 0.5f * ImGui::GetContentRegionAvail().x - 70.0f;
+    int preset = seat.preset == "paper" ? 0 : 1;
+    ImGui::SetNextItemWidth(half_w);
+    if (ImGui::Combo("preset", &preset, "paper\0natural\0")) {
+      ConsoleAction action{ConsoleAction::Kind::preset, -1, k};
+      action.preset = preset == 0 ? "paper" : "natural";
+      actions.push_back(action);
+    }
     // The head mode, live, for everyone who draws the seat: the model's head, the headset's, or both.
     int head_mode = seat.head_mode;
     float blend = seat.blend;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(half_w);
     bool head_edited = ImGui::Combo("head", &head_mode, "model\0hmd\0blend\0");
     if (head_mode == 2) head_edited = ImGui::SliderFloat("blend (model's share)", &blend, 0.0f, 1.0f, "%.2f") || head_edited;
     if (head_edited) {

@@ -89,6 +89,7 @@ head = "model"
 audio = { source = "file", file = "mics/ann.flac", channel = 1 }
 [[seats]]
 name = "Bo"
+preset = "paper"
 head = "blend"
 blend = 0.25
 audio = { source = "interface", device = "Scarlett", channel = 3 }
@@ -115,6 +116,8 @@ audio = { source = "interface", device = "Scarlett", channel = 3 }
   EXPECT_EQ(show.seats[1].audio->device->name, "Scarlett");
   EXPECT_EQ(show.seats[1].audio->channel, 3);
   EXPECT_FALSE(show.seats[2].audio.has_value());
+  EXPECT_EQ(show.seats[1].preset, "paper");
+  EXPECT_TRUE(show.seats[0].preset.empty());  // the show's
   EXPECT_EQ(default_show(3).seats.size(), 3u);
 }
 
@@ -146,6 +149,8 @@ TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
   EXPECT_THAT(refusal("[[seats]]\nalpha = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'alpha' must be a number from 0 to 1.5"));
   EXPECT_THAT(refusal("[[seats]]\nmood = \"happy\"\n[[seats]]\n"), testing::HasSubstr("bad.toml:2:1: unknown key 'mood' in [[seats]]"));
   EXPECT_THAT(refusal("[[seats]]\nhost = \"yes\"\n[[seats]]\n"), testing::EndsWith("bad.toml:2:8: 'host' must be true or false"));
+  EXPECT_THAT(refusal("[[seats]]\npreset = \"shy\"\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:2:10: preset 'shy': expected paper or natural"));
   EXPECT_THAT(refusal("[[seats]]\nhead = \"eyes\"\n[[seats]]\n"),
               testing::EndsWith("bad.toml:2:8: head 'eyes': expected model, hmd or blend"));
   EXPECT_THAT(refusal("[[seats]]\nblend = 2\n[[seats]]\n"), testing::EndsWith("bad.toml:2:9: 'blend' must be a number from 0 to 1"));

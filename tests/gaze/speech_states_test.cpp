@@ -124,6 +124,22 @@ TEST(SpeechStates, YieldingForOneSecondAfterAnUtterance) {
   expect_state(r, 1, 5.01, 7.0, S::Idle);
 }
 
+// Each seat's own rules (a seat's own gaze preset): both speak 1–4 s; seat 0 yields after its
+// turn, seat 1 does not (and listens to the yielding seat 0).
+TEST(SpeechStates, EachSeatYieldsByItsOwnRules) {
+  SpeechStateTracker tracker(2, SpeechStateRules{});
+  tracker.set_rules(0, yielding_rules());
+  std::vector<S> at_4_5_s;
+  for (int k = 0; k <= 600; ++k) {
+    const bool both[2] = {during(k, 1.0, 4.0), during(k, 1.0, 4.0)};
+    tracker.update(double(k) / kHz, std::span<const bool>(both, 2));
+    if (k == 450) at_4_5_s.assign(tracker.states().begin(), tracker.states().end());
+  }
+  ASSERT_EQ(at_4_5_s.size(), 2u);
+  EXPECT_EQ(at_4_5_s[0], S::Yielding);
+  EXPECT_EQ(at_4_5_s[1], S::Listening);  // it does not yield: it listens to the one who does
+}
+
 TEST(SpeechStates, YieldingAfterALongUtteranceToo) {
   const Timeline r = track(2, yielding_rules(), 10.0, [](int k) {
     return std::vector<bool>{during(k, 1.0, 7.5), false};

@@ -140,6 +140,19 @@ TEST_F(WholeConversation, TheSameSeedGivesTheSameGazeAndAnotherAnother) {
               !(c[0].target == a[0].target) || !(c[1].target == a[1].target));
 }
 
+// Each seat's own gaze preset, and one changed live.
+TEST(ConversationDriver, EachSeatHasItsOwnPresetAndTheOperatorMayChangeIt) {
+  ConversationSetup setup;
+  setup.seats.resize(2);
+  setup.preset = gaze::preset_natural();
+  setup.presets = {gaze::preset_paper()};  // seat 1: the show's
+  ConversationDriver driver(setup);
+  EXPECT_EQ(driver.preset(0).name, "paper");
+  EXPECT_EQ(driver.preset(1).name, "natural");
+  driver.set_preset(1, gaze::preset_paper());
+  EXPECT_EQ(driver.preset(1).name, "paper");
+}
+
 TEST(ConversationDriver, NoSeatsOrATooLowRateIsRefused) {
   EXPECT_THROW(ConversationDriver(ConversationSetup{}), std::invalid_argument);
   ConversationSetup low;

@@ -269,9 +269,9 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
     nearest = nearest_preview(after, nearest_difference);
     return nearest == 3 && difference(program_cells(after), program_cells(before)) > 10.0;
   }, 20.0);
-  // A click a fifth of the way along seat a's alpha slider (x 16 … 424 for 0 … 1.5, at y 699)
+  // A click a fifth of the way along seat a's alpha slider (x 16 … 424 for 0 … 1.5, at y 682)
   // sets its alpha near 0.3 from its next gaze shift on.
-  XTestFakeMotionEvent(display, -1, 16 + 408 / 5, 699, 0);
+  XTestFakeMotionEvent(display, -1, 16 + 408 / 5, 682, 0);
   XTestFakeButtonEvent(display, 1, True, 0);
   XTestFakeButtonEvent(display, 1, False, 0);
   XFlush(display);

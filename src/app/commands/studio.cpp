@@ -142,6 +142,7 @@ void add_studio_command(CLI::App& app) {
       "  avatar = \"host.vrm\"      # VRM/glTF (relative to the show file); default: host, guest, panelist\n"
       "  audio = { source = \"file\", file = \"ann.flac\", channel = 0 }  # its own mic; or source =\n"
       "                           # \"interface\" with device and channel (else [audio]'s channel k)\n"
+      "  preset = \"paper\"         # its own gaze preset (else the show's)\n"
       "  head = \"hmd\"             # model, hmd or blend: how everyone draws this seat's head\n"
       "  blend = 0.5              # blend: the share of the gaze model's head turn, 0 to 1\n"
       "  alpha = 1.0              # eye share, 0 to 1.5 (GAZE_MODEL.md section 1)\n"

@@ -33,6 +33,7 @@ class ConversationFeed {
   double length_s() const { return clip_.length_s(); }
   const show::ConversationDriver& driver() const { return driver_; }
   void set_personality(int seat, const gaze::Personality& personality) { driver_.set_personality(seat, personality); }
+  void set_preset(int seat, const gaze::GazePreset& preset) { driver_.set_preset(seat, preset); }
   bool started() const { return hops_ > 0; }  // before the first hop nobody has looked or spoken
 
  private:

@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesen/avatar/pose.hpp"
@@ -99,6 +100,8 @@ class Program {
     double blend_weight;
   };
   std::vector<HeadModeEdit> take_head_mode_edits();
+  // The operator's changes of a seat's gaze preset since the last call (seat, preset name).
+  std::vector<std::pair<int, std::string>> take_preset_edits();
   // The studio's mixed mics, following what came before (the recording's sound), the hop ending
   // at end_s of show time.
   void add_audio(std::span<const float> mono, double end_s);
@@ -160,6 +163,7 @@ class Program {
   std::vector<ui::ConsoleSeat> console_seats_;
   std::vector<PersonalityEdit> edits_;
   std::vector<HeadModeEdit> head_edits_;
+  std::vector<std::pair<int, std::string>> preset_edits_;
   int selected_preview_ = -1;
   double next_console_s_ = 0.0, console_every_s_ = 0.2, last_console_s_ = 0.0;
   bool console_ready_said_ = false;

@@ -26,6 +26,12 @@ std::vector<Program::HeadModeEdit> Program::take_head_mode_edits() {
   return edits;
 }
 
+std::vector<std::pair<int, std::string>> Program::take_preset_edits() {
+  std::vector<std::pair<int, std::string>> edits;
+  edits.swap(preset_edits_);
+  return edits;
+}
+
 void Program::set_head_mode(int seat, show::HeadMode mode, double blend_weight) {
   if (seat >= 0 && size_t(seat) < seats_.size()) seats_[size_t(seat)].set_head_mode(mode, blend_weight);
 }
@@ -76,6 +82,9 @@ void Program::show_console(double time_s) {
         break;
       case ui::ConsoleAction::Kind::personality:
         edits_.push_back(PersonalityEdit{action.seat, action.alpha, action.beta, action.sigma});
+        break;
+      case ui::ConsoleAction::Kind::preset:
+        preset_edits_.emplace_back(action.seat, action.preset);
         break;
       case ui::ConsoleAction::Kind::head_mode:
         if (action.head_mode >= 0 && action.head_mode < net::kHeadModeCount)

@@ -126,7 +126,12 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     show.seats = default_show(int(seats->size())).seats;
     for (size_t k = 0; k < seats->size(); ++k) {
       const toml::table& t = *(*seats)[k].as_table();
-      r.only(t, {"name", "avatar", "audio", "head", "blend", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      r.only(t, {"name", "avatar", "audio", "preset", "head", "blend", "alpha", "beta", "sigma", "host"}, "[[seats]]");
+      if (const auto preset = r.text(t, "preset")) {
+        if (!gaze::preset_by_name(*preset))
+          r.fail(t.get("preset")->source(), fmt::format("preset '{}': expected paper or natural", *preset));
+        show.seats[k].preset = *preset;
+      }
       if (const toml::node* audio_node = t.get("audio")) {
         const toml::table* audio = audio_node->as_table();
         if (audio == nullptr) r.fail(audio_node->source(), "a seat's 'audio' must be a table: { source = \"file\", file = \"…\" }");

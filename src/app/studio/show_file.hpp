@@ -18,6 +18,7 @@
 //   avatar = "host.vrm"        # VRM/glTF (relative to this file); default: the bundled host, guest, panelist
 //   audio = { source = "file", file = "host.flac", channel = 0 }   # its own mic (else [audio]'s channel k)
 //   audio = { source = "interface", device = "Scarlett", channel = 1 }
+//   preset = "paper"           # its own gaze preset (else the show's)
 //   head = "hmd"               # model | hmd | blend: the gaze model's head, the headset's, or both
 //   blend = 0.5                # blend: the share of the model's head turn, 0…1
 //   alpha = 1.0                # 0…1.5
@@ -58,6 +59,7 @@ struct ShowSeat {
   show::HeadMode head_mode = show::HeadMode::hmd;
   double blend_weight = 0.5;  // blend: the share of the model's head turn over the headset's
   std::optional<SeatAudio> audio;  // its own mic; none: channel k of the show's [audio]
+  std::string preset;              // its own gaze preset (paper | natural); empty: the show's
 };
 
 struct ShowFile {

@@ -40,7 +40,7 @@ uint32_t ticks_of(double t_s) { return uint32_t(std::llround(std::max(0.0, t_s) 
 struct StudioShow {
   const StudioOptions& options;
   ShowModels models;
-  gaze::GazePreset preset;
+  std::vector<gaze::GazePreset> presets;  // each seat's, as the show began (the summary's model)
   std::unique_ptr<ConversationFeed> feed;
   net::StudioSession session;
   std::unique_ptr<net::Transport> transport;
@@ -204,6 +204,7 @@ void StudioShow::tick(double t_s) {
         panel.beta = float(who.beta);
         panel.sigma = float(who.sigma_alpha);
       }
+      if (feed->started()) panel.preset = feed->driver().preset(k).name;
       panel.head_mode = session.show_config().head_mode[size_t(k)];
       panel.blend = float(session.show_config().blend_weight[size_t(k)]);
       if (seen[size_t(k)]) {
@@ -229,6 +230,12 @@ void StudioShow::tick(double t_s) {
     const uint64_t failures = program->failures();
     program->tick(t_s, states, std::span<const bool>(speaking).first(size_t(seat_count())));
     if (failures == 0 && program->failures() > 0) fmt::print("t={:.2f} s: program: {}\n", t_s, program->last_error());
+    for (const auto& [seat, name] : program->take_preset_edits()) {
+      const std::optional<gaze::GazePreset> preset = gaze::preset_by_name(name);
+      if (seat < 0 || seat >= seat_count() || !preset || !feed->started()) continue;
+      feed->set_preset(seat, *preset);
+      fmt::print("t={:.2f} s: console: seat {}: gaze preset {} from its next episode\n", t_s, seat_letter(seat), name);
+    }
     for (const Program::HeadModeEdit& edit : program->take_head_mode_edits()) {
       if (edit.seat < 0 || edit.seat >= seat_count()) continue;
       net::ShowConfig config = session.show_config();
@@ -276,7 +283,7 @@ void StudioShow::summary() {
       if (st.time_s <= 0.0) continue;
       total_s += st.time_s;
       at_s += st.at_partner_s;
-      expected_s += st.time_s * preset.gaze_for(gaze::SpeechState(s)).share_R;
+      expected_s += st.time_s * presets[size_t(k)].gaze_for(gaze::SpeechState(s)).share_R;
       variance_s2 += st.share_variance_s2;
       states_text += fmt::format("{}{} {:.1f} s", states_text.empty() ? "" : ", ", gaze::speech_state_name(gaze::SpeechState(s)),
                                  st.time_s);
@@ -323,8 +330,11 @@ void run_studio(const StudioOptions& options) {
   const int rate_hz = clip.sample_rate_hz;
   show::ConversationSetup setup = conversation_setup(show.models.set, show.models.avatars, seated, rate_hz, options.seed);
   setup.preset = *gaze::preset_by_name(options.preset);  // checked where it was read
-  for (const ShowSeat& seat : options.seats) setup.personalities.push_back(seat.personality);
-  show.preset = setup.preset;
+  for (const ShowSeat& seat : options.seats) {
+    setup.personalities.push_back(seat.personality);
+    setup.presets.push_back(seat.preset.empty() ? setup.preset : *gaze::preset_by_name(seat.preset));
+  }
+  show.presets = setup.presets;
   show.feed = std::make_unique<ConversationFeed>(std::move(clip), std::move(setup));
   const Clock::time_point start = Clock::now();
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -351,7 +361,7 @@ void run_studio(const StudioOptions& options) {
   show.playouts.resize(size_t(seats));
   show.in_step.assign(size_t(seats), true);
   show.states.resize(size_t(seats));
-  for (int k = 0; k < seats; ++k) show.recorders.emplace_back(show.preset, 1.0 / options.rate_hz);
+  for (int k = 0; k < seats; ++k) show.recorders.emplace_back(show.presets[size_t(k)], 1.0 / options.rate_hz);
   if (options.program) {
     ProgramOptions program = *options.program;
     program.real_clock = !options.virtual_clock;

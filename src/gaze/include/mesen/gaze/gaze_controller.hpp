@@ -25,6 +25,12 @@ class GazeController {
   // The operator's live edit: α, β and their spread from the next gaze shift on (the shift under
   // way keeps the α', β' it drew).
   void set_personality(const Personality& personality) { personality_ = personality; }
+  // The operator's live change of preset: its amounts and durations from the next episode on,
+  // its blinks from now (the episode and the shift under way finish as they were drawn).
+  void set_preset(const GazePreset& preset) {
+    preset_ = preset;
+    blinks_ = BlinkProcess(preset_.blink);
+  }
   double now_s() const { return now_s_; }
 
  private:

@@ -21,6 +21,8 @@ struct SpeechStateRules {
 class SpeechStateTracker {
  public:
   SpeechStateTracker(int seats, SpeechStateRules rules);
+  // A seat's rules from its next update on (a seat's own gaze preset sets its turn-yielding).
+  void set_rules(int seat, const SpeechStateRules& rules) { rules_.at(size_t(seat)) = rules; }
 
   // speaking[k]: seat k's voice activity at time t_s; t_s never decreases.
   void update(double t_s, std::span<const bool> speaking);
@@ -30,7 +32,7 @@ class SpeechStateTracker {
   int seats() const { return static_cast<int>(states_.size()); }
 
  private:
-  SpeechStateRules rules_;
+  std::vector<SpeechStateRules> rules_;  // per seat
   std::vector<bool> speaking_;
   std::vector<double> onset_s_;
   std::vector<double> yield_until_s_;

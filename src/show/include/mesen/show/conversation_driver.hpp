@@ -23,6 +23,7 @@ struct ConversationSetup {
   std::vector<GazeSeat> seats;  // one per mic, in mic order
   int sample_rate_hz = 48000;
   gaze::GazePreset preset = gaze::preset_natural();
+  std::vector<gaze::GazePreset> presets;  // per seat, over `preset`; missing seats get `preset`
   std::vector<gaze::Personality> personalities;  // per seat; missing seats get the default
   std::uint64_t seed = 1;
   std::optional<glm::dvec3> camera_world_m;  // the broadcast camera, for camera awareness
@@ -47,6 +48,9 @@ class ConversationDriver {
   const gaze::Personality& personality(int seat) const { return controllers_.at(size_t(seat)).personality(); }
   // Seat's α, β, σ from its next gaze shift on (the operator's console).
   void set_personality(int seat, const gaze::Personality& personality) { controllers_.at(size_t(seat)).set_personality(personality); }
+  const gaze::GazePreset& preset(int seat) const { return controllers_.at(size_t(seat)).preset(); }
+  // Seat's gaze preset (and its speech states' turn-yielding) from now on (the operator's console).
+  void set_preset(int seat, const gaze::GazePreset& preset);
 
  private:
   ConversationSetup setup_;

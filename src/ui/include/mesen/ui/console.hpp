@@ -29,6 +29,7 @@ struct ConsoleSeat {
   bool speaking = false;
   std::string state, target, connection;
   float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;  // the gaze's personality now (GAZE_MODEL.md §1)
+  std::string preset = "natural";  // its gaze preset: paper or natural
   int head_mode = 1;     // how its head is posed: 0 model, 1 hmd, 2 blend (show::HeadMode's order)
   float blend = 0.5f;    // blend: the share of the model's head turn
 };
@@ -48,12 +49,13 @@ struct ConsolePreview {
 };
 
 struct ConsoleAction {
-  enum class Kind { select, take, director_on, personality, record, head_mode } kind = Kind::select;
+  enum class Kind { select, take, director_on, personality, record, head_mode, preset } kind = Kind::select;
   int preview = -1;  // select and take
   int seat = -1;     // personality: the seat's new α, β, σ; head_mode: its new head mode and blend
   float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;
   int head_mode = 1;
   float blend = 0.5f;
+  std::string preset;  // preset: "paper" or "natural"
 };
 
 // The operator flying the free camera this frame, each -1 … 1: arrow keys Up/Down forward and
