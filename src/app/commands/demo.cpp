@@ -66,7 +66,8 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--show-file", o->show_file,
                   "the studio's show file (mesen studio --help has its keys): preset, personalities, names, audio");
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
-  cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10"});
+  cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10",
+                      "mesen demo --seats 3 --seconds 10"});
   cmd->callback([o] {
     if (!o->program_size.empty()) parse_picture_size(o->program_size, "--program-size");  // refused before any process starts
     if (!o->no_record && o->record_fps > o->headset_rate_hz + 1e-9)
