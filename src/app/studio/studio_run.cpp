@@ -212,12 +212,15 @@ void StudioShow::tick(double t_s) {
         const std::optional<net::Tracking>& t = session.tracking(k);
         std::string devices;
         if (t) {
+          // Short enough for three panels side by side: both hands are "hands".
+          const bool hands = t->left_grip && t->right_grip;
           for (const auto& [has, name] : {std::pair{t->head.has_value(), "head"}, std::pair{t->chest.has_value(), "chest"},
-                                          std::pair{t->left_grip.has_value(), "left hand"},
-                                          std::pair{t->right_grip.has_value(), "right hand"}})
+                                          std::pair{hands, "hands"},
+                                          std::pair{!hands && t->left_grip.has_value(), "left hand"},
+                                          std::pair{!hands && t->right_grip.has_value(), "right hand"}})
             if (has) devices += (devices.empty() ? "" : ", ") + std::string(name);
         }
-        panel.connection = fmt::format("'{}', {} ms round trip; tracked: {}", session.performer_in_seat(k),
+        panel.connection = fmt::format("'{}', RTT {} ms; tracked: {}", session.performer_in_seat(k),
                                        transport->round_trip_ms(*seen[size_t(k)]), devices.empty() ? "nothing yet" : devices);
       } else {
         panel.connection = "nobody joined: seated, from the audio";
