@@ -58,7 +58,7 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   ImGui::Separator();
   ImGui::Text("recording: %s", status.recording.empty() ? "off" : status.recording.c_str());
   ImGui::Separator();
-  ImGui::TextUnformatted("keys: 1-9 (or a click) preview a camera");
+  ImGui::TextUnformatted("keys: 1-9, 0 (or a click) preview a camera");
   ImGui::TextUnformatted("      Space cut the preview to program");
   ImGui::TextUnformatted("      A the director on or off");
   ImGui::TextUnformatted("      R stop the recording, or start a new one");
@@ -122,6 +122,9 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   for (const int key : keys) {
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && key - GLFW_KEY_1 < count) {
       selected = key - GLFW_KEY_1;
+      actions.push_back({ConsoleAction::Kind::select, selected});
+    } else if (key == GLFW_KEY_0 && count >= 10) {  // the tenth (three seats have ten cameras)
+      selected = 9;
       actions.push_back({ConsoleAction::Kind::select, selected});
     } else if (key == GLFW_KEY_SPACE && selected >= 0) {
       actions.push_back({ConsoleAction::Kind::take, selected});

@@ -54,7 +54,7 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--record", o->record, "record the program to this MP4 file (default: OUT/show.mp4)");
   cmd->add_flag("--no-record", o->no_record, "no recording (the PNG frames only)");
   cmd->add_flag("--console", o->console,
-                "open the operator console (the studio's window: program, previews, seats; 1-9 preview, Space cut, A "
+                "open the operator console (the studio's window: program, previews, seats; 1-9, 0 preview, Space cut, A "
                 "director on/off, R recording on/off, arrows fly the free camera; needs a display)");
   cmd->add_option("--record-fps", o->record_fps, "the recording's frames a second (at most --headset-rate)")
       ->check(CLI::Range(1, 120))

@@ -199,7 +199,7 @@ void add_studio_command(CLI::App& app) {
       ->check(cli::finite_in(0.001, 3600.0))
       ->capture_default_str();
   cmd->add_flag("--console", args->console,
-                "the operator console: a window with the program, every camera's preview and the seats' meters (keys 1-9 "
+                "the operator console: a window with the program, every camera's preview and the seats' meters (keys 1-9, 0 "
                 "preview, Space cut, A director on/off, R recording on/off, arrows fly the free camera; needs a display)");
   cmd->add_option("--program-window", args->program_window,
                   "a clean window of the program alone, WIDTHxHEIGHT (e.g. 1920x1080), for a streaming tool's window capture "
