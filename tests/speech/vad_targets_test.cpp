@@ -125,3 +125,23 @@ TEST(VadTargets, FricativeOnsetsUnderPinkAndBrownNoise) {
     }
   }
 }
+
+// Three seats, a mic each (each mic hears both others 12 dB down): the gate learns every pair.
+TEST(VadTargets, ThreeSeatsThreeMics) {
+  ConversationAudioParams p;
+  p.shape.seats = 3;
+  p.shape.length_s = 120.0;
+  p.shape.seed = 5;
+  const ConversationAudio audio = make_conversation_audio(p);
+  const auto scores = score(audio.labels, detect(audio.mix).activity, audio.mix.length_s());
+  ASSERT_EQ(scores.size(), 3u);
+  for (std::size_t k = 0; k < scores.size(); ++k) {
+    const SeatScore& s = scores[k];
+    std::printf("three seats                  mesen        seat%zu  F1 %.3f  xtalk FA %.2f%%  onset %.0f/%.0f ms\n", k, s.f1,
+                100 * s.crosstalk_false_alarm, s.onset_median_ms, s.onset_p95_ms);
+    EXPECT_GE(s.f1, 0.95) << "seat " << k;
+    EXPECT_LE(s.crosstalk_false_alarm, 0.005) << "seat " << k;
+    EXPECT_LE(s.onset_p95_ms, 80.0) << "seat " << k;
+  }
+}
+
