@@ -308,6 +308,8 @@ mesen_cli_test(studio_bad_program_camera EXIT2 ${MESEN} studio --seconds 1 --pro
                MATCH "--program-camera 'crane': no such camera \\(the show has: auto, wide, twoshot, audience, closeup-a, ots-a, closeup-b, ots-b, free\\)")
 mesen_cli_test(studio_record_unwritable EXIT2 ${MESEN} studio --seconds 1 --record /nonexistent/show.mp4
                MATCH "--record: /nonexistent/show.mp4: cannot write the file")
+mesen_cli_test(demo_seats_against_the_show_file EXIT2 ${MESEN} demo --seats 2 --show-file ${CMAKE_CURRENT_SOURCE_DIR}/../data/three_seats.toml
+               MATCH "--seats 2: the show file '.*three_seats.toml' has 3 seats")
 mesen_cli_test(demo_record_fps_past_the_headsets EXIT2 ${MESEN} demo --record-fps 60
                MATCH "--record-fps 60: more frames a second than --headset-rate 30")
 # The console without a display: refused by name, before the show starts.

@@ -1,4 +1,5 @@
 // `mesen demo`: the whole show on one machine, with no hardware (README's main job).
+#include <algorithm>
 #include <memory>
 
 #include <fmt/format.h>
@@ -68,7 +69,7 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10",
                       "mesen demo --seats 3 --seconds 10"});
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     if (!o->program_size.empty()) parse_picture_size(o->program_size, "--program-size");  // refused before any process starts
     if (!o->no_record && o->record_fps > o->headset_rate_hz + 1e-9)
       throw cli::UsageError(fmt::format("--record-fps {}: more frames a second than --headset-rate {:g}", o->record_fps,
@@ -76,7 +77,14 @@ void add_demo_command(CLI::App& app) {
     if (o->no_record && !o->record.empty()) throw cli::UsageError("--record and --no-record: one or the other");
     if (!o->quality.empty() && o->quality != "full" && o->quality != "fast")
       throw cli::UsageError("--quality '" + o->quality + "': expected full or fast");
-    if (!o->show_file.empty()) read_show_file(o->show_file);  // refused here, before any process starts
+    if (!o->show_file.empty()) {  // refused here, before any process starts; its seats are the show's
+      const ShowFile file = read_show_file(o->show_file);
+      if (cmd->count("--seats") && size_t(o->seats) != file.seats.size())
+        throw cli::UsageError(fmt::format("--seats {}: the show file '{}' has {} seats", o->seats, o->show_file.string(), file.seats.size()));
+      o->seats = int(file.seats.size());
+      o->show_has_audio = !file.conversation.empty() || file.mics ||
+                          std::all_of(file.seats.begin(), file.seats.end(), [](const ShowSeat& s) { return s.audio.has_value(); });
+    }
     if (!o->net_impair.empty()) {
       if (!o->real_time)
         throw cli::UsageError("--net-impair: with --real-time only (on the virtual clock every message goes reliably, in step)");

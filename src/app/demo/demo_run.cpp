@@ -95,7 +95,9 @@ void run_demo(const DemoOptions& o) {
   std::fflush(stdout);
   // The bundled conversation has two mics; a show of three gets one made for it.
   std::filesystem::path conversation;
-  if (o.seats != 2 && o.show_file.empty()) {
+  if (o.seats != 2 && !o.show_has_audio) {
+    fmt::print("demo: making a {}-mic conversation of {:g} s for the show (espeak-ng voices)\n", o.seats, o.seconds);
+    std::fflush(stdout);
     conversation = make_demo_conversation(o.seats, o.seconds, o.seed, out);
     fmt::print("demo: made a {}-mic conversation for the show: {}\n", o.seats, conversation.string());
     std::fflush(stdout);

@@ -33,6 +33,7 @@ struct DemoOptions {
   std::filesystem::path manifest;  // the simulated runtime's OpenXR manifest
   std::string net_impair;          // given to the studio and every participant (--real-time only)
   std::filesystem::path show_file; // the studio's (its presets, personalities, names, audio)
+  bool show_has_audio = false;     // the show file gives the audio (else, with 3 seats, one is made)
 };
 
 // Exit code: 0 when every process ended well; throws cli::UsageError for options that cannot work,
