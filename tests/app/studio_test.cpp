@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 
+#include "mesen/speech/audio_file.hpp"
 #include "participant_run.hpp"
 
 namespace mesen::app::test {
@@ -40,6 +41,25 @@ TEST(StudioShow, AParticipantJoinsTheStudioAndTheirTrackingArrives) {
       << studio.output;
   EXPECT_GT(std::stoi(m[1]), 0);
   EXPECT_GT(std::stoi(m[2]), 10);  // about one a frame once joined
+}
+
+// A show of three seats and a participant made for two: it joins, and says its seats and the
+// show's differ (and how to see them all).
+TEST(StudioShow, AParticipantForTwoSeatsInAShowOfThreeSaysSo) {
+  const std::filesystem::path dir = fresh_dir("studio_three");
+  speech::AudioClip silence;
+  silence.channels = 3;
+  silence.samples.assign(3 * 48000, 0.0f);
+  speech::write_audio_file((dir / "three.wav").string(), silence, speech::AudioFormat::Wav16);
+  Studio studio({"--seats", "3", "--conversation", (dir / "three.wav").string()});
+  ASSERT_GT(studio.port, 0) << studio.output;
+  const ParticipantRun run = run_mesen(
+      {"participant", "--studio", "127.0.0.1:" + std::to_string(studio.port), "--performer", "alice"}, headset("studio_two_of_three"));
+  studio.stop();
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("studio: the show has 3 seats and this participant 2 (give --seats 3"), std::string::npos)
+      << run.output;
+  EXPECT_NE(studio.output.find("show 'mesen' with 3 seats"), std::string::npos) << studio.output;
 }
 
 TEST(StudioShow, OnlyTheRightSecretJoins) {

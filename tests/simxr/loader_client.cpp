@@ -1,6 +1,8 @@
 // The loader client's handles and loops (see loader_client.hpp).
 #include "loader_client.hpp"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -11,9 +13,22 @@
 // stacks pass through the loader, which every runtime call's stack does: the runtime's own
 // objects are not leak-checked here (its registry owns them; xrDestroyInstance frees the rest).
 // The core validation layer (a test enables it by name) is the loader's too, and not ours to check.
+//
+// Mesa's lavapipe (bookworm's 22.3.6-1+deb12u2) leaks 128 bytes of its own at instance teardown.
+// The Vulkan loader unloads the driver before LeakSanitizer looks, so the leak's stack lies in
+// "<unknown module>", which no suppression can name; the driver is kept loaded (RTLD_NODELETE,
+// below) so its frames keep their module's name, and it is suppressed by that name. Our own
+// Vulkan objects are still checked: their stacks do not pass through the driver.
 extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libopenxr_loader.so\nleak:libXrApiLayer_core_validation.so\n";
+  return "leak:libopenxr_loader.so\nleak:libXrApiLayer_core_validation.so\nleak:libvulkan_lvp.so\n";
 }
+
+namespace {
+[[maybe_unused]] const bool kLavapipeStaysLoaded = [] {
+  dlopen("libvulkan_lvp.so", RTLD_NOW | RTLD_NODELETE);  // absent (another driver): nothing to keep
+  return true;
+}();
+}  // namespace
 
 namespace mesen::simxr::test {
 
