@@ -30,6 +30,11 @@ std::string quoted_names(const std::vector<const InputDeviceInfo*>& devices) {
 
 }  // namespace
 
+CaptureDevice CaptureDevice::from_text(const std::string& text) {
+  const bool index = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  return index ? at_index(std::stoi(text)) : named(text);
+}
+
 std::string CaptureDevice::describe() const {
   return index >= 0 ? fmt::format("#{}", index) : fmt::format("'{}'", name);
 }

@@ -101,8 +101,7 @@ void run(const Args& a) {
   else if (a.xr_vulkan == "enable1") o.xr_vulkan = xr::VulkanExtension::enable1;
   else if (!a.xr_vulkan.empty()) throw cli::UsageError("--xr-vulkan '" + a.xr_vulkan + "': expected enable2 or enable1");
   if (!a.mic.empty()) {
-    const bool index = a.mic.find_first_not_of("0123456789") == std::string::npos;
-    o.mic = index ? speech::CaptureDevice::at_index(std::stoi(a.mic)) : speech::CaptureDevice::named(a.mic);
+    o.mic = speech::CaptureDevice::from_text(a.mic);
     o.mic_channel = a.mic_channel;
   } else if (a.mic_channel != 0) {
     throw cli::UsageError("--mic-channel cannot take effect without --mic");

@@ -105,8 +105,7 @@ void run(const Args& a, const CLI::App& cmd) {
   if (o.mics && a.virtual_clock) throw cli::UsageError("the show file's audio interface runs on the real clock, not with --virtual-clock");
   if (!a.mics.empty()) {
     if (a.virtual_clock) throw cli::UsageError("--mics: live mics run on the real clock, not with --virtual-clock");
-    const bool index = a.mics.find_first_not_of("0123456789") == std::string::npos;
-    o.mics = index ? speech::CaptureDevice::at_index(std::stoi(a.mics)) : speech::CaptureDevice::named(a.mics);
+    o.mics = speech::CaptureDevice::from_text(a.mics);
   }
   run_studio(o);
 }

@@ -48,6 +48,34 @@ struct Reader {
       fail(n->source(), fmt::format("'{}' must be a number from {:g} to {:g}", key, low, high));
     return v;
   }
+  // An audio table: the show's [audio] (a file optional: else the bundled one; channel k is seat k)
+  // or a seat's own (its file needed, and a channel). File paths made whole by `relative`.
+  template <typename Relative>
+  SeatAudio audio(const toml::table& t, bool seat, const Relative& relative) const {
+    if (seat) only(t, {"source", "file", "device", "channel"}, "a seat's audio");
+    else only(t, {"source", "file", "device"}, "[audio]");
+    SeatAudio out;
+    const std::string source = text(t, "source").value_or("file");
+    const auto file = text(t, "file");
+    const auto device = text(t, "device");
+    if (source == "file") {
+      if (seat && !file) fail(t.source(), "source = \"file\" needs file = \"…\"");
+      if (device) fail(t.get("device")->source(), "'device' is for source = \"interface\"");
+      if (file) out.file = relative(*file);
+    } else if (source == "interface") {
+      if (file) fail(t.get("file")->source(), "'file' is for source = \"file\"");
+      if (!device) fail(t.source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
+      out.source = SeatAudio::Source::interface;
+      out.device = speech::CaptureDevice::from_text(*device);
+    } else {
+      fail(t.get("source")->source(), fmt::format("source '{}': expected file or interface", source));
+    }
+    if (const auto channel = number(t, "channel", 0.0, 255.0)) {
+      if (*channel != std::floor(*channel)) fail(t.get("channel")->source(), "'channel' must be a whole number");
+      out.channel = int(*channel);
+    }
+    return out;
+  }
   std::optional<bool> flag(const toml::table& t, std::string_view key) const {
     const toml::node* n = t.get(key);
     if (n == nullptr) return std::nullopt;
@@ -99,21 +127,9 @@ ShowFile read_show_file(const std::filesystem::path& path) {
   if (const toml::node* audio_node = root.get("audio")) {
     const toml::table* audio = audio_node->as_table();
     if (audio == nullptr) r.fail(audio_node->source(), "'audio' must be a table ([audio])");
-    r.only(*audio, {"source", "file", "device"}, "[audio]");
-    const std::string source = r.text(*audio, "source").value_or("file");
-    const auto file = r.text(*audio, "file");
-    const auto device = r.text(*audio, "device");
-    if (source == "file") {
-      if (device) r.fail(audio->get("device")->source(), "'device' is for source = \"interface\"");
-      if (file) show.conversation = relative(*file);
-    } else if (source == "interface") {
-      if (file) r.fail(audio->get("file")->source(), "'file' is for source = \"file\"");
-      if (!device) r.fail(audio->source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
-      const bool index = device->find_first_not_of("0123456789") == std::string::npos && !device->empty();
-      show.mics = index ? speech::CaptureDevice::at_index(std::stoi(*device)) : speech::CaptureDevice::named(*device);
-    } else {
-      r.fail(audio->get("source")->source(), fmt::format("source '{}': expected file or interface", source));
-    }
+    const SeatAudio all = r.audio(*audio, false, relative);
+    if (all.source == SeatAudio::Source::file && !all.file.empty()) show.conversation = all.file;
+    if (all.source == SeatAudio::Source::interface) show.mics = all.device;
   }
   if (const toml::node* seats_node = root.get("seats")) {
     const toml::array* seats = seats_node->as_array();
@@ -135,29 +151,7 @@ ShowFile read_show_file(const std::filesystem::path& path) {
       if (const toml::node* audio_node = t.get("audio")) {
         const toml::table* audio = audio_node->as_table();
         if (audio == nullptr) r.fail(audio_node->source(), "a seat's 'audio' must be a table: { source = \"file\", file = \"…\" }");
-        r.only(*audio, {"source", "file", "device", "channel"}, "a seat's audio");
-        SeatAudio own;
-        const std::string source = r.text(*audio, "source").value_or("file");
-        const auto file = r.text(*audio, "file");
-        const auto device = r.text(*audio, "device");
-        if (source == "file") {
-          if (!file) r.fail(audio->source(), "source = \"file\" needs file = \"…\"");
-          if (device) r.fail(audio->get("device")->source(), "'device' is for source = \"interface\"");
-          own.file = relative(*file);
-        } else if (source == "interface") {
-          if (!device) r.fail(audio->source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
-          if (file) r.fail(audio->get("file")->source(), "'file' is for source = \"file\"");
-          own.source = SeatAudio::Source::interface;
-          const bool index = device->find_first_not_of("0123456789") == std::string::npos && !device->empty();
-          own.device = index ? speech::CaptureDevice::at_index(std::stoi(*device)) : speech::CaptureDevice::named(*device);
-        } else {
-          r.fail(audio->get("source")->source(), fmt::format("source '{}': expected file or interface", source));
-        }
-        if (const auto channel = r.number(*audio, "channel", 0.0, 255.0)) {
-          if (*channel != std::floor(*channel)) r.fail(audio->get("channel")->source(), "'channel' must be a whole number");
-          own.channel = int(*channel);
-        }
-        show.seats[k].audio = own;
+        show.seats[k].audio = r.audio(*audio, true, relative);
       }
       ShowSeat& seat = show.seats[k];
       seat.name = r.text(t, "name").value_or(seat.name);

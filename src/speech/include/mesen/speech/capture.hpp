@@ -40,6 +40,8 @@ struct CaptureDevice {
 
   static CaptureDevice named(std::string name, int rate_hz = 0) { return {std::move(name), -1, rate_hz}; }
   static CaptureDevice at_index(int index, int rate_hz = 0) { return {{}, index, rate_hz}; }
+  // As a user writes it (`--mics`, a show file's device): all digits is an index, else a name.
+  static CaptureDevice from_text(const std::string& text);
   std::string describe() const;  // "'USB Mic'" or "#3"
   bool operator==(const CaptureDevice&) const = default;
 };
