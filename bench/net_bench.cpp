@@ -24,6 +24,15 @@ Tracking tracking() {
   return t;
 }
 
+// With the performer's mic: the one frame most messages carry at 90 Hz.
+Tracking tracking_with_mic() {
+  Tracking t = tracking();
+  t.mic_frames = 1;
+  t.first_mic_frame = t.time_ticks / 100;
+  t.mic[0] = {2e-3, 1e-4, {0.8f, 0.0f, 0.2f, 0.0f, 0.0f}};
+  return t;
+}
+
 SeatState seat_state() {
   SeatState s;
   s.seat = 1;
@@ -75,6 +84,8 @@ void BM_Decode(benchmark::State& state, Make make) {
 
 BENCHMARK_CAPTURE(BM_Encode, tracking, tracking);
 BENCHMARK_CAPTURE(BM_Decode, tracking, tracking);
+BENCHMARK_CAPTURE(BM_Encode, tracking_with_mic, tracking_with_mic);
+BENCHMARK_CAPTURE(BM_Decode, tracking_with_mic, tracking_with_mic);
 BENCHMARK_CAPTURE(BM_Encode, seat_state, seat_state);
 BENCHMARK_CAPTURE(BM_Decode, seat_state, seat_state);
 

@@ -44,6 +44,7 @@ target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warni
 # made from the studio's state (the participant's others, the studio's program).
 add_library(mesen_showlive
   showlive/conversation_feed.cpp
+  showlive/own_mic.cpp
   showlive/remote_seat.cpp
   showlive/tracking_playout.cpp
 )

@@ -1,5 +1,7 @@
 #include "mesen/broadcast/cut_list.hpp"
 
+#include <charconv>
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -49,11 +51,12 @@ std::vector<std::string_view> words_of(std::string_view line) {
 }  // namespace
 
 std::string cuts_csv(const std::vector<Cut>& cuts) {
-  std::string text = "t_s,camera,reason\n";
-  char time[32];
+  std::string text = "t_s,camera,reason,dissolve_s\n";
+  char time[32], dissolve[32];
   for (const Cut& cut : cuts) {
     std::snprintf(time, sizeof time, "%.3f", cut.time_s);
-    text += std::string(time) + "," + shot_name(cut.shot) + "," + cut.reason + "\n";
+    std::snprintf(dissolve, sizeof dissolve, "%.3f", cut.dissolve_s);
+    text += std::string(time) + "," + shot_name(cut.shot) + "," + cut.reason + "," + dissolve + "\n";
   }
   return text;
 }
@@ -69,10 +72,24 @@ std::string cuts_edl(const std::vector<Cut>& cuts, double end_s, int fps, std::s
     const long out = frames_of(i + 1 < cuts.size() ? cuts[i + 1].time_s : end_s, fps);
     if (out <= in) continue;  // a cut the next one replaced within the same frame
     const std::string tc_in = timecode_of_frames(in, fps), tc_out = timecode_of_frames(out, fps);
-    std::snprintf(line, sizeof line, "%03d  %-8s V     C        %s %s %s %s\n", ++event, reel_of(cuts[i].shot).c_str(),
-                  tc_in.c_str(), tc_out.c_str(), tc_in.c_str(), tc_out.c_str());
-    text += line;
-    text += "* FROM CLIP NAME: " + shot_name(cuts[i].shot) + "\n";
+    const long dissolve_frames = i > 0 ? std::min(frames_of(cuts[i].dissolve_s, fps), 999L) : 0;
+    if (dissolve_frames > 0) {
+      // CMX 3600's dissolve: the outgoing shot for no time at the transition's start, then the
+      // incoming one with the transition (D) and its length in frames, under one event number.
+      std::snprintf(line, sizeof line, "%03d  %-8s V     C        %s %s %s %s\n", ++event, reel_of(cuts[i - 1].shot).c_str(),
+                    tc_in.c_str(), tc_in.c_str(), tc_in.c_str(), tc_in.c_str());
+      text += line;
+      std::snprintf(line, sizeof line, "%03d  %-8s V     D    %03ld %s %s %s %s\n", event, reel_of(cuts[i].shot).c_str(),
+                    dissolve_frames, tc_in.c_str(), tc_out.c_str(), tc_in.c_str(), tc_out.c_str());
+      text += line;
+      text += "* FROM CLIP NAME: " + shot_name(cuts[i - 1].shot) + "\n";
+      text += "* TO CLIP NAME: " + shot_name(cuts[i].shot) + "\n";
+    } else {
+      std::snprintf(line, sizeof line, "%03d  %-8s V     C        %s %s %s %s\n", ++event, reel_of(cuts[i].shot).c_str(),
+                    tc_in.c_str(), tc_out.c_str(), tc_in.c_str(), tc_out.c_str());
+      text += line;
+      text += "* FROM CLIP NAME: " + shot_name(cuts[i].shot) + "\n";
+    }
     text += "* COMMENT: " + cuts[i].reason + "\n\n";
   }
   return text;
@@ -81,7 +98,7 @@ std::string cuts_edl(const std::vector<Cut>& cuts, double end_s, int fps, std::s
 std::vector<Cut> parse_cuts_edl(std::string_view text, int fps, int seats) {
   std::vector<Cut> cuts;
   int line_number = 0;
-  bool in_event = false, named = false;
+  bool in_event = false, named = false, dissolve = false;
   while (!text.empty()) {
     const size_t end = text.find('\n');
     std::string_view line = text.substr(0, end);
@@ -92,9 +109,11 @@ std::vector<Cut> parse_cuts_edl(std::string_view text, int fps, int seats) {
       throw std::runtime_error("EDL line " + std::to_string(line_number) + ": " + what);
     };
     if (line.empty() || line.starts_with("TITLE:") || line.starts_with("FCM:")) continue;
-    if (line.starts_with("* FROM CLIP NAME:")) {
+    const bool to_clip = line.starts_with("* TO CLIP NAME:");
+    if (line.starts_with("* FROM CLIP NAME:") || to_clip) {
       if (!in_event) fail("a clip name before any event");
-      std::string_view name = line.substr(17);
+      if (dissolve != to_clip) continue;  // a dissolve's FROM names the outgoing shot, its TO the cut's
+      std::string_view name = line.substr(to_clip ? 15 : 17);
       while (name.starts_with(' ')) name.remove_prefix(1);
       const std::optional<Shot> shot = parse_shot(name, seats);
       if (!shot) fail("'" + std::string(name) + "' is not a camera of this show");
@@ -112,12 +131,20 @@ std::vector<Cut> parse_cuts_edl(std::string_view text, int fps, int seats) {
     if (line.starts_with('*')) continue;
     const std::vector<std::string_view> words = words_of(line);
     if (in_event && !named) fail("the event before this one has no clip name");
-    if (words.size() != 8 || words[2] != "V" || words[3] != "C") fail("not a video cut event: '" + std::string(line) + "'");
-    const long record_in = parse_timecode(words[6], fps);
-    if (record_in < 0 || parse_timecode(words[7], fps) < 0) fail("a timecode is not HH:MM:SS:FF at " + std::to_string(fps) + " fps");
-    cuts.push_back(Cut{double(record_in) / fps, Shot{}, ""});
+    const bool is_dissolve = words.size() == 9 && words[2] == "V" && words[3] == "D";
+    if (!is_dissolve && (words.size() != 8 || words[2] != "V" || words[3] != "C"))
+      fail("not a video cut or dissolve event: '" + std::string(line) + "'");
+    const size_t tc = is_dissolve ? 7 : 6;
+    const long record_in = parse_timecode(words[tc], fps), record_out = parse_timecode(words[tc + 1], fps);
+    if (record_in < 0 || record_out < 0) fail("a timecode is not HH:MM:SS:FF at " + std::to_string(fps) + " fps");
+    if (!is_dissolve && record_out == record_in) continue;  // a dissolve's outgoing half: its D line follows
+    long frames = 0;
+    if (is_dissolve && (std::from_chars(words[4].data(), words[4].data() + words[4].size(), frames).ec != std::errc() || frames <= 0))
+      fail("a dissolve's length is not a number of frames: '" + std::string(words[4]) + "'");
+    cuts.push_back(Cut{double(record_in) / fps, Shot{}, "", double(frames) / fps});
     in_event = true;
     named = false;
+    dissolve = is_dissolve;
   }
   if (in_event && !named)
     throw std::runtime_error("EDL: the last event has no clip name");

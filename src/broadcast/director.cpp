@@ -19,6 +19,7 @@ void check_rules(const DirectorRules& r) {
        "reaction_after_s must lie between min_shot_s and max_shot_s");
   need(r.reaction_chance >= 0.0 && r.reaction_chance <= 1.0, "reaction_chance must lie in 0 … 1");
   need(r.wide_every_s > 0.0, "wide_every_s must be above 0");
+  need(r.dissolve_s >= 0.0 && r.dissolve_s <= r.min_shot_s, "dissolve_s must lie between 0 and min_shot_s");
 }
 
 Director::Director(int seats, DirectorRules rules, Shot first)
@@ -111,9 +112,10 @@ std::optional<Cut> Director::next(double t_s) const {
   return Cut{t_s, d->shot, d->reason};
 }
 
-void Director::cut(double t_s, const Shot& shot, const char* reason) {
+void Director::cut(double t_s, const Shot& shot, const char* reason, double dissolve_s) {
   if (program_.is_group()) last_group_s_ = t_s;
-  if (shot != program_ || cuts_.empty()) cuts_.push_back(Cut{t_s, shot, reason});
+  // The first shot is there from the start: nothing to dissolve from.
+  if (shot != program_ || cuts_.empty()) cuts_.push_back(Cut{t_s, shot, reason, cuts_.empty() ? 0.0 : dissolve_s});
   const bool to_reaction = std::string_view(reason) == "reaction";
   if (!shot.is_group() && !to_reaction && !program_.of_seat(shot.seat)) ++turns_;
   program_ = shot;
@@ -122,9 +124,9 @@ void Director::cut(double t_s, const Shot& shot, const char* reason) {
   reaction_drawn_ = reaction_wanted_ = false;
 }
 
-void Director::take(double t_s, Shot shot) {
+void Director::take(double t_s, Shot shot, double dissolve_s) {
   automatic_ = false;
-  cut(t_s, shot, "operator");
+  cut(t_s, shot, "operator", dissolve_s);
 }
 
 const Shot& Director::update(double t_s, std::span<const bool> speaking) {
@@ -136,7 +138,7 @@ const Shot& Director::update(double t_s, std::span<const bool> speaking) {
   if (!started_) {
     started_ = true;
     last_group_s_ = last_voice_s_ = t_s;
-    cut(t_s, program_, "start");
+    cut(t_s, program_, "start", 0.0);
     return program_;
   }
   if (program_.is_group()) last_group_s_ = t_s;
@@ -151,7 +153,7 @@ const Shot& Director::update(double t_s, std::span<const bool> speaking) {
     reaction_seat_ = listener >= floor ? listener + 1 : listener;
   }
   if (shot_age_s(t_s) < rules_.min_shot_s) return program_;
-  if (const std::optional<Decision> d = decide(t_s); d && d->shot != program_) cut(t_s, d->shot, d->reason);
+  if (const std::optional<Decision> d = decide(t_s); d && d->shot != program_) cut(t_s, d->shot, d->reason, rules_.dissolve_s);
   return program_;
 }
 

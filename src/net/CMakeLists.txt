@@ -1,8 +1,8 @@
 # mesen_net: the session protocol between the studio and the participants (DESIGN.md net/). So far
 # the messages, their wire codec (no I/O: unit-testable and fuzzable) and the join handshake's
 # cryptography (libsodium: HMAC-SHA-256 proofs, keyed BLAKE2b MACs), the two ends' state machines
-# and the UDP transport under them (ENet). Links mesen_gaze for its
-# plain types (poses, speech states) only.
+# and the UDP transport under them (ENet). Links mesen_gaze and mesen_speech for their
+# plain types (poses, speech states, mic frames) only.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 pkg_check_modules(ENET REQUIRED IMPORTED_TARGET libenet)
 
@@ -17,4 +17,4 @@ add_library(mesen_net
   impairment.cpp
 )
 target_include_directories(mesen_net PUBLIC include)
-target_link_libraries(mesen_net PUBLIC mesen_gaze mesen_random glm::glm PRIVATE PkgConfig::SODIUM PkgConfig::ENET fmt::fmt mesen_warnings)
+target_link_libraries(mesen_net PUBLIC mesen_gaze mesen_speech mesen_random glm::glm PRIVATE PkgConfig::SODIUM PkgConfig::ENET fmt::fmt mesen_warnings)

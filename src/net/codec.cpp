@@ -1,6 +1,7 @@
 // The wire layout of every message, and its checks. Sizes (payload, without header and MAC):
 // Tracking 49 bytes, SeatState 54: with the 3-byte header and the 8-byte MAC, 60 and 65 bytes,
-// 43.2 and 46.8 kbit/s at 90 Hz (issue 13's budget: 48 kbit/s each way per seat).
+// 43.2 and 46.8 kbit/s at 90 Hz (issue 13's budget: 48 kbit/s each way per seat). A performer's
+// mic adds 2 bytes and 3 a frame to Tracking: 100 frames a second in 90 messages, about 3.8 kbit/s.
 #include "mesen/net/codec.hpp"
 
 #include <sodium.h>
@@ -15,7 +16,8 @@ namespace mesen::net {
 namespace {
 
 // Valid-bits of Tracking and SeatState.
-constexpr uint8_t kHead = 1, kChest = 2, kLeft = 4, kRight = 8, kGaze = 16;
+constexpr uint8_t kHead = 1, kChest = 2, kLeft = 4, kRight = 8, kGaze = 16, kMic = 32;
+constexpr size_t kTrackingFixedBytes = 4 + 1 + 10 + 4 + 10 + 10 + 1 + 4 + 1 + 4;
 
 bool printable(std::string_view s) {
   for (const char c : s)
@@ -61,7 +63,7 @@ size_t fixed_payload(MessageType t) {
     case MessageType::proof: return 32;
     case MessageType::welcome: return 2;
     case MessageType::refused: return 1;
-    case MessageType::tracking: return 4 + 1 + 10 + 4 + 10 + 10 + 1 + 4 + 1 + 4;
+    case MessageType::tracking: return 0;  // kTrackingFixedBytes, then 1 + 3 bytes a mic frame
     case MessageType::seat_state: return 4 + 1 + 1 + 4 + 4 + 10 + 10 + 1 + 4 + 8 + 1 + 5 + 1;
     case MessageType::clock_ping: return 4 + 8;
     case MessageType::clock_pong: return 4 + 8 + 8 + 8;
@@ -86,8 +88,9 @@ void write_payload(Writer& w, const Welcome& m) {
 void write_payload(Writer& w, const Refused& m) { w.u8(uint8_t(m.reason)); }
 void write_payload(Writer& w, const Tracking& m) {
   w.u32(m.time_ticks);
+  const uint8_t mics = std::min<uint8_t>(m.mic_frames, kMaxMicFrames);
   w.u8(uint8_t((m.head ? kHead : 0) | (m.chest ? kChest : 0) | (m.left_grip ? kLeft : 0) | (m.right_grip ? kRight : 0) |
-               (m.gaze_yaw_pitch_deg ? kGaze : 0)));
+               (m.gaze_yaw_pitch_deg ? kGaze : 0) | (mics > 0 ? kMic : 0)));
   write_pose(w, m.head);
   write_rotation(w, m.chest);
   write_pose(w, m.left_grip);
@@ -101,6 +104,16 @@ void write_payload(Writer& w, const Tracking& m) {
   const glm::dvec2 g = m.gaze_yaw_pitch_deg.value_or(glm::dvec2(0.0));
   w.i16(to_centideg(g.x));
   w.i16(to_centideg(g.y));
+  if (mics == 0) return;
+  w.u8(mics);
+  // The first frame as an offset from the tracking time's frame: one byte, not four.
+  const int64_t offset = int64_t(m.first_mic_frame) - int64_t(m.time_ticks / 100);
+  w.i8(int8_t(std::clamp<int64_t>(offset, -127, 127)));
+  for (size_t f = 0; f < mics; ++f) {
+    w.u8(to_power_code(m.mic[f].power));
+    w.u8(to_power_code(m.mic[f].high_power));
+    w.u8(to_vowel_code(m.mic[f].vowel));
+  }
 }
 void write_payload(Writer& w, const SeatState& m) {
   w.u32(m.time_ticks);
@@ -180,7 +193,7 @@ DecodeError read_payload(Reader& r, MessageType type, Message& out) {
       Tracking m;
       m.time_ticks = r.u32();
       const uint8_t valid = r.u8();
-      if ((valid & ~uint8_t(kHead | kChest | kLeft | kRight | kGaze)) != 0) return DecodeError::out_of_range;
+      if ((valid & ~uint8_t(kHead | kChest | kLeft | kRight | kGaze | kMic)) != 0) return DecodeError::out_of_range;
       m.head = read_pose(r, valid & kHead, bad);
       m.chest = read_rotation(r, valid & kChest, bad);
       m.left_grip = read_pose(r, valid & kLeft, bad);
@@ -193,6 +206,21 @@ DecodeError read_payload(Reader& r, MessageType type, Message& out) {
       m.buttons = r.u8();
       const glm::dvec2 g{from_centideg(r.i16()), from_centideg(r.i16())};
       if (valid & kGaze) m.gaze_yaw_pitch_deg = g;
+      if (valid & kMic) {
+        m.mic_frames = r.u8();
+        if (m.mic_frames == 0 || m.mic_frames > kMaxMicFrames) return DecodeError::out_of_range;
+        const int64_t first = int64_t(m.time_ticks / 100) + r.i8();
+        if (first < 0) bad = true;
+        m.first_mic_frame = uint32_t(std::max<int64_t>(first, 0));
+        for (size_t f = 0; f < m.mic_frames; ++f) {
+          m.mic[f].power = from_power_code(r.u8());
+          m.mic[f].high_power = from_power_code(r.u8());
+          const std::optional<speech::VowelShares> vowel = from_vowel_code(r.u8());
+          if (!vowel) bad = true;
+          m.mic[f].vowel = vowel.value_or(speech::VowelShares{});
+        }
+      }
+      if (r.failed()) return DecodeError::bad_size;
       if (bad || (m.buttons & 0xf0) != 0 || !angle_ok(g.x, 180.0) || !angle_ok(g.y, 90.0)) return DecodeError::out_of_range;
       out = m;
       break;

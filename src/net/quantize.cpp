@@ -74,4 +74,46 @@ uint8_t to_unit8(double weight) {
 
 double from_unit8(uint8_t v) { return double(v) / 255.0; }
 
+uint8_t to_power_code(double mean_square) {
+  if (!(mean_square > 0.0)) return 0;  // NaN too
+  const double db = 10.0 * std::log10(mean_square);
+  return uint8_t(std::clamp(std::lround(db * 2.0) + 255L, 0L, 255L));
+}
+
+double from_power_code(uint8_t code) { return code == 0 ? 0.0 : std::pow(10.0, (double(code) - 255.0) * 0.5 / 10.0); }
+
+namespace {
+constexpr int kVowelSteps = 12;
+constexpr int kVowelPairs = speech::kVisemeCount * (speech::kVisemeCount - 1);
+}  // namespace
+
+uint8_t to_vowel_code(const speech::VowelShares& vowel) {
+  int first = 0;
+  for (int v = 1; v < speech::kVisemeCount; ++v)
+    if (vowel[size_t(v)] > vowel[size_t(first)]) first = v;
+  int second = first == 0 ? 1 : 0;
+  for (int v = 0; v < speech::kVisemeCount; ++v)
+    if (v != first && vowel[size_t(v)] > vowel[size_t(second)]) second = v;
+  const double a = vowel[size_t(first)], b = vowel[size_t(second)];
+  if (!(a > 0.0) || !std::isfinite(a + b)) return kNoVowel;
+  const double share = a / (a + b);  // ½…1
+  const int step = int(std::lround(std::clamp((share - 0.5) * 2.0, 0.0, 1.0) * (kVowelSteps - 1)));
+  const int pair = first * (speech::kVisemeCount - 1) + (second < first ? second : second - 1);
+  return uint8_t(pair * kVowelSteps + step);
+}
+
+std::optional<speech::VowelShares> from_vowel_code(uint8_t code) {
+  speech::VowelShares vowel{};
+  if (code == kNoVowel) return vowel;
+  if (code >= kVowelPairs * kVowelSteps) return std::nullopt;
+  const int pair = code / kVowelSteps, step = code % kVowelSteps;
+  const int first = pair / (speech::kVisemeCount - 1);
+  int second = pair % (speech::kVisemeCount - 1);
+  if (second >= first) ++second;
+  const float share = 0.5f + 0.5f * float(step) / float(kVowelSteps - 1);
+  vowel[size_t(first)] = share;
+  vowel[size_t(second)] = 1.0f - share;
+  return vowel;
+}
+
 }  // namespace mesen::net

@@ -194,9 +194,9 @@ void ParticipantSession::receive(std::span<const uint8_t> packet, int64_t now_lo
     seat_count_ = w->seat_count;
   } else if (const SeatState* s = std::get_if<SeatState>(&m)) {
     if (state_ == State::joined && s->seat < seat_count_) states_[s->seat] = *s;
-  } else if (const ShowConfig* c = std::get_if<ShowConfig>(&m)) {
+  } else if (const ShowConfig* config = std::get_if<ShowConfig>(&m)) {
     if (state_ != State::joined) return;
-    show_config_ = *c;
+    show_config_ = *config;
     ++show_configs_;
   } else if (const ClockPong* p = std::get_if<ClockPong>(&m)) {
     if (state_ == State::joined)

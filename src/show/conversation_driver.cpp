@@ -53,8 +53,11 @@ double ConversationDriver::hop_s() const { return double(detector_.hop_samples()
 
 double ConversationDriver::now_s() const { return double(hops_) * hop_s(); }
 
-void ConversationDriver::push(std::span<const std::span<const float>> hops) {
-  const std::span<const speech::VoiceFrame> frames = detector_.push(hops);
+void ConversationDriver::push(std::span<const std::span<const float>> hops) { advance(detector_.push(hops)); }
+
+void ConversationDriver::push_frames(std::span<const speech::MicFrame> mics) { advance(detector_.push_frames(mics)); }
+
+void ConversationDriver::advance(std::span<const speech::VoiceFrame> frames) {
   const int n = static_cast<int>(setup_.seats.size());
   for (int k = 0; k < n; ++k) voice_[static_cast<size_t>(k)] = frames[static_cast<size_t>(k)];
   const double t_s = now_s();

@@ -15,6 +15,7 @@ add_library(mesen_speech
   crosstalk_gate.cpp
   vad.cpp
   lip_sync.cpp
+  mic_analyser.cpp
   speaker_detector.cpp
   vad_evaluation.cpp
   baseline_vads.cpp

@@ -111,12 +111,12 @@ std::array<float, kVisemeCount> vowel_weights(const Formants& formants) {
   return w;
 }
 
-LipSync::LipSync(int sample_rate_hz)
+VowelListener::VowelListener(int sample_rate_hz)
     : decimation_(std::max(1, sample_rate_hz / kAnalysisRateHz)),
       analysis_rate_hz_(sample_rate_hz / std::max(1, sample_rate_hz / kAnalysisRateHz)),
       history_(static_cast<std::size_t>(analysis_rate_hz_ * 3 / 100), 0.0f) {}
 
-std::array<float, kVisemeCount> LipSync::push(std::span<const float> hop, bool speaking, double own_snr_db) {
+void VowelListener::push(std::span<const float> hop) {
   // Decimate by averaging (a boxcar low-pass: crude, but formants sit below 3.6 kHz). A hop of
   // any length is taken: one longer than the history keeps only its newest part.
   const std::size_t decimated = hop.size() / static_cast<std::size_t>(decimation_);
@@ -128,12 +128,21 @@ std::array<float, kVisemeCount> LipSync::push(std::span<const float> hop, bool s
     for (int d = 0; d < decimation_; ++d) sum += hop[(skipped + i) * static_cast<std::size_t>(decimation_) + static_cast<std::size_t>(d)];
     history_[history_.size() - fresh + i] = sum / static_cast<float>(decimation_);
   }
+}
 
+VowelShares VowelListener::vowel() const { return vowel_weights(estimate_formants(history_, analysis_rate_hz_)); }
+
+LipSync::LipSync(int sample_rate_hz) : listener_(sample_rate_hz) {}
+
+std::array<float, kVisemeCount> LipSync::push(std::span<const float> hop, bool speaking, double own_snr_db) {
+  listener_.push(hop);
+  // The vowel only while the seat speaks: the formants cost more than the rest of the frame.
+  return push_vowel(speaking ? listener_.vowel() : VowelShares{}, speaking, own_snr_db);
+}
+
+std::array<float, kVisemeCount> LipSync::push_vowel(const VowelShares& vowel, bool speaking, double own_snr_db) {
   const double openness = speaking ? std::clamp((own_snr_db - 5.0) / 25.0, 0.0, 1.0) : 0.0;
-  if (speaking) {
-    const auto vowel = vowel_weights(estimate_formants(history_, analysis_rate_hz_));
-    if (vowel[0] + vowel[1] + vowel[2] + vowel[3] + vowel[4] > 0.5f) last_vowel_ = vowel;
-  }
+  if (speaking && vowel[0] + vowel[1] + vowel[2] + vowel[3] + vowel[4] > 0.5f) last_vowel_ = vowel;
   // Fast attack (15 ms), slower release (50 ms): mouths open quickly and close softly.
   constexpr double kAttack = 0.487;   // 1 − e^(−10/15)
   constexpr double kRelease = 0.181;  // 1 − e^(−10/50)

@@ -18,6 +18,7 @@ SpeakerDetector::SpeakerDetector(int seats, int sample_rate_hz, DetectorConfig c
       power_now_(seats),
       floor_now_(seats),
       own_now_(seats),
+      heard_now_(seats, true),
       high_power_now_(seats),
       high_previous_power_(seats),
       high_floor_now_(seats),
@@ -41,11 +42,43 @@ std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<cons
       throw std::invalid_argument("SpeakerDetector::push: seat " + std::to_string(k) + "'s hop has " +
                                   std::to_string(hops[k].size()) + " samples, not the " + std::to_string(hop_samples()) +
                                   " of one 10 ms frame");
+  for (int k = 0; k < seats_; ++k) {
+    const bool heard = k < static_cast<int>(hops.size());
+    power_now_[k] = heard ? power_[k].push(hops[k]) : 0.0;
+    high_power_now_[k] = heard ? power_[k].high_band() : 0.0;
+  }
+  return decide([&](int k, const VoiceFrame& f) {
+    return k < static_cast<int>(hops.size()) ? lips_[k].push(hops[k], f.speaking, f.own_snr_db) : f.visemes;
+  });
+}
+
+std::span<const VoiceFrame> SpeakerDetector::push_frames(std::span<const MicFrame> frames) {
+  if (frames.size() != size_t(seats_))
+    throw std::invalid_argument("SpeakerDetector::push_frames: " + std::to_string(frames.size()) + " mic frames for " +
+                                std::to_string(seats_) + " seats");
+  for (int k = 0; k < seats_; ++k) {
+    heard_now_[k] = frames[size_t(k)].heard;
+    power_now_[k] = frames[size_t(k)].power;
+    high_power_now_[k] = frames[size_t(k)].high_power;
+  }
+  const std::span<const VoiceFrame> out =
+      decide([&](int k, const VoiceFrame& f) { return lips_[k].push_vowel(frames[size_t(k)].vowel, f.speaking, f.own_snr_db); });
+  std::fill(heard_now_.begin(), heard_now_.end(), true);
+  return out;
+}
+
+template <typename Lips>
+std::span<const VoiceFrame> SpeakerDetector::decide(Lips lips) {
   const double min_floor = db_to_power(config_.min_floor_dbfs);
   for (int k = 0; k < seats_; ++k) {
-    power_now_[k] = k < static_cast<int>(hops.size()) ? power_[k].push(hops[k]) : 0.0;
+    if (!heard_now_[k]) {  // held floors, and the seat at them: quiet, and the floors unmoved
+      floor_now_[k] = std::max(floor_now_[k], min_floor);
+      high_floor_now_[k] = std::max(high_floor_now_[k], min_floor);
+      power_now_[k] = floor_now_[k];
+      high_power_now_[k] = high_floor_now_[k];
+      continue;
+    }
     floor_now_[k] = std::max(floor_[k].push(power_now_[k]), min_floor);
-    high_power_now_[k] = k < static_cast<int>(hops.size()) ? power_[k].high_band() : 0.0;
     high_floor_now_[k] = std::max(high_floor_[k].push(high_power_now_[k]), min_floor);
   }
   if (config_.gate_enabled) {
@@ -82,8 +115,7 @@ std::span<const VoiceFrame> SpeakerDetector::push(std::span<const std::span<cons
     f.speaking = vad_[k].push(vad_snr_db, others_[k]);
     if (f.speaking && vad_snr_db >= config_.vad.off_snr_db) f.voiced_until_s = f.t_s + kFrameS;
     if (f.speaking && !was_speaking) onset_frame_[k] = frame_;
-    if (config_.lip_sync && k < static_cast<int>(hops.size()))
-      f.visemes = lips_[k].push(hops[k], f.speaking, f.own_snr_db);
+    if (config_.lip_sync) f.visemes = lips(k, f);
   }
   high_previous_power_ = high_power_now_;  // same size: no allocation
   ++frame_;

@@ -369,3 +369,8 @@ mesen_test(show_file_tests unit show_file_test.cpp)
 target_link_libraries(show_file_tests PRIVATE mesen_show_file)
 mesen_test(seat_audio_tests unit seat_audio_test.cpp)
 target_link_libraries(seat_audio_tests PRIVATE mesen_studio)
+
+# Seats whose mics are their participants' (label unit): frames through the codec into the feed.
+mesen_test(remote_mics_tests unit remote_mics_test.cpp)
+target_link_libraries(remote_mics_tests PRIVATE mesen_showlive mesen_avatar)
+target_compile_definitions(remote_mics_tests PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")

@@ -60,6 +60,15 @@ bool labelled(const std::vector<speech::Interval>& intervals, double t_s) {
   return false;
 }
 
+// The share of a seat's ticks whose speaking flag is what the bundled conversation's labels say
+// of its channel `channel`.
+double share_as_labelled(const std::vector<Tick>& ticks, int channel) {
+  static const speech::VoiceActivity labels = speech::read_rttm(std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.rttm");
+  int agree = 0;
+  for (const Tick& t : ticks) agree += t.speaking == labelled(labels.per_seat[size_t(channel)], t.t_s) ? 1 : 0;
+  return ticks.empty() ? 0.0 : double(agree) / double(ticks.size());
+}
+
 bool speaking_state(const std::string& state) { return state == "speech-start" || state.rfind("speaking", 0) == 0; }
 
 // Share of a view's pixels, per eye (left half, right half), of one avatar's clothes: the guest's
@@ -328,13 +337,28 @@ TEST(DemoEndToEnd, TheShowFilesOwnMicsAreHeard) {
   const ParticipantRun run = run_mesen(
       {"demo", "--seconds", "4", "--no-record", "--show-file", (out / "show.toml").string(), "--out", out.string()}, {});
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const speech::VoiceActivity labels = speech::read_rttm(std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.rttm");
   const auto ticks = read_states(out / "states.csv");
-  for (int k = 0; k < 2; ++k) {
-    int agree = 0;
-    for (const Tick& t : ticks[size_t(k)]) agree += t.speaking == labelled(labels.per_seat[size_t(1 - k)], t.t_s) ? 1 : 0;
-    EXPECT_GE(double(agree) / double(ticks[size_t(k)].size()), 0.85) << "seat " << char('a' + k) << " hears the other channel";
-  }
+  for (int k = 0; k < 2; ++k)
+    EXPECT_GE(share_as_labelled(ticks[size_t(k)], 1 - k), 0.85) << "seat " << char('a' + k) << " hears the other channel";
+}
+
+// Seat a's mic is its participant's (measured there, sent with the tracking), seat b's the
+// studio's channel of the conversation: the speech pipeline takes both in step, and each seat's
+// speaking follows its own labels.
+TEST(DemoEndToEnd, AParticipantsOwnMicIsTheSeats) {
+  const std::filesystem::path out = fresh_dir("demo_participant_mic");
+  std::ofstream(out / "show.toml") << "[[seats]]\naudio = { source = \"participant\" }\n[[seats]]\n";
+  const ParticipantRun run = run_mesen(
+      {"demo", "--seconds", "4", "--no-record", "--show-file", (out / "show.toml").string(), "--out", out.string()}, {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto ticks = read_states(out / "states.csv");
+  for (int k = 0; k < 2; ++k) EXPECT_GE(share_as_labelled(ticks[size_t(k)], k), 0.85) << "seat " << char('a' + k);
+  std::ifstream studio_log(out / "studio.log"), seat_log(out / "seat_a.log");
+  const std::string studio((std::istreambuf_iterator<char>(studio_log)), {}), seat((std::istreambuf_iterator<char>(seat_log)), {});
+  // 4 s is 400 frames; the last tick is at 3.97 s.
+  EXPECT_THAT(studio, testing::ContainsRegex("seat a's mic \\(its participant's\\): 39[0-9] frames received, 0 late, 0 filled in"));
+  EXPECT_THAT(studio, testing::Not(testing::HasSubstr("seat b's mic (its participant's)")));
+  EXPECT_THAT(seat, testing::ContainsRegex("the mic: 39[0-9] frames sent, 0 skipped"));
 }
 
 TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {

@@ -124,7 +124,9 @@ TEST(RemoteMotion, ASeatWhoseBodyIsGoneIsHeldThenEasedToItsSeat) {
     before_last = upper_arm(pose);
     waving.pose(t < 1.0 ? raised : lost, t, pose);
     if (k == int(1.0 * kRateHz) - 1) raised_arm = upper_arm(pose);
-    if (k == int(1.5 * kRateHz)) EXPECT_LT(angle_deg(upper_arm(pose), *raised_arm), 1.0) << "held at 1.5 s";
+    if (k == int(1.5 * kRateHz)) {
+      EXPECT_LT(angle_deg(upper_arm(pose), *raised_arm), 1.0) << "held at 1.5 s";
+    }
   }
   ASSERT_TRUE(raised_arm);
   // By 5 s the hand has come down to the lap (its fallback, reached by the arm's IK, so not the

@@ -79,8 +79,9 @@ beta = 0.5
   EXPECT_EQ(read_show_file(write_show("index.toml", "[audio]\nsource = \"interface\"\ndevice = \"3\"\n")).mics->index, 3);
 }
 
-// Three seats with a set and an avatar of the show's own, relative to the file; the seats left
-// without an avatar take the bundled one (empty here), and default names go on past Guest.
+// Four seats with a set and an avatar of the show's own, relative to the file; the seats left
+// without an avatar take the bundled one (empty here), and default names go on past Guest; the
+// fourth seat's mic is its participant's.
 TEST(ShowFile, ThreeSeatsWithASetAndAvatars) {
   const std::filesystem::path path = write_show("three.toml", R"(set = "sets/round.glb"
 [[seats]]
@@ -94,9 +95,14 @@ head = "blend"
 blend = 0.25
 audio = { source = "interface", device = "Scarlett", channel = 3 }
 [[seats]]
+[[seats]]
+avatar = "people/dee.vrm"
+audio = { source = "participant" }
 )");
   const ShowFile show = read_show_file(path);
-  ASSERT_EQ(show.seats.size(), 3u);
+  ASSERT_EQ(show.seats.size(), 4u);
+  ASSERT_TRUE(show.seats[3].audio.has_value());
+  EXPECT_EQ(show.seats[3].audio->source, SeatAudio::Source::participant);
   EXPECT_EQ(show.set, (path.parent_path() / "sets/round.glb").string());
   EXPECT_EQ(show.seats[0].avatar, (path.parent_path() / "people/ann.vrm").string());
   EXPECT_EQ(show.seats[0].name, "Host");
@@ -159,7 +165,11 @@ TEST(ShowFile, MistakesAreRefusedByLineAndColumn) {
   EXPECT_THAT(refusal("[[seats]]\naudio = { source = \"file\", file = \"a.wav\", channel = 1.5 }\n[[seats]]\n"),
               testing::EndsWith("bad.toml:2:54: 'channel' must be a whole number"));
   EXPECT_THAT(refusal("[[seats]]\naudio = { source = \"radio\" }\n[[seats]]\n"),
-              testing::EndsWith("bad.toml:2:20: source 'radio': expected file or interface"));
+              testing::EndsWith("bad.toml:2:20: source 'radio': expected file, participant or interface"));
+  EXPECT_THAT(refusal("[[seats]]\naudio = { source = \"participant\", channel = 1 }\n[[seats]]\n"),
+              testing::EndsWith("bad.toml:2:45: 'channel' is the participant's (--mic), not the show's"));
+  EXPECT_THAT(refusal("[audio]\nsource = \"participant\"\n"),
+              testing::EndsWith("bad.toml:2:10: source 'participant': expected file or interface"));
   EXPECT_THAT(refusal("[director]\nmax_shot_s = 2\n"),
               testing::EndsWith("bad.toml:1:1: director: max_shot_s must be longer than min_shot_s"));
   EXPECT_THAT(refusal("[director]\nreaction_chance = 2\n"),

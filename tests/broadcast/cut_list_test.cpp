@@ -12,6 +12,12 @@ const std::vector<Cut> kCuts = {
     {7.9, Shot{ShotKind::over_shoulder, 1}, "a new turn"},
     {3725.1, Shot{ShotKind::wide}, "a long exchange"},
 };
+// The same with the second change a dissolve of one second.
+const std::vector<Cut> kDissolved = {
+    {0.0, Shot{ShotKind::twoshot}, "start"},
+    {2.5, Shot{ShotKind::closeup, 0}, "a new turn", 1.0},
+    {7.9, Shot{ShotKind::over_shoulder, 1}, "a new turn"},
+};
 
 TEST(CutList, TimecodesCountFramesFromTheStart) {
   EXPECT_EQ(timecode(0.0, 30), "00:00:00:00");
@@ -22,8 +28,28 @@ TEST(CutList, TimecodesCountFramesFromTheStart) {
 
 TEST(CutList, TheCsvHasALinePerCut) {
   EXPECT_EQ(cuts_csv(kCuts),
-            "t_s,camera,reason\n0.000,twoshot,start\n2.500,closeup-a,a new turn\n7.900,ots-b,a new turn\n"
-            "3725.100,wide,a long exchange\n");
+            "t_s,camera,reason,dissolve_s\n0.000,twoshot,start,0.000\n2.500,closeup-a,a new turn,0.000\n"
+            "7.900,ots-b,a new turn,0.000\n3725.100,wide,a long exchange,0.000\n");
+  EXPECT_NE(cuts_csv(kDissolved).find("2.500,closeup-a,a new turn,1.000\n"), std::string::npos);
+}
+
+// A dissolve as CMX 3600 writes one: the outgoing shot for no time, then the incoming one with D
+// and the length in frames under the same event number; it reads back as the same dissolve.
+TEST(CutList, ADissolveIsAnEventOfTwoLinesAndReadsBack) {
+  const std::string edl = cuts_edl(kDissolved, 10.0, 30, "t");
+  EXPECT_NE(edl.find("002  TWOSHOT  V     C        00:00:02:15 00:00:02:15 00:00:02:15 00:00:02:15\n"
+                     "002  CLOSEUPA V     D    030 00:00:02:15 00:00:07:27 00:00:02:15 00:00:07:27\n"
+                     "* FROM CLIP NAME: twoshot\n* TO CLIP NAME: closeup-a\n"),
+            std::string::npos)
+      << edl;
+  const std::vector<Cut> back = parse_cuts_edl(edl, 30, 2);
+  ASSERT_EQ(back.size(), kDissolved.size()) << edl;
+  for (size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].shot, kDissolved[i].shot) << i;
+    EXPECT_NEAR(back[i].time_s, kDissolved[i].time_s, 0.5 / 30.0) << i;
+    EXPECT_NEAR(back[i].dissolve_s, kDissolved[i].dissolve_s, 0.5 / 30.0) << i;
+  }
+  EXPECT_EQ(back[1].reason, "a new turn");
 }
 
 TEST(CutList, TheEdlHasAnEventPerShotInCmx3600Columns) {
@@ -61,7 +87,7 @@ TEST(CutList, ABrokenEdlIsRefusedNamingTheLine) {
   EXPECT_EQ(error_of("001  WIDE     V     C        00:00:00:00 00:00:01:40 00:00:00:00 00:00:01:40\n"),
             "EDL line 1: a timecode is not HH:MM:SS:FF at 30 fps");
   EXPECT_EQ(error_of("001  WIDE     A     C        00:00:00:00 00:00:01:00 00:00:00:00 00:00:01:00\n"),
-            "EDL line 1: not a video cut event: '001  WIDE     A     C        00:00:00:00 00:00:01:00 00:00:00:00 "
+            "EDL line 1: not a video cut or dissolve event: '001  WIDE     A     C        00:00:00:00 00:00:01:00 00:00:00:00 "
             "00:00:01:00'");
   EXPECT_EQ(error_of("001  WIDE     V     C        00:00:00:00 00:00:01:00 00:00:00:00 00:00:01:00\n"),
             "EDL: the last event has no clip name");

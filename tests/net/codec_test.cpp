@@ -47,6 +47,16 @@ Tracking sample_tracking() {
   return t;
 }
 
+// A performer's mic in the tracking: two frames, the first 3 frames before the tracking's time.
+Tracking sample_tracking_with_mic() {
+  Tracking t = sample_tracking();
+  t.mic_frames = 2;
+  t.first_mic_frame = t.time_ticks / 100 - 3;
+  t.mic[0] = {1e-3, 2e-5, {0.7f, 0.0f, 0.2f, 0.1f, 0.0f}};
+  t.mic[1] = {0.25, 0.01, {}};
+  return t;
+}
+
 SeatState sample_seat_state() {
   SeatState s;
   s.time_ticks = 99;
@@ -77,7 +87,7 @@ ShowConfig sample_show_config() {
 std::vector<Message> every_message() {
   Hello hello{"friday-show", "alice", 1, fresh_nonce()};
   return {hello, Challenge{fresh_nonce()}, Proof{{1, 2, 3}}, Welcome{1, 2}, Refused{RefusedReason::seat_taken},
-          sample_tracking(), sample_seat_state(), ClockPing{7, -42}, ClockPong{7, -42, 1000, 1010},
+          sample_tracking(), sample_tracking_with_mic(), sample_seat_state(), ClockPing{7, -42}, ClockPong{7, -42, 1000, 1010},
           sample_show_config()};
 }
 
@@ -160,6 +170,82 @@ TEST(NetCodec, ThePerFrameMessagesFitTheBudget) {
   // 48 kbit/s at 90 Hz is 66 bytes a message (before ENet's and UDP's headers).
   EXPECT_LE(up * 8 * 90, 48000u);
   EXPECT_LE(down * 8 * 90, 48000u);
+  // With the performer's mic: 100 frames a second in 90 messages, 80 with one frame and 10 with two.
+  Tracking one = sample_tracking_with_mic(), two = one;
+  one.mic_frames = 1;
+  const size_t with_one = packet_of(one, key).size(), with_two = packet_of(two, key).size();
+  EXPECT_EQ(with_one, 65u);
+  EXPECT_EQ(with_two, 68u);
+  EXPECT_LE((80 * with_one + 10 * with_two) * 8, 48000u);  // 47.0 kbit/s
+  Tracking most = one;  // a participant drawing slowly: every frame still fits a packet
+  most.mic_frames = kMaxMicFrames;
+  EXPECT_GT(packet_of(most, key).size(), 0u);
+}
+
+// A mic frame's powers to half a decibel (silence stays silence), and its vowel's two largest
+// shares in their proportion to a twentieth.
+TEST(NetQuantize, MicPowersToHalfADecibelAndTheVowelsTopTwo) {
+  for (const double db : {-99.7, -60.2, -31.0, -3.3, 0.0}) {
+    const double back = from_power_code(to_power_code(std::pow(10.0, db / 10.0)));
+    EXPECT_NEAR(10.0 * std::log10(back), db, 0.25 + 1e-9) << db;
+  }
+  EXPECT_EQ(from_power_code(to_power_code(0.0)), 0.0);
+  EXPECT_EQ(to_power_code(NAN), 0);
+  EXPECT_EQ(to_power_code(4.0), 255);  // over full scale: clamped
+  const std::optional<speech::VowelShares> v = from_vowel_code(to_vowel_code({0.1f, 0.6f, 0.0f, 0.3f, 0.0f}));
+  ASSERT_TRUE(v.has_value());
+  EXPECT_NEAR((*v)[1], 0.6 / 0.9, 0.05);
+  EXPECT_NEAR((*v)[3], 0.3 / 0.9, 0.05);
+  EXPECT_EQ((*v)[0] + (*v)[2] + (*v)[4], 0.0f);
+  EXPECT_EQ(to_vowel_code({}), kNoVowel);
+  EXPECT_EQ(*from_vowel_code(kNoVowel), speech::VowelShares{});
+  // Every vowel code is either a vowel whose shares sum to 1 or none (240…254).
+  int vowels = 0;
+  for (int code = 0; code < 255; ++code) {
+    const std::optional<speech::VowelShares> w = from_vowel_code(uint8_t(code));
+    if (!w) continue;
+    ++vowels;
+    EXPECT_NEAR((*w)[0] + (*w)[1] + (*w)[2] + (*w)[3] + (*w)[4], 1.0, 1e-6) << code;
+    EXPECT_EQ(from_vowel_code(to_vowel_code(*w)), w) << code;  // (a share of 1 has no second: one code for all)
+  }
+  EXPECT_EQ(vowels, 240);
+}
+
+TEST(NetCodec, TrackingCarriesMicFramesAndRefusesBadOnes) {
+  const SessionKey key = test_key();
+  const Tracking want = sample_tracking_with_mic();
+  Message out;
+  const std::vector<uint8_t> packet = packet_of(want, key);
+  ASSERT_EQ(decode(packet, &key, out), DecodeError::none);
+  const Tracking& t = std::get<Tracking>(out);
+  ASSERT_EQ(t.mic_frames, 2);
+  EXPECT_EQ(t.first_mic_frame, want.first_mic_frame);
+  EXPECT_NEAR(10.0 * std::log10(t.mic[0].power), -30.0, 0.25);
+  EXPECT_NEAR(10.0 * std::log10(t.mic[1].high_power), -20.0, 0.25);
+  EXPECT_GT(t.mic[0].vowel[0], 0.7f);
+  EXPECT_EQ(t.mic[1].vowel, speech::VowelShares{});
+  // Under a valid MAC: an unknown valid-bit, a count of none or too many or not what follows, a
+  // vowel code that is no vowel, a first frame before time 0.
+  const auto patched = [&](size_t at, uint8_t value) {
+    std::vector<uint8_t> q = packet;
+    q[kHeaderBytes + at] = value;
+    EXPECT_TRUE(seal(q, key));
+    return decode(q, &key, out);
+  };
+  const size_t valid_at = 4, count_at = 49, offset_at = 50, first_vowel_at = 53;
+  EXPECT_EQ(patched(valid_at, uint8_t(packet[kHeaderBytes + valid_at] | 0x40)), DecodeError::out_of_range);
+  EXPECT_EQ(patched(count_at, 0), DecodeError::out_of_range);
+  EXPECT_EQ(patched(count_at, uint8_t(kMaxMicFrames + 1)), DecodeError::out_of_range);
+  EXPECT_EQ(patched(count_at, 1), DecodeError::bad_size);  // says one, carries two
+  EXPECT_EQ(patched(first_vowel_at, 245), DecodeError::out_of_range);
+  Tracking early = want;
+  early.time_ticks = 50;  // frame 0
+  early.first_mic_frame = 0;
+  std::vector<uint8_t> q = packet_of(early, key);
+  q[kHeaderBytes + offset_at] = uint8_t(int8_t(-2));
+  EXPECT_TRUE(seal(q, key));
+  EXPECT_EQ(decode(q, &key, out), DecodeError::out_of_range);
+  EXPECT_EQ(patched(first_vowel_at, kNoVowel), DecodeError::none);  // the control
 }
 
 TEST(NetCodec, TruncatedAndOversizedPacketsAreRejected) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "mesen/speech/speaker_detector.hpp"
 #include "mesen/speech/vad.hpp"
@@ -118,7 +119,9 @@ TEST(SpeakerDetector, FricativeOnsetsUnderRumbleAreFoundByTheHighBand) {
   }
   for (const Detection* d : {&with, &without})
     for (const VoiceFrame& f : d->frames[1])
-      if (f.t_s >= 3.0) EXPECT_FALSE(f.speaking) << "crosstalk turned the silent seat on at " << f.t_s;
+      if (f.t_s >= 3.0) {
+        EXPECT_FALSE(f.speaking) << "crosstalk turned the silent seat on at " << f.t_s;
+      }
 }
 
 TEST(Vad, UnconfirmedSpikeEndsAtOnceConfirmedSpeechHoldsTheHangover) {
@@ -195,6 +198,76 @@ TEST(SpeakerDetector, ScoresWellAgainstTheTruth) {
     EXPECT_LT(s.onset_median_ms, 30.0);
     EXPECT_EQ(s.onsets_matched, s.onsets_labelled);
   }
+}
+
+// A mic measured elsewhere (MicAnalyser, as a performer's PC does) and its frames given to the
+// detector decide exactly what its hops would: the same speaking flags, SNRs and visemes.
+TEST(SpeakerDetector, MicFramesFromAnAnalyserDecideAsTheHopsDo) {
+  const Case c = conversation(-12.0, 3.0);
+  SpeakerDetector from_hops(2, kRate), from_frames(2, kRate);
+  std::vector<MicAnalyser> analysers(2, MicAnalyser(kRate));
+  const int hop = from_hops.hop_samples();
+  std::vector<std::vector<float>> samples(2, std::vector<float>(size_t(hop)));
+  std::vector<std::span<const float>> hops(2);
+  std::vector<MicFrame> frames(2);
+  long speaking = 0, mouth_open = 0;
+  for (size_t f = 0; f < c.clip.frames() / size_t(hop); ++f) {
+    for (int k = 0; k < 2; ++k) {
+      for (int i = 0; i < hop; ++i) samples[size_t(k)][size_t(i)] = c.clip.at(f * size_t(hop) + size_t(i), k);
+      hops[size_t(k)] = samples[size_t(k)];
+      frames[size_t(k)] = analysers[size_t(k)].push(hops[size_t(k)]);
+    }
+    const std::span<const VoiceFrame> pushed = from_hops.push(hops);
+    const std::vector<VoiceFrame> want(pushed.begin(), pushed.end());
+    const std::span<const VoiceFrame> got = from_frames.push_frames(frames);
+    for (size_t k = 0; k < 2; ++k) {
+      ASSERT_EQ(got[k].speaking, want[k].speaking) << "frame " << f << " seat " << k;
+      ASSERT_EQ(got[k].own_snr_db, want[k].own_snr_db) << "frame " << f << " seat " << k;
+      ASSERT_EQ(got[k].high_snr_db, want[k].high_snr_db) << "frame " << f << " seat " << k;
+      ASSERT_EQ(got[k].visemes, want[k].visemes) << "frame " << f << " seat " << k;
+      speaking += want[k].speaking ? 1 : 0;
+      mouth_open += want[k].visemes[0] + want[k].visemes[1] + want[k].visemes[2] + want[k].visemes[3] + want[k].visemes[4] > 0.1f;
+    }
+  }
+  EXPECT_GT(speaking, 1000);  // the comparison saw speech, and mouths that moved
+  EXPECT_GT(mouth_open, 500);
+  EXPECT_THROW(from_frames.push_frames(std::span(frames).first(1)), std::invalid_argument);
+}
+
+// Frames that never came (heard = false) leave a seat quiet with its noise floor held; had they
+// been taken as silence, the floor would fall and the room's noise after them read as speech.
+TEST(SpeakerDetector, UnheardFramesHoldTheFloorWhereSilenceWouldDropIt) {
+  enum class Gap { none, unheard, silence };
+  const auto run = [](Gap gap) {
+    SpeakerDetector detector(2, kRate);
+    std::vector<MicAnalyser> mics(2, MicAnalyser(kRate));
+    std::mt19937 rng(4);
+    std::normal_distribution<float> n(0.0f, 0.003f);  // about −50 dBFS of room noise, each mic its own
+    std::vector<float> hop(size_t(detector.hop_samples()));
+    std::vector<MicFrame> frames(2);
+    double floor_after_db = 0.0;
+    long spoke_after = 0;
+    for (int f = 0; f < 900; ++f) {
+      for (size_t k = 0; k < 2; ++k) {
+        for (float& x : hop) x = n(rng);
+        frames[k] = mics[k].push(hop);
+      }
+      if (f >= 300 && f < 400 && gap != Gap::none)  // one second of seat 1 missing
+        frames[1] = gap == Gap::unheard ? MicFrame{.heard = false} : MicFrame{};
+      const std::span<const VoiceFrame> out = detector.push_frames(frames);
+      if (f == 420) floor_after_db = out[1].noise_floor_dbfs;
+      if (f >= 400) spoke_after += out[1].speaking ? 1 : 0;
+    }
+    return std::pair{floor_after_db, spoke_after};
+  };
+  const auto [floor_db, spoke] = run(Gap::none);
+  const auto [held_db, held_spoke] = run(Gap::unheard);
+  EXPECT_NEAR(held_db, floor_db, 1.0);
+  EXPECT_EQ(spoke, 0);
+  EXPECT_EQ(held_spoke, 0);
+  const auto [dropped_db, dropped_spoke] = run(Gap::silence);  // the control: silence drops it
+  EXPECT_LT(dropped_db, floor_db - 20.0);
+  EXPECT_GT(dropped_spoke, 10);
 }
 
 TEST(SpeakerDetector, SilenceAndDigitalZerosGiveNoSpeech) {

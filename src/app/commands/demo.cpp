@@ -66,6 +66,9 @@ void add_demo_command(CLI::App& app) {
                   "loss=0.1,jitter_ms=50 (keys loss, duplicate, delay_ms, jitter_ms)");
   cmd->add_option("--show-file", o->show_file,
                   "the studio's show file (mesen studio --help has its keys): preset, personalities, names, audio");
+  cmd->add_flag("--participant-mics", o->participant_mics,
+                "each seat's mic measured by its participant (its channel of the conversation, as a performer's own mic "
+                "would be) and sent with its tracking, instead of the studio hearing the conversation");
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10",
                       "mesen demo --seats 3 --seconds 10"});
@@ -82,8 +85,14 @@ void add_demo_command(CLI::App& app) {
       if (cmd->count("--seats") && size_t(o->seats) != file.seats.size())
         throw cli::UsageError(fmt::format("--seats {}: the show file '{}' has {} seats", o->seats, o->show_file.string(), file.seats.size()));
       o->seats = int(file.seats.size());
+      // A seat whose mic is its participant's plays the conversation's channel: it needs one.
       o->show_has_audio = !file.conversation.empty() || file.mics ||
-                          std::all_of(file.seats.begin(), file.seats.end(), [](const ShowSeat& s) { return s.audio.has_value(); });
+                          std::all_of(file.seats.begin(), file.seats.end(), [](const ShowSeat& s) {
+                            return s.audio && s.audio->source != SeatAudio::Source::participant;
+                          });
+      o->show_conversation = file.conversation;
+      for (const ShowSeat& s : file.seats)
+        o->participant_seats.push_back(s.audio && s.audio->source == SeatAudio::Source::participant);
     }
     if (!o->net_impair.empty()) {
       if (!o->real_time)

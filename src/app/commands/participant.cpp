@@ -34,7 +34,7 @@ struct Args {
   std::string space = "local";
   double resolution_scale = 1.0;
   std::optional<uint64_t> frames;
-  std::string mic;
+  std::string mic, mic_file;
   int mic_channel = 0;
   std::string xr_vulkan;
   std::string studio;
@@ -100,12 +100,12 @@ void run(const Args& a) {
   if (a.xr_vulkan == "enable2") o.xr_vulkan = xr::VulkanExtension::enable2;
   else if (a.xr_vulkan == "enable1") o.xr_vulkan = xr::VulkanExtension::enable1;
   else if (!a.xr_vulkan.empty()) throw cli::UsageError("--xr-vulkan '" + a.xr_vulkan + "': expected enable2 or enable1");
-  if (!a.mic.empty()) {
-    o.mic = speech::CaptureDevice::from_text(a.mic);
-    o.mic_channel = a.mic_channel;
-  } else if (a.mic_channel != 0) {
-    throw cli::UsageError("--mic-channel cannot take effect without --mic");
-  }
+  if (!a.mic.empty() && !a.mic_file.empty()) throw cli::UsageError("--mic and --mic-file: one mic or the other");
+  if (!a.mic.empty()) o.mic = speech::CaptureDevice::from_text(a.mic);
+  o.mic_file = a.mic_file;
+  if (a.mic.empty() && a.mic_file.empty() && a.mic_channel != 0)
+    throw cli::UsageError("--mic-channel cannot take effect without --mic or --mic-file");
+  o.mic_channel = a.mic_channel;
   run_participant(o);
 }
 
@@ -161,8 +161,12 @@ void add_participant_command(CLI::App& app) {
   cmd->add_option("--frames", args->frames, "end the session after this many frames")->check(cli::integer_in(1, 100000000));
   cmd->add_option("--mic", args->mic,
                   "the performer's own mic, live: a device's name (part of it) or index as `mesen audio-devices` lists it; "
-                  "without: their channel of --conversation");
-  cmd->add_option("--mic-channel", args->mic_channel, "the mic's input channel, from 0")->check(cli::integer_in(0, 63));
+                  "without: their channel of --conversation. Joined to a studio, measured here and sent with the "
+                  "tracking (the studio uses it for seats whose mic is their participant's)");
+  cmd->add_option("--mic-file", args->mic_file,
+                  "the performer's mic from an audio file instead, played on the show's clock (tests, rehearsals)");
+  cmd->add_option("--mic-channel", args->mic_channel, "the mic's (or the file's) input channel, from 0")
+      ->check(cli::integer_in(0, 63));
   cmd->add_option("--xr-vulkan", args->xr_vulkan,
                   "enable2 (XR_KHR_vulkan_enable2) or enable1 (XR_KHR_vulkan_enable); default: enable2 where offered");
   cmd->add_flag("--validation", args->validation, "Vulkan validation on; any message fails the run (exit 1)");

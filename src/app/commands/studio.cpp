@@ -44,6 +44,7 @@ struct Args {
   double progress_every_s = 0.0;
   std::string net_impair;
   std::string mics;
+  bool participant_mics = false;
   std::string show_file;
   int seats = 2;
   bool console = false;
@@ -60,7 +61,7 @@ void run(const Args& a, const CLI::App& cmd) {
                                       file.seats.size()));
   const int seats = int(file.seats.size());
   const bool every_seat_own = std::all_of(file.seats.begin(), file.seats.end(), [](const ShowSeat& s) { return s.audio.has_value(); });
-  if (!given("--conversation") && !given("--mics") && file.conversation.empty() && !file.mics && seats != 2 && !every_seat_own)
+  if (!given("--conversation") && !given("--mics") && file.conversation.empty() && !file.mics && seats != 2 && !every_seat_own && !a.participant_mics)
     throw cli::UsageError(fmt::format("{} seats: the bundled conversation has two mics; give --conversation with a channel a "
                                       "seat (`mesen make-conversation --seats {}` makes one) or --mics",
                                       seats, seats));
@@ -80,6 +81,9 @@ void run(const Args& a, const CLI::App& cmd) {
   o.rate_hz = given("--rate") || a.show_file.empty() ? a.rate_hz : file.rate_hz;
   o.preset = file.preset;
   o.seats = file.seats;
+  if (a.participant_mics)  // every seat without a mic of its own in the show file: its performer's
+    for (ShowSeat& seat : o.seats)
+      if (!seat.audio) seat.audio = SeatAudio{SeatAudio::Source::participant, {}, {}, 0};
   if (file.mics && !given("--conversation") && !given("--mics")) o.mics = file.mics;
   o.virtual_clock = a.virtual_clock;
   if (!a.program_dir.empty() || !a.record.empty() || !a.cut_list.empty() || a.console || !a.program_window.empty()) {
@@ -140,7 +144,8 @@ void add_studio_command(CLI::App& app) {
       "  name = \"Host\"            # display name, 1 to 32 characters\n"
       "  avatar = \"host.vrm\"      # VRM/glTF (relative to the show file); default: host, guest, panelist\n"
       "  audio = { source = \"file\", file = \"ann.flac\", channel = 0 }  # its own mic; or source =\n"
-      "                           # \"interface\" with device and channel (else [audio]'s channel k)\n"
+      "                           # \"interface\" with device and channel (else [audio]'s channel k), or\n"
+      "                           # \"participant\": the performer's own (mesen participant --mic/--mic-file)\n"
       "  preset = \"paper\"         # its own gaze preset (else the show's)\n"
       "  head = \"hmd\"             # model, hmd or blend: how everyone draws this seat's head\n"
       "  blend = 0.5              # blend: the share of the gaze model's head turn, 0 to 1\n"
@@ -158,6 +163,7 @@ void add_studio_command(CLI::App& app) {
       "  reaction_after_s = 5     # a speaker's shot this long may give way to a listener's reaction\n"
       "  reaction_chance = 0.5    # ... with this chance, 0 to 1\n"
       "  wide_every_s = 40        # a turn after this long without a group shot opens wide\n"
+      "  dissolve_s = 0           # its changes dissolve over this long (0: it cuts); the console's Enter too\n"
       "Mistakes are refused as FILE:LINE:COL: what; an unknown key is one.");
   cmd->add_option("--show-file", args->show_file,
                   "the show (TOML): name, rate_hz, seed, preset, set, [audio] source/file/device, [[seats]] name/avatar/"
@@ -174,6 +180,9 @@ void add_studio_command(CLI::App& app) {
   cmd->add_option("--mics", args->mics,
                   "the studio's audio interface, live, instead of --conversation: channel k = seat k's mic (a device's "
                   "name, part of it, or its index as `mesen audio-devices` lists it)");
+  cmd->add_flag("--participant-mics", args->participant_mics,
+                "every seat's mic is its performer's, measured at their PC (mesen participant --mic or --mic-file) "
+                "and sent with their tracking; seats the show file gives a mic keep it");
   cmd->add_option("--seed", args->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cmd->add_option("--seconds", args->seconds, "end after this much show time")->check(cli::finite_in(0.1, 1e7));
   cmd->add_option("--rate", args->rate_hz, "seat states sent a second (the headsets' rate) [Hz]")

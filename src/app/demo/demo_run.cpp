@@ -17,6 +17,7 @@
 #include "cli/usage_error.hpp"
 #include "demo/child_process.hpp"
 #include "demo/demo_conversation.hpp"
+#include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
 
 namespace mesen::app {
@@ -119,6 +120,11 @@ void run_demo(const DemoOptions& o) {
   if (!o.show_file.empty()) studio_args.insert(studio_args.end(), {"--show-file", std::filesystem::absolute(o.show_file).string()});
   studio_args.insert(studio_args.end(), {"--seats", std::to_string(o.seats)});
   if (!conversation.empty()) studio_args.insert(studio_args.end(), {"--conversation", conversation.string()});
+  if (o.participant_mics) studio_args.push_back("--participant-mics");
+  // What a participant whose seat's mic is its own plays as that mic: the show's conversation.
+  const std::filesystem::path mic_file = !conversation.empty()            ? conversation
+                                         : !o.show_conversation.empty() ? o.show_conversation
+                                                                        : std::filesystem::path(bundled_conversation_path());
 
   demo_stop = false;
   const auto previous_int = std::signal(SIGINT, on_demo_stop);
@@ -151,6 +157,8 @@ void run_demo(const DemoOptions& o) {
       if (!o.quality.empty()) args.insert(args.end(), {"--quality", o.quality});
       if (!o.real_time) args.push_back("--virtual-clock");
       if (!o.net_impair.empty()) args.insert(args.end(), {"--net-impair", o.net_impair + fmt::format(",seed={}", 11 + k)});
+      if (o.participant_mics || (size_t(k) < o.participant_seats.size() && o.participant_seats[size_t(k)]))
+        args.insert(args.end(), {"--mic-file", mic_file.string(), "--mic-channel", std::to_string(k)});
       const std::map<std::string, std::string> env = {
           {"XR_RUNTIME_JSON", o.manifest.string()},
           {"MESEN_SIMXR_SCENARIO", bundled_scenario_path(k)},

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace mesen::app {
 
@@ -34,6 +35,11 @@ struct DemoOptions {
   std::string net_impair;          // given to the studio and every participant (--real-time only)
   std::filesystem::path show_file; // the studio's (its presets, personalities, names, audio)
   bool show_has_audio = false;     // the show file gives the audio (else, with 3 seats, one is made)
+  std::filesystem::path show_conversation;  // the show file's conversation, if it names one
+  // Seats whose mic is measured by their participant (--participant-mics, or the show file's
+  // source = "participant"): the participant plays the conversation's channel k as its mic.
+  bool participant_mics = false;
+  std::vector<bool> participant_seats;  // from the show file
 };
 
 // Exit code: 0 when every process ended well; throws cli::UsageError for options that cannot work,

@@ -377,13 +377,42 @@ void run_participant(const ParticipantOptions& options) {
   std::unique_ptr<SeatSource> source;
   const Clock::time_point started = Clock::now();
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  // The performer's own mic, if any: live (--mic) or a file's channel (--mic-file). Solo, it is
+  // their seat's in the conversation; joined, it is measured here and sent to the studio (which
+  // uses it where the show file says the seat's mic is its participant's).
   std::unique_ptr<speech::AudioCapture> mic;
+  std::optional<speech::AudioClip> mic_file;
+  std::optional<speech::AudioClip> conversation;  // solo: every seat's mic
+  if (!options.studio) conversation = read_conversation(options.conversation, models.avatars.size());
+  const int mic_rate_hz = conversation ? conversation->sample_rate_hz : 48000;
+  if (options.mic) {
+    speech::CaptureConfig config;
+    config.seats = {speech::SeatSource{*options.mic, options.mic_channel}};
+    config.rate_hz = mic_rate_hz;
+    try {
+      mic = std::make_unique<speech::AudioCapture>(config, wall_s());
+    } catch (const speech::CaptureError& e) {
+      throw cli::UsageError(fmt::format("--mic {}: {}", options.mic->describe(), e.what()));
+    }
+  } else if (!options.mic_file.empty()) {
+    mic_file = speech::channel_of(read_conversation(options.mic_file, options.mic_channel + 1), options.mic_channel);
+  }
+  // A file's hop for a frame of the show's time (silence past its end): it plays on the show's clock.
+  const auto file_hop = [&mic_file](int64_t frame, std::span<float> hop) {
+    const std::vector<float>& samples = mic_file->samples;
+    const size_t start = size_t(std::max<int64_t>(frame, 0)) * hop.size();
+    for (size_t i = 0; i < hop.size(); ++i) hop[i] = start + i < samples.size() ? samples[start + i] : 0.0f;
+    return true;
+  };
   if (options.studio) {
-    if (options.mic) throw cli::UsageError("--mic: joined to a studio, the studio takes the mics (see mesen studio --help)");
     try {
       auto studio = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
         return int64_t(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
       });
+      if (mic)
+        studio->set_own_mic(std::make_unique<OwnMic>([&mic](int64_t, std::span<float> hop) { return mic->read(0, hop); }, mic_rate_hz));
+      else if (mic_file)
+        studio->set_own_mic(std::make_unique<OwnMic>(file_hop, mic_file->sample_rate_hz));
       // On the virtual clock the show starts with everyone in it: joined before the first frame.
       if (options.studio->virtual_clock && !studio->join_before_start(kJoinLimitS))
         throw std::runtime_error(fmt::format("--virtual-clock: {}", studio->take_news()));
@@ -392,22 +421,16 @@ void run_participant(const ParticipantOptions& options) {
       throw cli::UsageError(fmt::format("--studio {}:{}: {}", options.studio->host, options.studio->port, e.what()));
     }
   } else {
-    speech::AudioClip clip = read_conversation(options.conversation, models.avatars.size());
-    const int rate_hz = clip.sample_rate_hz;
-    feed = std::make_unique<ConversationFeed>(std::move(clip),
+    const int rate_hz = conversation->sample_rate_hz;
+    if (mic_file && mic_file->sample_rate_hz != rate_hz) mic_file = speech::resample(*mic_file, rate_hz);
+    feed = std::make_unique<ConversationFeed>(std::move(*conversation),
                                               conversation_setup(models.set, models.avatars, seated, rate_hz, options.seed));
     // The performer's own mic live: its hops read as the show's time goes; a mic that is missing
     // or goes away leaves the seat silent and is tried again (the status line says so).
-    if (options.mic) {
-      speech::CaptureConfig config;
-      config.seats = {speech::SeatSource{*options.mic, options.mic_channel}};
-      config.rate_hz = rate_hz;
-      try {
-        mic = std::make_unique<speech::AudioCapture>(config, wall_s());
-      } catch (const speech::CaptureError& e) {
-        throw cli::UsageError(fmt::format("--mic {}: {}", options.mic->describe(), e.what()));
-      }
+    if (mic) {
       feed->set_live_seat(options.seat, [&mic](std::span<float> hop) { return mic->read(0, hop); });
+    } else if (mic_file) {
+      feed->set_live_seat(options.seat, [file_hop, frame = int64_t(0)](std::span<float> hop) mutable { return file_hop(frame++, hop); });
     }
     source = std::make_unique<ConversationSeats>(*feed, models.avatars, seated);
   }

@@ -36,9 +36,11 @@ struct ParticipantOptions {
   xr::BaseSpace base = xr::BaseSpace::local;
   double resolution_scale = 1.0;            // of the runtime's recommended eye size
   std::optional<uint64_t> frames;           // ask the runtime to end the session after this many
-  // The performer's own mic live (PortAudio), instead of their channel of the conversation.
+  // The performer's own mic: live (PortAudio) or a channel of a file (played on the show's clock).
+  // Solo, instead of their channel of the conversation; joined, measured here for the studio.
   std::optional<speech::CaptureDevice> mic;
-  int mic_channel = 0;
+  std::string mic_file;
+  int mic_channel = 0;  // the device's or the file's
   // Joined to a studio's show instead of solo (the studio then plays the other seats, owns the
   // audio and the gaze).
   std::optional<StudioLink> studio;

@@ -228,6 +228,7 @@ void StudioSeats::send_own(const show::TrackingSample& w, double avatar_scale) {
   t.avatar_scale = avatar_scale;
   t.trigger = {w.left.trigger, w.right.trigger};
   t.squeeze = {w.left.squeeze, w.right.squeeze};
+  if (own_mic_) own_mic_->collect(double(t.time_ticks) * 1e-4, t);
   std::vector<net::Outgoing> out;
   // On the virtual clock every frame's tracking must arrive: the studio's step waits for it.
   if (session_.send(t, link_.virtual_clock ? net::Channel::reliable : net::Channel::unreliable, out)) {
@@ -247,6 +248,8 @@ std::string StudioSeats::report() const {
   }
   std::string line = fmt::format("network: {} tracking messages sent, {} seat states received ({} late), {} packets sent",
                                  tracking_sent_, received, late, earlier_packets_sent_ + transport_->packets_sent());
+  if (own_mic_)
+    line += fmt::format("; the mic: {} frames sent, {} skipped", own_mic_->frames_sent(), own_mic_->frames_skipped());
   if (link_.virtual_clock)
     line += fmt::format("; in step with the studio: waited {:.1f} s in all, {} timeouts", lockstep_wait_s_, lockstep_timeouts_);
   else

@@ -18,6 +18,7 @@
 #include "mesen/net/jitter_buffer.hpp"
 #include "mesen/show/body_solver.hpp"
 #include "showlive/remote_seat.hpp"
+#include "showlive/own_mic.hpp"
 #include "participant/seat_source.hpp"
 
 namespace mesen::app {
@@ -49,6 +50,11 @@ class StudioSeats : public SeatSource {
   std::string take_news() override;
   std::optional<std::pair<show::HeadMode, double>> head_mode(int seat) const override;
   std::string report() const override;
+
+  // The performer's mic as the seat's, for the studio (the show file's source = "participant"):
+  // measured here, its frames sent with the tracking.
+  void set_own_mic(std::unique_ptr<OwnMic> mic) { own_mic_ = std::move(mic); }
+  const OwnMic* own_mic() const { return own_mic_.get(); }
 
   // Virtual clock: connects and joins before the show starts; false (and news saying why) when
   // the studio refused or did not answer within timeout_s.
@@ -97,6 +103,7 @@ class StudioSeats : public SeatSource {
   // The largest turn of another seat's tracked head from one frame to the next, over the run.
   std::vector<std::optional<glm::dquat>> last_heads_;
   double largest_head_step_deg_ = 0.0;
+  std::unique_ptr<OwnMic> own_mic_;
 };
 
 }  // namespace mesen::app

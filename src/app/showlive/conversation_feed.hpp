@@ -11,6 +11,7 @@
 
 #include "mesen/show/conversation_driver.hpp"
 #include "mesen/speech/audio_file.hpp"
+#include "mesen/speech/mic_frame.hpp"
 
 namespace mesen::app {
 
@@ -24,11 +25,29 @@ class ConversationFeed {
   using LiveRead = std::function<bool(std::span<float>)>;
   void set_live_seat(int seat, LiveRead read);
 
-  // Told every hop as it goes in, each seat's mic (the recording's sound).
+  // A seat's mic measured at its performer's PC (the show file's source = "participant"): its
+  // frames come with its tracking (offer, with the show time they arrived), numbered by the
+  // studio's 10 ms frames. The gate needs every mic at once, so a frame waits until each remote
+  // seat that is sending has given it, as long past its end as frames have lately been arriving
+  // (a decaying maximum) and never more than wait_cap_s (0, the virtual clock's: no wait, the step
+  // has them all); a frame that never comes is the seat's previous one again (three at most),
+  // then unheard (speech::MicFrame::heard: the seat quiet, its noise floor held).
+  void set_remote_seat(int seat);
+  void set_wait_cap_s(double cap_s) { wait_cap_s_ = cap_s; }
+  void offer(int seat, uint32_t first_frame, std::span<const speech::MicFrame> frames, double arrived_s);
+  struct RemoteCounts {
+    uint64_t received = 0, late = 0, concealed = 0;  // late: came after its frame had gone in
+  };
+  double wait_s() const;  // how long a frame waits now for the remote mics
+  const RemoteCounts& remote_counts(int seat) const { return remote_.at(size_t(seat)).counts; }
+  bool remote(int seat) const { return remote_.at(size_t(seat)).on; }
+
+  // Told every hop as it goes in, each seat's mic (the recording's sound; a remote seat's is silence).
   using HopListener = std::function<void(std::span<const std::span<const float>>)>;
   void on_hop(HopListener listener) { hop_listener_ = std::move(listener); }
 
-  // Pushes every whole hop that ends at or before time_s. Times must not go back.
+  // Pushes every whole hop that ends at or before time_s (and whose remote frames have come, or
+  // waited long enough). Times must not go back.
   void advance_to(double time_s);
   double length_s() const { return clip_.length_s(); }
   const show::ConversationDriver& driver() const { return driver_; }
@@ -37,6 +56,18 @@ class ConversationFeed {
   bool started() const { return hops_ > 0; }  // before the first hop nobody has looked or spoken
 
  private:
+  struct Remote {
+    bool on = false;
+    std::vector<speech::MicFrame> ring;  // frame f at f % size
+    std::vector<int64_t> ring_frame;     // which frame each slot holds (−1: none)
+    int64_t newest = -1;
+    speech::MicFrame last{.heard = false};  // the last one pushed (concealment)
+    int missing_run = 0;
+    RemoteCounts counts;
+  };
+  bool waits_for_remote(long frame, double time_s) const;
+  speech::MicFrame remote_frame(Remote& r, long frame);
+
   speech::AudioClip clip_;
   std::vector<speech::AudioClip> mics_;
   show::ConversationDriver driver_;
@@ -46,6 +77,12 @@ class ConversationFeed {
   std::vector<std::span<const float>> spans_;
   HopListener hop_listener_;
   long hops_ = 0;
+  std::vector<Remote> remote_;
+  bool any_remote_ = false;
+  double wait_cap_s_ = 0.0;
+  double lateness_s_ = 0.0;  // the decaying maximum of frames' arrival after their end
+  std::vector<speech::MicAnalyser> analysers_;  // with a remote seat: every local mic measured here
+  std::vector<speech::MicFrame> frames_;
 };
 
 }  // namespace mesen::app

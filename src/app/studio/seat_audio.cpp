@@ -23,7 +23,7 @@ speech::AudioClip seats_audio_from_files(const std::string& conversation, const 
   std::vector<std::optional<std::pair<std::string, int>>> from(static_cast<size_t>(seats));
   for (int k = 0; k < seats; ++k) {
     const std::optional<SeatAudio>& a = own[size_t(k)];
-    if (a && a->source == SeatAudio::Source::interface) continue;
+    if (a && a->source != SeatAudio::Source::file) continue;  // an interface's, or the participant's
     from[size_t(k)] = a ? std::pair{a->file, a->channel} : std::pair{conversation, k};
     const speech::AudioClip& clip = file(from[size_t(k)]->first);
     if (from[size_t(k)]->second >= clip.channels)

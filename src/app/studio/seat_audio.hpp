@@ -13,7 +13,8 @@
 namespace mesen::app {
 
 struct SeatAudio {
-  enum class Source { file, interface } source = Source::file;
+  // participant: the seat's performer's mic, measured at their PC and sent with its tracking.
+  enum class Source { file, interface, participant } source = Source::file;
   std::string file;                          // file: the audio file (absolute, or relative to the cwd)
   std::optional<speech::CaptureDevice> device;  // interface
   int channel = 0;                           // the file's or the device's channel, from 0

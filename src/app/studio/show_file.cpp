@@ -56,19 +56,24 @@ struct Reader {
     else only(t, {"source", "file", "device"}, "[audio]");
     SeatAudio out;
     const std::string source = text(t, "source").value_or("file");
-    const auto file = text(t, "file");
+    const auto file_name = text(t, "file");
     const auto device = text(t, "device");
     if (source == "file") {
-      if (seat && !file) fail(t.source(), "source = \"file\" needs file = \"…\"");
+      if (seat && !file_name) fail(t.source(), "source = \"file\" needs file = \"…\"");
       if (device) fail(t.get("device")->source(), "'device' is for source = \"interface\"");
-      if (file) out.file = relative(*file);
+      if (file_name) out.file = relative(*file_name);
     } else if (source == "interface") {
-      if (file) fail(t.get("file")->source(), "'file' is for source = \"file\"");
+      if (file_name) fail(t.get("file")->source(), "'file' is for source = \"file\"");
       if (!device) fail(t.source(), "source = \"interface\" needs device = \"…\" (`mesen audio-devices` lists them)");
       out.source = SeatAudio::Source::interface;
       out.device = speech::CaptureDevice::from_text(*device);
+    } else if (source == "participant" && seat) {
+      // The performer's own mic, measured at their PC (`mesen participant --mic`): nothing else here.
+      for (const char* key : {"file", "device", "channel"})
+        if (const toml::node* n = t.get(key)) fail(n->source(), fmt::format("'{}' is the participant's (--mic), not the show's", key));
+      out.source = SeatAudio::Source::participant;
     } else {
-      fail(t.get("source")->source(), fmt::format("source '{}': expected file or interface", source));
+      fail(t.get("source")->source(), fmt::format("source '{}': expected file{}or interface", source, seat ? ", participant " : " "));
     }
     if (const auto channel = number(t, "channel", 0.0, 255.0)) {
       if (*channel != std::floor(*channel)) fail(t.get("channel")->source(), "'channel' must be a whole number");
@@ -89,8 +94,11 @@ struct Reader {
 ShowFile default_show(int seats) {
   ShowFile show;
   const char* names[] = {"Host", "Guest", "Panelist"};
-  for (int k = 0; k < seats; ++k)
-    show.seats.push_back({k < 3 ? names[k] : fmt::format("Seat {}", char('A' + k)), {}, {}});
+  for (int k = 0; k < seats; ++k) {
+    ShowSeat seat;
+    seat.name = k < 3 ? names[k] : fmt::format("Seat {}", char('A' + k));
+    show.seats.push_back(std::move(seat));
+  }
   return show;
 }
 
@@ -176,7 +184,7 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     const toml::table* t = director_node->as_table();
     if (t == nullptr) r.fail(director_node->source(), "'director' must be a table ([director])");
     r.only(*t, {"min_shot_s", "turn_before_cut_s", "backchannel_s", "overlap_to_group_s", "quiet_to_group_s", "max_shot_s",
-                "reaction_after_s", "reaction_chance", "wide_every_s"},
+                "reaction_after_s", "reaction_chance", "wide_every_s", "dissolve_s"},
            "[director]");
     broadcast::DirectorRules& d = show.director;
     d.min_shot_s = r.number(*t, "min_shot_s", 0.1, 600.0).value_or(d.min_shot_s);
@@ -188,6 +196,7 @@ ShowFile read_show_file(const std::filesystem::path& path) {
     d.reaction_after_s = r.number(*t, "reaction_after_s", 0.1, 3600.0).value_or(d.reaction_after_s);
     d.reaction_chance = r.number(*t, "reaction_chance", 0.0, 1.0).value_or(d.reaction_chance);
     d.wide_every_s = r.number(*t, "wide_every_s", 1.0, 36000.0).value_or(d.wide_every_s);
+    d.dissolve_s = r.number(*t, "dissolve_s", 0.0, 60.0).value_or(d.dissolve_s);
     d.seed = show.seed;
     try {
       broadcast::check_rules(d);

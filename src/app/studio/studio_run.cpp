@@ -29,6 +29,9 @@ using Clock = std::chrono::steady_clock;
 std::atomic<bool> studio_stop{false};
 extern "C" void on_studio_stop(int) { studio_stop = true; }
 
+// Real clock: the most the speech pipeline waits for a participant's mic frame. A headset's
+// participant sends every 11 ms; one drawing slowly (a software device) in bursts.
+constexpr double kRemoteMicWaitCapS = 0.25;
 // Virtual clock: how long a tick waits for a participant's frame before leaving it out of the step.
 constexpr double kStepWaitS = 2.0;
 
@@ -80,8 +83,11 @@ void StudioShow::handle(const net::Transport::Event& event, double at_s) {
     session.receive(event.peer, event.packet, at_s, out);
     if (event.packet.size() > 1 && event.packet[1] == uint8_t(net::MessageType::tracking)) {
       ++tracking_received;
-      if (const std::optional<int> seat = session.seat_of(event.peer); seat && session.tracking(*seat))
-        playouts[size_t(*seat)].offer(*session.tracking(*seat), at_s);
+      if (const std::optional<int> seat = session.seat_of(event.peer); seat && session.tracking(*seat)) {
+        const net::Tracking& t = *session.tracking(*seat);
+        playouts[size_t(*seat)].offer(t, at_s);
+        feed->offer(*seat, t.first_mic_frame, std::span(t.mic).first(t.mic_frames), at_s);
+      }
     }
   } else if (event.kind == net::Transport::Event::Kind::disconnected) {
     session.disconnected(event.peer);
@@ -277,6 +283,13 @@ void StudioShow::tick(double t_s) {
 // what the model gives for that mix of states (GAZE_MODEL.md's R, with 4 standard deviations).
 void StudioShow::summary() {
   for (int k = 0; k < seat_count(); ++k) {
+    if (!feed->remote(k)) continue;
+    const ConversationFeed::RemoteCounts& mic = feed->remote_counts(k);
+    fmt::print("studio: seat {}'s mic (its participant's): {} frames received, {} late, {} filled in; the speech "
+               "pipeline waited {:.0f} ms for the mics at the end\n",
+               seat_letter(k), mic.received, mic.late, mic.concealed, feed->wait_s() * 1e3);
+  }
+  for (int k = 0; k < seat_count(); ++k) {
     recorders[size_t(k)].finish();  // the look and the state going on at the end count too
     const auto& stats = recorders[size_t(k)].stats();
     double total_s = 0.0, at_s = 0.0, expected_s = 0.0, variance_s2 = 0.0;
@@ -339,6 +352,14 @@ void run_studio(const StudioOptions& options) {
   }
   show.presets = setup.presets;
   show.feed = std::make_unique<ConversationFeed>(std::move(clip), std::move(setup));
+  // Seats whose mic is their performer's, measured at their PC: on the real clock a frame waits
+  // for them as long as they lately take to come, within a cap.
+  show.feed->set_wait_cap_s(options.virtual_clock ? 0.0 : kRemoteMicWaitCapS);
+  for (int k = 0; k < seats; ++k)
+    if (own_audio[size_t(k)] && own_audio[size_t(k)]->source == SeatAudio::Source::participant) {
+      show.feed->set_remote_seat(k);
+      fmt::print("studio: seat {}'s mic is its participant's (mesen participant --mic or --mic-file)\n", seat_letter(k));
+    }
   const Clock::time_point start = Clock::now();
   const auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   LiveMics live = live_mics(options.mics, own_audio);

@@ -11,7 +11,7 @@
 
 namespace mesen::broadcast {
 
-// "t_s,camera,reason" and a line per cut.
+// "t_s,camera,reason,dissolve_s" and a line per cut (dissolve_s 0: a cut).
 std::string cuts_csv(const std::vector<Cut>& cuts);
 
 // "HH:MM:SS:FF" of a time at fps frames a second (non-drop frame).

@@ -28,6 +28,7 @@ struct DirectorRules {
   double reaction_after_s = 5.0;      // a speaker's shot this long may give way to a listener's
   double reaction_chance = 0.5;       // … with this chance, drawn once a shot
   double wide_every_s = 40.0;         // a turn after this long without a group shot opens wide
+  double dissolve_s = 0.0;            // its changes dissolve over this long (0: it cuts; ≤ min_shot_s)
   uint64_t seed = 1;
 };
 
@@ -35,9 +36,10 @@ struct DirectorRules {
 void check_rules(const DirectorRules& rules);
 
 struct Cut {
-  double time_s = 0.0;
+  double time_s = 0.0;  // where the change starts
   Shot shot;
   std::string reason;
+  double dissolve_s = 0.0;  // a dissolve from the shot before over this long; 0: a cut
   bool operator==(const Cut&) const = default;
 };
 
@@ -56,8 +58,9 @@ class Director {
   // "next"); nothing when it would stay.
   std::optional<Cut> next(double time_s) const;
 
-  // The operator's cut: taken at once, and the director pauses until resume().
-  void take(double time_s, Shot shot);
+  // The operator's cut (or dissolve over dissolve_s): taken at once, and the director pauses
+  // until resume().
+  void take(double time_s, Shot shot, double dissolve_s = 0.0);
   void resume() { automatic_ = true; }
   void pause() { automatic_ = false; }  // the program stays until the operator cuts or resumes
   bool automatic() const { return automatic_; }
@@ -81,7 +84,7 @@ class Director {
   Shot group_shot() const;
   Shot next_group(const Shot& shot) const;
   Shot speaker_shot(int seat) const;
-  void cut(double time_s, const Shot& shot, const char* reason);
+  void cut(double time_s, const Shot& shot, const char* reason, double dissolve_s);
 
   int seats_;
   DirectorRules rules_;

@@ -17,10 +17,13 @@
 #include <variant>
 
 #include "mesen/gaze/types.hpp"
+#include "mesen/speech/mic_frame.hpp"
 
 namespace mesen::net {
 
-inline constexpr uint8_t kProtocolVersion = 2;  // 2: ShowConfig
+inline constexpr uint8_t kProtocolVersion = 3;  // 2: ShowConfig; 3: mic frames in Tracking
+// A Tracking message's mic frames: at 90 Hz one or two; a participant drawing slowly sends more.
+inline constexpr int kMaxMicFrames = 20;
 inline constexpr size_t kNonceBytes = 16;
 inline constexpr size_t kMaxNameBytes = 32;  // a show's or a performer's name
 inline constexpr int kMaxSeats = 8;
@@ -66,6 +69,13 @@ struct Tracking {
   std::array<double, 2> trigger{}, squeeze{};  // left, right: 0…1
   uint8_t buttons = 0;                          // bit 0 left menu, 1 right menu, 2/3 trackpad clicks
   std::optional<glm::dvec2> gaze_yaw_pitch_deg;  // measured eyes in the head's frame
+  // The performer's own mic where it is the seat's (the show file's source = "participant"): the
+  // frames measured since the last message, mic[0] being the studio clock's 10 ms frame
+  // first_mic_frame (time first_mic_frame × 10 ms), within 127 frames of time_ticks' frame. On the
+  // wire the powers in half decibels, the vowel in a byte (quantize.hpp).
+  uint8_t mic_frames = 0;  // 0 … kMaxMicFrames
+  uint32_t first_mic_frame = 0;
+  std::array<speech::MicFrame, kMaxMicFrames> mic{};
 };
 
 // One seat as the others draw it: its body and face, from the studio. The body as the seat's own

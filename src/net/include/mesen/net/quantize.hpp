@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "mesen/speech/lip_sync.hpp"
+
 namespace mesen::net {
 
 int16_t to_mm(double metres);  // clamped to ±32 767 mm; not finite: 0
@@ -24,5 +26,18 @@ double from_centideg(int16_t centideg);
 
 uint8_t to_unit8(double weight);  // 0…1 in 1/255 steps, clamped
 double from_unit8(uint8_t v);
+
+// A mic frame's power (mean square, 0…1) in half-decibel steps: 255 is 0 dBFS, 1 is −127 dBFS,
+// 0 is anything quieter (the detector's own floor is −100 dBFS).
+uint8_t to_power_code(double mean_square);
+double from_power_code(uint8_t code);
+
+// A vowel in one byte: its two largest shares, in order (20 pairs), and the first's part of
+// their sum in 12 steps from ½ to 1 (code = pair × 12 + step, 0…239); kNoVowel when none was
+// found. The other three shares (small when a vowel is clear) are dropped.
+inline constexpr uint8_t kNoVowel = 255;
+uint8_t to_vowel_code(const speech::VowelShares& vowel);
+// None for a code that is no vowel (240…254).
+std::optional<speech::VowelShares> from_vowel_code(uint8_t code);
 
 }  // namespace mesen::net

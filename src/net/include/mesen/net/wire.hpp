@@ -15,6 +15,7 @@ class Writer {
  public:
   explicit Writer(std::span<uint8_t> out) : out_(out) {}
   void u8(uint8_t v) { put(&v, 1); }
+  void i8(int8_t v) { u8(static_cast<uint8_t>(v)); }
   void u16(uint16_t v);
   void u32(uint32_t v);
   void i16(int16_t v) { u16(static_cast<uint16_t>(v)); }
@@ -37,6 +38,7 @@ class Reader {
  public:
   explicit Reader(std::span<const uint8_t> in) : in_(in) {}
   uint8_t u8();
+  int8_t i8() { return static_cast<int8_t>(u8()); }
   uint16_t u16();
   uint32_t u32();
   int16_t i16() { return static_cast<int16_t>(u16()); }

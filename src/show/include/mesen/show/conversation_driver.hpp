@@ -40,6 +40,8 @@ class ConversationDriver {
   // hops[k]: exactly hop_samples() new samples of seat k's mic: one detector frame, then every
   // gaze controller advanced by one hop.
   void push(std::span<const std::span<const float>> hops);
+  // The same from each seat's MicFrame, measured where its mic is (one per seat).
+  void push_frames(std::span<const speech::MicFrame> mics);
 
   double now_s() const;  // the end of the last hop pushed
   std::span<const speech::VoiceFrame> voice() const { return voice_; }  // the last hop's, per seat
@@ -53,6 +55,8 @@ class ConversationDriver {
   void set_preset(int seat, const gaze::GazePreset& preset);
 
  private:
+  void advance(std::span<const speech::VoiceFrame> frames);  // speech states and gaze by one hop
+
   ConversationSetup setup_;
   speech::SpeakerDetector detector_;
   gaze::SpeechStateTracker tracker_;

@@ -13,6 +13,7 @@
 #include "mesen/speech/crosstalk_gate.hpp"
 #include "mesen/speech/frame_power.hpp"
 #include "mesen/speech/lip_sync.hpp"
+#include "mesen/speech/mic_frame.hpp"
 #include "mesen/speech/noise_floor.hpp"
 #include "mesen/speech/vad.hpp"
 #include "mesen/speech/voice_activity.hpp"
@@ -44,8 +45,15 @@ class SpeakerDetector {
   // hops[k]: exactly hop_samples() new samples of seat k's mic (another length throws
   // std::invalid_argument: a caller's bug). Returns one frame per seat.
   std::span<const VoiceFrame> push(std::span<const std::span<const float>> hops);
+  // The same from each seat's MicFrame, measured elsewhere (MicAnalyser: the same numbers as push
+  // from the same hops). frames.size() must be the seat count (else std::invalid_argument).
+  std::span<const VoiceFrame> push_frames(std::span<const MicFrame> frames);
 
  private:
+  // From power_now_ and high_power_now_: floors, gate, VAD; then each seat's lips by lips(k).
+  template <typename Lips>
+  std::span<const VoiceFrame> decide(Lips lips);
+
   int seats_;
   int hop_;
   DetectorConfig config_;
@@ -56,6 +64,7 @@ class SpeakerDetector {
   std::vector<Vad> vad_;
   std::vector<LipSync> lips_;
   std::vector<double> power_now_, floor_now_, own_now_;
+  std::vector<bool> heard_now_;  // push_frames: a frame that never came is not pushed to the floors
   std::vector<NoiseFloor> high_floor_;
   std::vector<double> high_power_now_, high_previous_power_, high_floor_now_, high_own_now_;
   std::vector<OthersSpeech> others_;
