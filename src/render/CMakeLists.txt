@@ -14,7 +14,7 @@ set(MESEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(MESEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${MESEN_SHADER_OUT})
 set(MESEN_SHADER_HEADERS)
-foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag caster.frag skin.comp)
+foreach(shader mesh.vert lit.frag avatar.vert mtoon.frag pbr.frag caster.frag skin.comp dissolve.vert dissolve.frag)
   string(REPLACE "." "_" symbol ${shader})
   set(header ${MESEN_SHADER_OUT}/${shader}.h)
   add_custom_command(
@@ -59,6 +59,7 @@ add_library(mesen_render
   quality.cpp
   pass_timer.cpp
   frame_readback.cpp
+  dissolve_pass.cpp
   ${MESEN_SHADER_HEADERS}
 )
 target_include_directories(mesen_render PUBLIC include PRIVATE ${MESEN_SHADER_OUT})

@@ -35,8 +35,8 @@ UniquePipeline make_graphics_pipeline(VkDevice device, const GraphicsPipelineDes
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = desc.samples;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
+  depth.depthTestEnable = desc.blend_by_constant ? VK_FALSE : VK_TRUE;
+  depth.depthWriteEnable = desc.blend_by_constant ? VK_FALSE : VK_TRUE;
   depth.depthCompareOp = desc.depth_compare;
   VkPipelineColorBlendAttachmentState blend_attachment{};
   if (desc.colour_writes)
@@ -51,21 +51,34 @@ UniquePipeline make_graphics_pipeline(VkDevice device, const GraphicsPipelineDes
     blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
   }
+  if (desc.blend_by_constant) {
+    blend_attachment.blendEnable = VK_TRUE;
+    blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_CONSTANT_ALPHA;
+    blend_attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_ALPHA;
+    blend_attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    blend_attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_CONSTANT_ALPHA;
+    blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_ALPHA;
+    blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
   VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend_state.attachmentCount = desc.shadow_map ? 0 : 1;
   blend_state.pAttachments = &blend_attachment;
   const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
                                            VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE};
+  const VkDynamicState constant_blend_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                                  VK_DYNAMIC_STATE_BLEND_CONSTANTS};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = desc.dynamic_cull_and_depth_write ? 4 : 2;
-  dynamic.pDynamicStates = dynamic_states;
+  dynamic.dynamicStateCount = desc.blend_by_constant ? 3 : desc.dynamic_cull_and_depth_write ? 4 : 2;
+  dynamic.pDynamicStates = desc.blend_by_constant ? constant_blend_states : dynamic_states;
 
   const VkFormat color_format = OffscreenTarget::color_format;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.viewMask = desc.view_mask;
   rendering.colorAttachmentCount = desc.shadow_map ? 0 : 1;
   rendering.pColorAttachmentFormats = &color_format;
-  rendering.depthAttachmentFormat = desc.shadow_map ? ShadowMap::format : OffscreenTarget::depth_format;
+  rendering.depthAttachmentFormat = desc.blend_by_constant ? VK_FORMAT_UNDEFINED
+                                   : desc.shadow_map        ? ShadowMap::format
+                                                            : OffscreenTarget::depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
   info.stageCount = static_cast<uint32_t>(desc.stages.size());

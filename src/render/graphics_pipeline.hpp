@@ -22,6 +22,9 @@ struct GraphicsPipelineDesc {
   bool shadow_map = false;         // into ShadowMap's depth alone, with a slope-scaled bias
   bool colour_writes = true;       // false: a view's depth pre-pass (its colour attachment untouched)
   bool blend = false;              // glTF alphaMode BLEND's "over"
+  // The dissolve's: src × the blend constant's alpha + dst × (1 − it), the constants dynamic;
+  // and no depth attachment.
+  bool blend_by_constant = false;
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
   bool dynamic_cull_and_depth_write = false;  // set per draw (core in Vulkan 1.3)

@@ -4,6 +4,7 @@
 #include "avatar_frame.hpp"
 #include "avatar_pipeline.hpp"
 #include "descriptor_writes.hpp"
+#include "dissolve_pass.hpp"
 #include "gpu_avatar.hpp"
 #include "light_uniforms.hpp"
 #include "mesen/render/resources.hpp"
@@ -77,6 +78,7 @@ struct Renderer::Impl {
   DrawOrder draw_order;  // one pass's draws in view, in order (reused)
   std::vector<RenderPassViews> passes;   // this frame's (reused)
   std::vector<uint32_t> views_offsets;   // per pass (reused)
+  std::unique_ptr<DissolvePass> dissolve;  // made at the first frame that dissolves
 };
 
 namespace {
@@ -277,7 +279,8 @@ uint64_t Renderer::completed_frame() {
   return frames_completed_;
 }
 
-VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameReadback* const> readbacks) {
+VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameReadback* const> readbacks,
+                          std::span<const Dissolve> dissolves) {
   const uint64_t number = frames_submitted_ + 1;
   // Any failure before the submission frees the readback slots this frame took.
   struct CancelReadbacks {
@@ -292,6 +295,10 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
   try {
     std::vector<RenderPassViews>& passes = impl_->passes;
     group_into_passes(views, stereo_mode_ == StereoMode::layer_by_layer, passes);
+    if (!dissolves.empty()) {
+      if (!impl_->dissolve) impl_->dissolve = std::make_unique<DissolvePass>(device_);  // once, at the first
+      impl_->dissolve->check(dissolves);
+    }
     frame_slot_ = (frame_slot_ + 1) % frames_in_flight;
     Frame& f = impl_->frames[frame_slot_];
     const VkDevice d = device_.device();
@@ -358,6 +365,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
                   static_shadow_key(f.avatar_draws, shadow.clip_from_world));
     mark(f, RenderPass::shadow);
     record(f.commands, passes, views_offsets, f);
+    if (!dissolves.empty()) impl_->dissolve->record(f.commands, dissolves);
     for (FrameReadback* readback : readbacks) readback->record(f.commands, number);
     vk_check(vkEndCommandBuffer(f.commands), "vkEndCommandBuffer (frame)");
 

@@ -5,6 +5,8 @@
 
 #include "avatar.vert.h"
 #include "caster.frag.h"
+#include "dissolve.frag.h"
+#include "dissolve.vert.h"
 #include "lit.frag.h"
 #include "mesh.vert.h"
 #include "mtoon.frag.h"
@@ -20,6 +22,8 @@ std::span<const uint32_t> mtoon_frag_spirv() { return mtoon_frag; }
 std::span<const uint32_t> pbr_frag_spirv() { return pbr_frag; }
 std::span<const uint32_t> caster_frag_spirv() { return caster_frag; }
 std::span<const uint32_t> skin_comp_spirv() { return skin_comp; }
+std::span<const uint32_t> dissolve_vert_spirv() { return dissolve_vert; }
+std::span<const uint32_t> dissolve_frag_spirv() { return dissolve_frag; }
 
 UniqueShaderModule make_shader_module(VkDevice device, std::span<const uint32_t> spirv, const char* what) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};

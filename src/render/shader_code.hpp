@@ -16,6 +16,8 @@ std::span<const uint32_t> mtoon_frag_spirv();
 std::span<const uint32_t> pbr_frag_spirv();
 std::span<const uint32_t> caster_frag_spirv();
 std::span<const uint32_t> skin_comp_spirv();
+std::span<const uint32_t> dissolve_vert_spirv();
+std::span<const uint32_t> dissolve_frag_spirv();
 
 // A shader module of this code; `what` names it in errors ("vkCreateShaderModule (lit.frag)").
 UniqueShaderModule make_shader_module(VkDevice device, std::span<const uint32_t> spirv, const char* what);

@@ -45,6 +45,7 @@ mesen_test(render_gpu_tests render
   external_device_test.cpp
   frame_faults_test.cpp
   frame_readback_test.cpp
+  dissolve_test.cpp
 )
 # The test avatar is written with tests/avatar's GltfBuilder and read by the real loader.
 target_link_libraries(render_gpu_tests PRIVATE mesen_render mesen_render_golden mesen_avatar mesen_avatar_test_files)

@@ -7,6 +7,7 @@
 
 #include "mesen/render/deletion_queue.hpp"
 #include "mesen/render/device.hpp"
+#include "mesen/render/dissolve.hpp"
 #include "mesen/render/frame_readback.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/pass_times.hpp"
@@ -64,7 +65,10 @@ class Renderer {
   // `readbacks`: targets of this frame whose pictures go to the host (the recorder), each copied
   // into a free slot of its ring after the frame's passes, or dropped and counted when it has
   // none; FrameReadback::take hands them over once completed_frame() says the frame is done.
-  VkResult render(std::span<const ViewTarget> views, std::span<FrameReadback* const> readbacks = {});
+  // `dissolves`: pictures of this frame laid over others (dissolve.hpp), after the views and
+  // before the readbacks; targets it cannot blend fail the frame before anything is recorded.
+  VkResult render(std::span<const ViewTarget> views, std::span<FrameReadback* const> readbacks = {},
+                  std::span<const Dissolve> dissolves = {});
   // The number of the last frame submitted (the first is 1), and of the last known finished on
   // the GPU: asks the frames' fences without waiting.
   uint64_t submitted_frame() const { return frames_submitted_; }
