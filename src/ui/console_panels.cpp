@@ -8,6 +8,16 @@
 #include <imgui.h>
 
 namespace mesen::ui {
+namespace {
+
+ConsoleAction action_of(ConsoleAction::Kind kind, int preview = -1) {
+  ConsoleAction action;
+  action.kind = kind;
+  action.preview = preview;
+  return action;
+}
+
+}  // namespace
 
 void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews, int selected, const ConsoleStatus& status,
                  std::span<const int> keys, std::vector<ConsoleAction>& actions) {
@@ -39,8 +49,8 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   for (int i = 0; i < count; ++i) {
     ImGui::SetCursorScreenPos(ImVec2(kGap + float(i) * (pw + kGap), py));
     ImGui::PushID(i);
-    if (ImGui::InvisibleButton("preview", ImVec2(pw, ph))) actions.push_back({ConsoleAction::Kind::select, i});
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) actions.push_back({ConsoleAction::Kind::take, i});
+    if (ImGui::InvisibleButton("preview", ImVec2(pw, ph))) actions.push_back(action_of(ConsoleAction::Kind::select, i));
+    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) actions.push_back(action_of(ConsoleAction::Kind::take, i));
     ImGui::PopID();
   }
   ImGui::End();
@@ -60,6 +70,7 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   ImGui::Separator();
   ImGui::TextUnformatted("keys: 1-9, 0 (or a click) preview a camera");
   ImGui::TextUnformatted("      Space cut the preview to program");
+  ImGui::TextUnformatted("      Enter dissolve to the preview");
   ImGui::TextUnformatted("      A the director on or off");
   ImGui::TextUnformatted("      R stop the recording, or start a new one");
   ImGui::TextUnformatted("      a double click cuts that camera at once");
@@ -91,14 +102,22 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
     bool edited = ImGui::SliderFloat("alpha (eye share)", &alpha, 0.0f, 1.5f, "%.2f");
     edited = ImGui::SliderFloat("beta (head gain)", &beta, 0.0f, 1.5f, "%.2f") || edited;
     edited = ImGui::SliderFloat("sigma (spread)", &sigma, 0.0f, 0.5f, "%.2f") || edited;
-    if (edited) actions.push_back({ConsoleAction::Kind::personality, -1, k, alpha, beta, sigma});
+    if (edited) {
+      ConsoleAction action = action_of(ConsoleAction::Kind::personality);
+      action.seat = k;
+      action.alpha = alpha;
+      action.beta = beta;
+      action.sigma = sigma;
+      actions.push_back(action);
+    }
     // The gaze preset, live: the paper's table, or the natural one (GAZE_MODEL.md).
     // Both on one line, half the panel each.
     const float half_w = 0.5f * ImGui::GetContentRegionAvail().x - 70.0f;
     int preset = seat.preset == "paper" ? 0 : 1;
     ImGui::SetNextItemWidth(half_w);
     if (ImGui::Combo("preset", &preset, "paper\0natural\0")) {
-      ConsoleAction action{ConsoleAction::Kind::preset, -1, k};
+      ConsoleAction action = action_of(ConsoleAction::Kind::preset);
+      action.seat = k;
       action.preset = preset == 0 ? "paper" : "natural";
       actions.push_back(action);
     }
@@ -110,7 +129,8 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
     bool head_edited = ImGui::Combo("head", &head_mode, "model\0hmd\0blend\0");
     if (head_mode == 2) head_edited = ImGui::SliderFloat("blend (model's share)", &blend, 0.0f, 1.0f, "%.2f") || head_edited;
     if (head_edited) {
-      ConsoleAction action{ConsoleAction::Kind::head_mode, -1, k};
+      ConsoleAction action = action_of(ConsoleAction::Kind::head_mode);
+      action.seat = k;
       action.head_mode = head_mode;
       action.blend = blend;
       actions.push_back(action);
@@ -122,16 +142,18 @@ void draw_panels(const Layout& layout, std::span<const ConsolePreview> previews,
   for (const int key : keys) {
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 && key - GLFW_KEY_1 < count) {
       selected = key - GLFW_KEY_1;
-      actions.push_back({ConsoleAction::Kind::select, selected});
+      actions.push_back(action_of(ConsoleAction::Kind::select, selected));
     } else if (key == GLFW_KEY_0 && count >= 10) {  // the tenth (three seats have ten cameras)
       selected = 9;
-      actions.push_back({ConsoleAction::Kind::select, selected});
+      actions.push_back(action_of(ConsoleAction::Kind::select, selected));
     } else if (key == GLFW_KEY_SPACE && selected >= 0) {
-      actions.push_back({ConsoleAction::Kind::take, selected});
+      actions.push_back(action_of(ConsoleAction::Kind::take, selected));
+    } else if ((key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) && selected >= 0) {
+      actions.push_back(action_of(ConsoleAction::Kind::dissolve, selected));
     } else if (key == GLFW_KEY_A) {
-      actions.push_back({ConsoleAction::Kind::director_on});
+      actions.push_back(action_of(ConsoleAction::Kind::director_on));
     } else if (key == GLFW_KEY_R) {
-      actions.push_back({ConsoleAction::Kind::record});
+      actions.push_back(action_of(ConsoleAction::Kind::record));
     }
   }
 }

@@ -361,6 +361,41 @@ TEST(DemoEndToEnd, AParticipantsOwnMicIsTheSeats) {
   EXPECT_THAT(seat, testing::ContainsRegex("the mic: 39[0-9] frames sent, 0 skipped"));
 }
 
+// The director dissolves instead of cutting ([director] dissolve_s): the EDL says so (CMX 3600's
+// D events), and in the recording each change is gradual: half way through, the picture lies
+// between the shots before and after it, and no frame of it jumps as a cut does.
+TEST(DemoEndToEnd, TheDirectorsDissolvesBlendTheShots) {
+  const std::filesystem::path out = fresh_dir("demo_dissolves");
+  std::ofstream(out / "show.toml") << "[director]\ndissolve_s = 1.0\n";
+  const ParticipantRun run =
+      run_mesen({"demo", "--seconds", "8", "--frames-every", "100", "--show-file", (out / "show.toml").string(), "--out", out.string()}, {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<broadcast::Cut> cuts = broadcast::parse_cuts_edl(bytes_of(out / "cuts.edl"), 30, 2);
+  ASSERT_GE(cuts.size(), 2u) << bytes_of(out / "cuts.csv");
+  EXPECT_THAT(run.output, testing::ContainsRegex("the director cut [0-9]+ times \\([0-9]+ of them dissolves\\)"));
+  const broadcast::testing::Probed video = broadcast::testing::probe_mp4((out / "show.mp4").string());
+  const auto diff = [&](size_t a, size_t b) { return broadcast::testing::thumb_difference(video.frames[a], video.frames[b]); };
+  int checked = 0;
+  for (size_t i = 1; i < cuts.size(); ++i) {
+    EXPECT_NEAR(cuts[i].dissolve_s, 1.0, 0.5 / 30.0) << "change " << i;
+    const size_t start = size_t(std::llround(cuts[i].time_s * 30.0)), end = start + 30;
+    if (end + 1 >= video.frames.size()) continue;
+    const double whole = diff(start - 1, end + 1), from_before = diff(start - 1, start + 15), to_after = diff(start + 15, end + 1);
+    double largest_step = 0.0;
+    for (size_t n = start; n <= end; ++n) largest_step = std::max(largest_step, diff(n - 1, n));
+    std::printf("dissolve at %.2f s: shots %.1f apart; half way %.1f from the one before and %.1f from the one after; "
+                "largest step %.1f\n", cuts[i].time_s, whole, from_before, to_after, largest_step);
+    EXPECT_GT(whole, 8.0) << "two different shots";
+    EXPECT_GT(from_before, 0.2 * whole);
+    EXPECT_LT(from_before, 0.8 * whole);
+    EXPECT_GT(to_after, 0.2 * whole);
+    EXPECT_LT(to_after, 0.8 * whole);
+    EXPECT_LT(largest_step, 0.25 * whole) << "a dissolve, not a cut";
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
+}
+
 TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {
   const ParticipantRun run = run_mesen({"demo", "--seats", "4", "--out", fresh_dir("demo4").string()}, {});
   EXPECT_EQ(run.exit_code, 2);

@@ -200,7 +200,7 @@ void stop(XServer& x, pid_t child) {
   }
 }
 
-TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
+TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCutAndDissolve) {
   XServer x = start_x("console");
   ASSERT_NE(x.display, nullptr) << "Xvfb did not start: " << read_file((x.dir / "xvfb.log").string());
   Display* display = x.display;
@@ -269,6 +269,17 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
     nearest = nearest_preview(after, nearest_difference);
     return nearest == 3 && difference(program_cells(after), program_cells(before)) > 10.0;
   }, 20.0);
+  // 1 previews the wide shot, Enter dissolves to it over a second: the program ends as the wide.
+  press(display, XK_1);
+  press(display, XK_Return);
+  const bool dissolving =
+      wait_for([&] { return read_file(log).find("dissolve to wide over 1 s (the operator's") != std::string::npos; }, 20.0);
+  int dissolved_to = -1;
+  double dissolved_difference = 1e9;
+  const bool dissolved = wait_for([&] {
+    dissolved_to = nearest_preview(screenshot(display), dissolved_difference);
+    return dissolved_to == 0;
+  }, 20.0);
   // A click a fifth of the way along seat a's alpha slider (x 16 … 424 for 0 … 1.5, at y 682)
   // sets its alpha near 0.3 from its next gaze shift on.
   XTestFakeMotionEvent(display, -1, 16 + 408 / 5, 682, 0);
@@ -313,6 +324,8 @@ TEST(Console, ShowsTheProgramAndPreviewsAndTheKeysCut) {
   ASSERT_TRUE(changed) << "the program did not change after the cut";
   std::printf("after 4 and Space the program is most like preview %d (difference %.1f)\n", nearest + 1, nearest_difference);
   EXPECT_EQ(nearest, 3);  // closeup-a, the fourth camera
+  EXPECT_TRUE(dissolving) << read_file(log);
+  EXPECT_TRUE(dissolved) << "after 1 and Enter the program is most like preview " << dissolved_to + 1;
 }
 
 TEST(ProgramWindow, ShowsTheProgramAloneForAStreamingTool) {

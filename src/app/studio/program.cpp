@@ -1,5 +1,6 @@
 #include "studio/program.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -149,6 +150,10 @@ Program::Program(const ShowModels& models, ProgramOptions options, int audio_rat
 
 Program::~Program() { finish(last_time_s_); }
 
+size_t Program::dissolves() const {
+  return size_t(std::count_if(cuts().begin(), cuts().end(), [](const broadcast::Cut& c) { return c.dissolve_s > 0.0; }));
+}
+
 const std::vector<broadcast::Cut>& Program::cuts() const { return director_ ? director_->cuts() : fixed_cuts_; }
 
 std::string Program::describe() const {
@@ -192,12 +197,32 @@ render::View Program::view_of(const broadcast::CameraRig& rig, const glm::vec3& 
   return view;
 }
 
-render::View Program::view_now(double time_s) {
-  // The shot's rig; a shot the set has no camera for (a set without a two-shot) shows the wide.
+const broadcast::CameraRig& Program::rig_of(const broadcast::Shot& shot) const {
+  // A shot the set has no camera for (a set without a two-shot) shows the wide.
   const broadcast::CameraRig* found = &rigs_.front();
   for (const broadcast::CameraRig& r : rigs_)
-    if (r.shot == shot_) found = &r;
-  const broadcast::CameraRig& rig = *found;
+    if (r.shot == shot) found = &r;
+  return *found;
+}
+
+double Program::operator_dissolve_s() const { return options_.rules.dissolve_s > 0.0 ? options_.rules.dissolve_s : 1.0; }
+
+void Program::change_from(const broadcast::Shot& before, double time_s, double dissolve_s) {
+  if (dissolve_s <= 0.0 || before == shot_) {
+    dissolving_.reset();  // a cut ends a dissolve under way too
+    return;
+  }
+  // The outgoing shot keeps its framing as it was; a dissolve from a dissolve starts from its incoming.
+  broadcast::HeadFollow follow = follow_;
+  if (framed_ != before) follow = broadcast::HeadFollow();
+  dissolving_ = Dissolving{before, time_s, dissolve_s, follow};
+  if (!outgoing_)
+    outgoing_ = std::make_unique<render::OffscreenTarget>(
+        *device_, render::TargetDesc{width_px_, height_px_, render::quality_settings(renderer_->quality()).samples});
+}
+
+render::View Program::view_now(double time_s) {
+  const broadcast::CameraRig& rig = rig_of(shot_);
   glm::vec3 aim(0.0f);
   if (!rig.fixed_orientation) {
     const glm::vec3 head = head_of(size_t(rig.follows_seat));
@@ -221,7 +246,12 @@ void Program::failed(const std::string& what) {
 
 void Program::tick(double time_s, const std::vector<net::SeatState>& states, std::span<const bool> speaking) {
   if (finished_) return;
-  if (director_) shot_ = director_->update(time_s, speaking);
+  if (director_) {
+    const broadcast::Shot before = shot_;
+    shot_ = director_->update(time_s, speaking);
+    if (shot_ != before) change_from(before, time_s, director_->cuts().back().dissolve_s);
+  }
+  if (dissolving_ && time_s >= dissolving_->start_s + dissolving_->length_s - 1e-9) dissolving_.reset();
   std::optional<uint64_t> video, png;
   if (recorder_ && time_s * options_.record->fps + 1e-6 >= double(next_video_)) {
     video = next_video_ - take_start_frame_;
@@ -262,15 +292,31 @@ void Program::draw(double time_s, const std::vector<net::SeatState>& states, std
   if (!renderer_->set_avatars(instances_)) return failed(renderer_->last_error());
   // The program, and with the console every camera's preview, from the one prepared world.
   views_.clear();
+  dissolves_.clear();
+  const double dt_s = std::max(0.0, time_s - last_draw_s_);
   views_.push_back(render::ViewTarget{view_now(time_s), target_.get()});
+  if (dissolving_) {
+    // The outgoing shot beside the program, laid over it by what is left of the dissolve.
+    const broadcast::CameraRig& rig = rig_of(dissolving_->from);
+    glm::vec3 aim(0.0f);
+    if (!rig.fixed_orientation) {
+      const glm::vec3 head = head_of(size_t(rig.follows_seat));
+      if (!dissolving_->follow.started()) dissolving_->follow.reset(head);
+      aim = dissolving_->follow.follow(head, dt_s);
+    }
+    views_.push_back(render::ViewTarget{view_of(rig, aim), outgoing_.get()});
+    const double done = (time_s - dissolving_->start_s) / dissolving_->length_s;
+    dissolves_.push_back(render::Dissolve{outgoing_.get(), target_.get(), float(std::clamp(1.0 - done, 0.0, 1.0))});
+    ++dissolves_drawn_;
+  }
   if (with_previews)
     for (size_t k = 0; k < rigs_.size(); ++k)
       views_.push_back(render::ViewTarget{
           view_of(rigs_[k], rigs_[k].fixed_orientation ? glm::vec3(0.0f) : head_of(size_t(rigs_[k].follows_seat))), previews_[k].get()});
   render::FrameReadback* const readbacks[] = {readback_.get()};
   const bool read_back = video || png;
-  if (renderer_->render(views_, read_back ? std::span<render::FrameReadback* const>(readbacks) : std::span<render::FrameReadback* const>()) !=
-      VK_SUCCESS)
+  if (renderer_->render(views_, read_back ? std::span<render::FrameReadback* const>(readbacks) : std::span<render::FrameReadback* const>(),
+                        dissolves_) != VK_SUCCESS)
     return failed(renderer_->last_error());
   if (read_back && pending_.size() < pending_.capacity()) pending_.push_back(Pending{renderer_->submitted_frame(), video, png, takes_});
   // On the virtual clock every frame goes in: wait for this one now (the show waits anyway).
@@ -330,7 +376,8 @@ std::vector<std::string> Program::summary() const {
   lines.insert(lines.end(), taken_.begin(), taken_.end());
   if (recorder_) lines.push_back(take_summary());
   if (director_)
-    lines.push_back(fmt::format("the director cut {} times{}", cuts().size() - 1,
+    lines.push_back(fmt::format("the director cut {} times{}{}", cuts().size() - 1,
+                                dissolves() > 0 ? fmt::format(" ({} of them dissolves)", dissolves()) : std::string(),
                                 options_.cut_list.empty() ? std::string()
                                                           : fmt::format(": {} and {}", options_.cut_list.string(),
                                                                         edl_beside(options_.cut_list).string())));

@@ -21,6 +21,7 @@
 #include "mesen/broadcast/mp4_recorder.hpp"
 #include "mesen/net/messages.hpp"
 #include "mesen/render/quality.hpp"
+#include "mesen/render/dissolve.hpp"
 #include "mesen/render/renderer.hpp"
 #include "showlive/remote_seat.hpp"
 #include "showrender/render_args.hpp"
@@ -116,6 +117,7 @@ class Program {
   uint64_t pngs_written() const { return pngs_; }
   const broadcast::Director* director() const { return director_ ? &*director_ : nullptr; }
   const std::vector<broadcast::Cut>& cuts() const;
+  size_t dissolves() const;  // of cuts(), those that dissolve
 
  private:
   struct Pending {  // a drawn frame on its way back from the GPU
@@ -134,6 +136,10 @@ class Program {
   void failed(const std::string& what);
   glm::vec3 head_of(size_t seat);
   render::View view_now(double time_s);
+  const broadcast::CameraRig& rig_of(const broadcast::Shot& shot) const;
+  // The program goes from `before` to shot_ at time_s: a cut (dissolve_s 0), or a dissolve.
+  void change_from(const broadcast::Shot& before, double time_s, double dissolve_s);
+  double operator_dissolve_s() const;  // the console's Enter
 
   const ShowModels& models_;
   ProgramOptions options_;
@@ -154,6 +160,17 @@ class Program {
   broadcast::Shot shot_;                         // on program now
   broadcast::HeadFollow follow_;
   std::optional<broadcast::Shot> framed_;  // the shot follow_ frames
+  // A dissolve under way: the outgoing shot (still followed as it was) drawn beside the program
+  // and laid over it, its weight falling from 1 to 0 over length_s.
+  struct Dissolving {
+    broadcast::Shot from;
+    double start_s = 0.0, length_s = 0.0;
+    broadcast::HeadFollow follow;
+  };
+  std::optional<Dissolving> dissolving_;
+  std::unique_ptr<render::OffscreenTarget> outgoing_;  // made at the first dissolve
+  std::vector<render::Dissolve> dissolves_;            // this frame's (none, or one)
+  uint64_t dissolves_drawn_ = 0;                       // frames drawn mid-dissolve
   double last_time_s_ = 0.0, last_draw_s_ = 0.0;
   std::vector<broadcast::Cut> fixed_cuts_;  // a fixed camera's one shot
   std::unique_ptr<ui::Console> console_;

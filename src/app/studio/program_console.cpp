@@ -72,11 +72,20 @@ void Program::show_console(double time_s) {
         fmt::print("console: preview {}\n", broadcast::shot_name(rigs_[size_t(action.preview)].shot));
         break;
       case ui::ConsoleAction::Kind::take:
+      case ui::ConsoleAction::Kind::dissolve: {
+        const broadcast::Shot before = shot_;
+        const double dissolve_s = action.kind == ui::ConsoleAction::Kind::dissolve ? operator_dissolve_s() : 0.0;
         shot_ = rigs_[size_t(action.preview)].shot;
-        if (director_) director_->take(time_s, shot_);
-        else fixed_cuts_.push_back(broadcast::Cut{time_s, shot_, "operator"});
-        fmt::print("console: t={:.2f} s: cut to {} (the operator's; the director pauses)\n", time_s, broadcast::shot_name(shot_));
+        if (director_) director_->take(time_s, shot_, dissolve_s);
+        else fixed_cuts_.push_back(broadcast::Cut{time_s, shot_, "operator", dissolve_s});
+        change_from(before, time_s, dissolve_s);
+        if (dissolve_s > 0.0)
+          fmt::print("console: t={:.2f} s: dissolve to {} over {:g} s (the operator's; the director pauses)\n", time_s,
+                     broadcast::shot_name(shot_), dissolve_s);
+        else
+          fmt::print("console: t={:.2f} s: cut to {} (the operator's; the director pauses)\n", time_s, broadcast::shot_name(shot_));
         break;
+      }
       case ui::ConsoleAction::Kind::record:
         toggle_recording(time_s);
         break;

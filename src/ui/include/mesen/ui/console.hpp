@@ -3,8 +3,8 @@
 // panels over them: per seat the mic's level against its noise floor, the speaking flag, the
 // speech state, the gaze target and the connection; the director's state and its next choice;
 // the recording's length and size; α, β and σ per seat, editable live. Keys: 1-9 or a click on a
-// preview select it, Space cuts it to program (the director pauses), A turns the director on or
-// off, R stops the recording or starts a new one.
+// preview select it, Space cuts it to program and Enter dissolves to it (the director pauses),
+// A turns the director on or off, R stops the recording or starts a new one.
 //
 // The pictures are blitted into the window's image (sRGB to sRGB, scaled) and ImGui draws over
 // them, so the packaged 1.86 Vulkan backend needs no texture of ours.
@@ -49,8 +49,9 @@ struct ConsolePreview {
 };
 
 struct ConsoleAction {
-  enum class Kind { select, take, director_on, personality, record, head_mode, preset } kind = Kind::select;
-  int preview = -1;  // select and take
+  // take: a cut (Space); dissolve: a timed dissolve (Enter), both of the preview to program.
+  enum class Kind { select, take, dissolve, director_on, personality, record, head_mode, preset } kind = Kind::select;
+  int preview = -1;  // select, take and dissolve
   int seat = -1;     // personality: the seat's new α, β, σ; head_mode: its new head mode and blend
   float alpha = 1.0f, beta = 1.0f, sigma = 0.0f;
   int head_mode = 1;
