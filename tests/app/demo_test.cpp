@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -17,6 +18,7 @@
 
 #include "mesen/broadcast/cut_list.hpp"
 #include "mesen/render/png_file.hpp"
+#include "mesen/speech/audio_file.hpp"
 #include "mesen/speech/rttm.hpp"
 #include "mp4_probe.hpp"
 #include "participant_run.hpp"
@@ -394,6 +396,40 @@ TEST(DemoEndToEnd, TheDirectorsDissolvesBlendTheShots) {
     ++checked;
   }
   EXPECT_GE(checked, 1);
+}
+
+// A/V sync through the whole show: a click on seat a's mic at 3 s of show, and the sync flash (a
+// white frame) at 3 s: in the recorded file the click is heard within one frame of the flash.
+TEST(DemoEndToEnd, AClickOnAMicIsHeardWithinAFrameOfTheFlashAtItsTime) {
+  const std::filesystem::path out = fresh_dir("demo_av_sync");
+  speech::AudioClip clip;
+  clip.channels = 2;
+  clip.sample_rate_hz = 48000;
+  clip.samples.assign(size_t(5 * 48000 * 2), 0.0f);
+  for (size_t i = 0; i < clip.frames(); ++i)  // a quiet room, so the detector has a floor
+    for (int k = 0; k < 2; ++k) clip.at(i, k) = 1e-4f * float(int((i * 7919 + size_t(k) * 104729) % 201) - 100) / 100.0f;
+  for (size_t i = 3 * 48000; i < 3 * 48000 + 480; ++i) clip.at(i, 0) = i % 2 == 0 ? 0.8f : -0.8f;  // 10 ms
+  speech::write_audio_file((out / "click.wav").string(), clip, speech::AudioFormat::Wav16);
+  std::ofstream(out / "show.toml") << "[audio]\nfile = \"click.wav\"\n";
+  const ParticipantRun run = run_mesen({"demo", "--seconds", "5", "--frames-every", "100", "--sync-flash-at", "3",
+                                        "--show-file", (out / "show.toml").string(), "--out", out.string()},
+                                       {});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const broadcast::testing::Probed video = broadcast::testing::probe_mp4((out / "show.mp4").string());
+  std::optional<size_t> flash;
+  for (size_t n = 0; n < video.frames.size() && !flash; ++n) {
+    const std::vector<uint8_t>& rgb = video.frames[n].thumb_rgb;
+    if (std::all_of(rgb.begin(), rgb.end(), [](uint8_t v) { return v > 240; })) flash = n;
+  }
+  ASSERT_TRUE(flash.has_value()) << "no white frame in the recording";
+  EXPECT_EQ(*flash, 90u) << "the flash is the frame of 3 s at 30 fps";
+  std::optional<size_t> click;
+  for (size_t i = size_t(video.audio_rate_hz); i < video.audio.size() && !click; ++i)
+    if (std::abs(video.audio[i]) > 0.2f) click = i;
+  ASSERT_TRUE(click.has_value()) << "no click in the recording's sound";
+  const double flash_s = video.frames[*flash].time_s, click_s = video.audio_time_s(*click);
+  std::printf("the flash at %.4f s of the file, the click at %.4f s: %+.1f ms apart\n", flash_s, click_s, (click_s - flash_s) * 1e3);
+  EXPECT_LE(std::abs(click_s - flash_s), 1.0 / 30.0);
 }
 
 TEST(DemoCommand, MoreSeatsThanTheShowHasAreRefused) {

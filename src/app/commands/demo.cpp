@@ -69,6 +69,9 @@ void add_demo_command(CLI::App& app) {
   cmd->add_flag("--participant-mics", o->participant_mics,
                 "each seat's mic measured by its participant (its channel of the conversation, as a performer's own mic "
                 "would be) and sent with its tracking, instead of the studio hearing the conversation");
+  cmd->add_option("--sync-flash-at", o->sync_flash_at_s,
+                  "a white frame in the recording at this show time [s]: a clapperboard against a click on a mic")
+      ->check(cli::finite_in(0.0, 1e7));
   cmd->add_option("--seed", o->seed, "the gaze's random seed")->check(cli::seed_value())->capture_default_str();
   cli::examples(cmd, {"mesen demo", "mesen demo --seconds 60 --out /tmp/show", "mesen demo --real-time --seconds 10",
                       "mesen demo --seats 3 --seconds 10"});
@@ -78,6 +81,7 @@ void add_demo_command(CLI::App& app) {
       throw cli::UsageError(fmt::format("--record-fps {}: more frames a second than --headset-rate {:g}", o->record_fps,
                                         o->headset_rate_hz));
     if (o->no_record && !o->record.empty()) throw cli::UsageError("--record and --no-record: one or the other");
+    if (o->no_record && o->sync_flash_at_s) throw cli::UsageError("--sync-flash-at marks the recording: not with --no-record");
     if (!o->quality.empty() && o->quality != "full" && o->quality != "fast")
       throw cli::UsageError("--quality '" + o->quality + "': expected full or fast");
     if (!o->show_file.empty()) {  // refused here, before any process starts; its seats are the show's

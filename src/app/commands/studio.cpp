@@ -45,6 +45,7 @@ struct Args {
   std::string net_impair;
   std::string mics;
   bool participant_mics = false;
+  std::optional<double> sync_flash_at_s;
   std::string show_file;
   int seats = 2;
   bool console = false;
@@ -98,6 +99,10 @@ void run(const Args& a, const CLI::App& cmd) {
     }
     if (!a.record.empty()) p.record = RecordSpec{a.record, a.record_fps, a.crf, a.x264_preset};
     p.cut_list = a.cut_list;
+    if (a.sync_flash_at_s) {
+      if (a.record.empty()) throw cli::UsageError("--sync-flash-at: marks the recording: give --record too");
+      p.sync_flash_at_s = a.sync_flash_at_s;
+    }
     p.rules = file.director;
     p.console = a.console;
     if (!a.program_window.empty()) p.program_window = parse_picture_size(a.program_window, "--program-window");
@@ -208,10 +213,14 @@ void add_studio_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--console", args->console,
                 "the operator console: a window with the program, every camera's preview and the seats' meters (keys 1-9, 0 "
-                "preview, Space cut, A director on/off, R recording on/off, arrows fly the free camera; needs a display)");
+                "preview, Space cut, Enter dissolve, A director on/off, R recording on/off, arrows fly the free camera; needs a display)");
   cmd->add_option("--program-window", args->program_window,
                   "a clean window of the program alone, WIDTHxHEIGHT (e.g. 1920x1080), for a streaming tool's window capture "
                   "(needs a display)");
+  cmd->add_option("--sync-flash-at", args->sync_flash_at_s,
+                  "a white frame in the recording at this show time [s], a clapperboard against a click on a mic at the "
+                  "same time, to check the recording's sound and picture are in step")
+      ->check(cli::finite_in(0.0, 1e7));
   cmd->add_option("--cut-list", args->cut_list, "write the director's cuts to this CSV file, and as a CMX 3600 EDL beside it (.edl)");
   cmd->add_option("--quality", args->quality, "the program's quality: full or fast (default: fast on a software device)");
   cmd->add_option("--states-csv", args->states_csv,

@@ -121,6 +121,7 @@ void run_demo(const DemoOptions& o) {
   studio_args.insert(studio_args.end(), {"--seats", std::to_string(o.seats)});
   if (!conversation.empty()) studio_args.insert(studio_args.end(), {"--conversation", conversation.string()});
   if (o.participant_mics) studio_args.push_back("--participant-mics");
+  if (o.sync_flash_at_s) studio_args.insert(studio_args.end(), {"--sync-flash-at", fmt::format("{:g}", *o.sync_flash_at_s)});
   // What a participant whose seat's mic is its own plays as that mic: the show's conversation.
   const std::filesystem::path mic_file = !conversation.empty()            ? conversation
                                          : !o.show_conversation.empty() ? o.show_conversation

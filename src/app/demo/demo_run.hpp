@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct DemoOptions {
   // source = "participant"): the participant plays the conversation's channel k as its mic.
   bool participant_mics = false;
   std::vector<bool> participant_seats;  // from the show file
+  std::optional<double> sync_flash_at_s;  // the studio's --sync-flash-at
 };
 
 // Exit code: 0 when every process ended well; throws cli::UsageError for options that cannot work,

@@ -329,7 +329,17 @@ void Program::take_finished() {
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
       if (it->render_frame != picture->frame) continue;
       if (it->video_index && recorder_ && it->take == takes_) {
-        if (recorder_->add_video(picture->rgba, *it->video_index)) recorded_until_ = *it->video_index + 1;
+        std::span<const uint8_t> rgba = picture->rgba;
+        if (options_.sync_flash_at_s) {
+          // The frame whose time span holds the flash's time (in the show's frame count).
+          const uint64_t show_frame = take_start_frame_ + *it->video_index;
+          const uint64_t flash_frame = uint64_t(std::floor(*options_.sync_flash_at_s * options_.record->fps + 1e-6));
+          if (show_frame == flash_frame) {
+            if (flash_.size() != rgba.size()) flash_.assign(rgba.size(), 255);
+            rgba = flash_;
+          }
+        }
+        if (recorder_->add_video(rgba, *it->video_index)) recorded_until_ = *it->video_index + 1;
         else if (!recorder_->error().empty()) failed(recorder_->error());
       }
       if (it->png_index) {

@@ -67,6 +67,9 @@ struct ProgramOptions {
   // A console frame at most this often of show time; none: 1/30 s on a GPU, 1/5 s on a
   // software device (lavapipe takes about 0.2 s for the program and seven previews).
   std::optional<double> console_every_s;
+  // The recorded frame at this show time is white: a clapperboard for checking A/V sync against
+  // a click on a mic at the same time (tests, and an operator before a show).
+  std::optional<double> sync_flash_at_s;
 };
 
 class Program {
@@ -171,6 +174,7 @@ class Program {
   std::unique_ptr<render::OffscreenTarget> outgoing_;  // made at the first dissolve
   std::vector<render::Dissolve> dissolves_;            // this frame's (none, or one)
   uint64_t dissolves_drawn_ = 0;                       // frames drawn mid-dissolve
+  std::vector<uint8_t> flash_;                         // the sync flash's white frame (made once)
   double last_time_s_ = 0.0, last_draw_s_ = 0.0;
   std::vector<broadcast::Cut> fixed_cuts_;  // a fixed camera's one shot
   std::unique_ptr<ui::Console> console_;
