@@ -45,6 +45,7 @@ target_link_libraries(mesen_cli PUBLIC CLI11::CLI11 PRIVATE fmt::fmt mesen_warni
 add_library(mesen_showlive
   showlive/conversation_feed.cpp
   showlive/own_mic.cpp
+  showlive/model_identity.cpp
   showlive/remote_seat.cpp
   showlive/tracking_playout.cpp
 )

@@ -69,6 +69,7 @@ size_t fixed_payload(MessageType t) {
     case MessageType::clock_pong: return 4 + 8 + 8 + 8;
     case MessageType::show_config: return 1 + 2 * kMaxSeats;
     case MessageType::hello: return 0;
+    case MessageType::model_info: return 0;  // its name is bounded instead
   }
   return 0;
 }
@@ -129,6 +130,11 @@ void write_payload(Writer& w, const SeatState& m) {
   w.u8(to_unit8(m.eyelids));
   for (const double v : m.visemes) w.u8(to_unit8(v));
   w.u8(uint8_t(m.speech_state));
+}
+void write_payload(Writer& w, const ModelInfo& m) {
+  w.u8(m.seat);
+  w.bytes(m.hash);
+  w.text(m.name, kMaxNameBytes);
 }
 void write_payload(Writer& w, const ClockPing& m) {
   w.u32(m.id);
@@ -272,6 +278,16 @@ DecodeError read_payload(Reader& r, MessageType type, Message& out) {
       out = m;
       break;
     }
+    case MessageType::model_info: {
+      ModelInfo m;
+      m.seat = r.u8();
+      r.bytes(m.hash);
+      m.name = r.text(kMaxNameBytes);
+      if (r.failed()) return DecodeError::bad_size;
+      if ((m.seat >= kMaxSeats && m.seat != kSetModel) || m.name.empty() || !printable(m.name)) return DecodeError::out_of_range;
+      out = m;
+      break;
+    }
     case MessageType::clock_pong: {
       ClockPong m;
       m.id = r.u32();
@@ -296,11 +312,18 @@ std::array<uint8_t, kMacBytes> mac_of(std::span<const uint8_t> bytes, const Sess
 
 }  // namespace
 
+std::array<uint8_t, kModelHashBytes> content_hash(std::span<const uint8_t> bytes) {
+  std::array<uint8_t, kModelHashBytes> hash{};
+  if (sodium_init() >= 0) crypto_generichash(hash.data(), hash.size(), bytes.data(), bytes.size(), nullptr, 0);
+  return hash;
+}
+
 MessageType type_of(const Message& m) { return MessageType(uint8_t(m.index() + 1)); }
 
 const char* message_name(MessageType type) {
   static constexpr const char* names[] = {"?", "hello", "challenge", "proof", "welcome", "refused",
-                                          "tracking", "seat_state", "clock_ping", "clock_pong", "show_config"};
+                                          "tracking", "seat_state", "clock_ping", "clock_pong", "show_config",
+                                          "model_info"};
   return uint8_t(type) <= kLastMessageType ? names[uint8_t(type)] : "?";
 }
 
@@ -338,6 +361,7 @@ size_t encode(const Message& m, const SessionKey* key, std::span<uint8_t> out) {
   const bool mac = needs_mac(type);
   if (mac && key == nullptr) return 0;
   if (const Hello* hello = std::get_if<Hello>(&m); hello && (!printable(hello->show) || !printable(hello->performer))) return 0;
+  if (const ModelInfo* model = std::get_if<ModelInfo>(&m); model && (model->name.empty() || !printable(model->name))) return 0;
   Writer w(out);
   w.u8(kProtocolVersion);
   w.u8(uint8_t(type));

@@ -91,6 +91,7 @@ void StudioSession::on_proof(uint32_t peer, const Proof& proof, std::vector<Outg
   seats_[size_t(seat)].peer = peer;
   put(Welcome{uint8_t(seat), uint8_t(seats_.size())}, peer, Channel::reliable, &p.key, out);
   put(show_config_, peer, Channel::reliable, &p.key, out);
+  for (const ModelInfo& model : models_) put(model, peer, Channel::reliable, &p.key, out);
 }
 
 void StudioSession::set_show_config(const ShowConfig& config, std::vector<Outgoing>& out) {
@@ -198,6 +199,12 @@ void ParticipantSession::receive(std::span<const uint8_t> packet, int64_t now_lo
     if (state_ != State::joined) return;
     show_config_ = *config;
     ++show_configs_;
+  } else if (const ModelInfo* model = std::get_if<ModelInfo>(&m)) {
+    if (state_ != State::joined) return;
+    if (model->seat == kSetModel) set_model_ = *model;
+    else if (model->seat < seat_count_) seat_models_[model->seat] = *model;
+    else return;
+    ++models_received_;
   } else if (const ClockPong* p = std::get_if<ClockPong>(&m)) {
     if (state_ == State::joined)
       clock_.add({p->participant_send_us, p->studio_receive_us, p->studio_send_us, now_local_us});

@@ -374,3 +374,7 @@ target_link_libraries(seat_audio_tests PRIVATE mesen_studio)
 mesen_test(remote_mics_tests unit remote_mics_test.cpp)
 target_link_libraries(remote_mics_tests PRIVATE mesen_showlive mesen_avatar)
 target_compile_definitions(remote_mics_tests PRIVATE "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+
+# Which files a show draws, as the studio tells its participants (label unit).
+mesen_test(model_identity_tests unit model_identity_test.cpp)
+target_link_libraries(model_identity_tests PRIVATE mesen_showlive)

@@ -60,6 +60,13 @@ TEST(StudioShow, AParticipantForTwoSeatsInAShowOfThreeSaysSo) {
   EXPECT_NE(run.output.find("studio: the show has 3 seats and this participant 2 (give --seats 3"), std::string::npos)
       << run.output;
   EXPECT_NE(studio.output.find("show 'mesen' with 3 seats"), std::string::npos) << studio.output;
+  // The studio says which files it draws; this participant's set and its missing seat differ.
+  EXPECT_NE(run.output.find("studio: the set: the studio draws 'studio_three.glb', this participant 'studio.glb'"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("studio: seat c's avatar: the studio draws 'panelist.vrm', this participant nothing"), std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("seat a's avatar:"), std::string::npos) << run.output;  // the same host
 }
 
 TEST(StudioShow, OnlyTheRightSecretJoins) {
@@ -79,6 +86,8 @@ TEST(StudioShow, OnlyTheRightSecretJoins) {
   EXPECT_NE(wrong.output.find("studio: refused (wrong secret)"), std::string::npos) << wrong.output;
   EXPECT_EQ(wrong.output.find("studio: joined"), std::string::npos) << wrong.output;
   EXPECT_NE(right.output.find("studio: joined show 'mesen'"), std::string::npos) << right.output;
+  EXPECT_NE(right.output.find("studio: the set and every seat's avatar here are the studio's own files"), std::string::npos)
+      << right.output;
   EXPECT_NE(studio.output.find("1 joins refused"), std::string::npos) << studio.output;
 }
 

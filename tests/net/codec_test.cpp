@@ -88,7 +88,8 @@ std::vector<Message> every_message() {
   Hello hello{"friday-show", "alice", 1, fresh_nonce()};
   return {hello, Challenge{fresh_nonce()}, Proof{{1, 2, 3}}, Welcome{1, 2}, Refused{RefusedReason::seat_taken},
           sample_tracking(), sample_tracking_with_mic(), sample_seat_state(), ClockPing{7, -42}, ClockPong{7, -42, 1000, 1010},
-          sample_show_config()};
+          sample_show_config(), ModelInfo{1, content_hash(std::vector<uint8_t>{1, 2, 3}), "guest.vrm"},
+          ModelInfo{kSetModel, {}, "studio.glb"}};
 }
 
 std::vector<uint8_t> packet_of(const Message& m, const SessionKey& key) {
@@ -209,6 +210,30 @@ TEST(NetQuantize, MicPowersToHalfADecibelAndTheVowelsTopTwo) {
     EXPECT_EQ(from_vowel_code(to_vowel_code(*w)), w) << code;  // (a share of 1 has no second: one code for all)
   }
   EXPECT_EQ(vowels, 240);
+}
+
+// Which file the studio draws: a seat past the last (and not the set's mark), an empty or
+// unprintable name are out of range; encode refuses what it could not decode.
+TEST(NetCodec, ModelInfoNamesASeatOrTheSet) {
+  const SessionKey key = test_key();
+  const std::vector<uint8_t> packet = packet_of(ModelInfo{2, content_hash(std::vector<uint8_t>{9}), "panelist.vrm"}, key);
+  Message out;
+  ASSERT_EQ(decode(packet, &key, out), DecodeError::none);
+  EXPECT_EQ(std::get<ModelInfo>(out).name, "panelist.vrm");
+  EXPECT_EQ(std::get<ModelInfo>(out).hash, content_hash(std::vector<uint8_t>{9}));
+  EXPECT_NE(content_hash(std::vector<uint8_t>{9}), content_hash(std::vector<uint8_t>{8}));
+  const auto patched = [&](size_t at, uint8_t value) {
+    std::vector<uint8_t> q = packet;
+    q[kHeaderBytes + at] = value;
+    EXPECT_TRUE(seal(q, key));
+    return decode(q, &key, out);
+  };
+  EXPECT_EQ(patched(0, uint8_t(kMaxSeats)), DecodeError::out_of_range);
+  EXPECT_EQ(patched(1 + kModelHashBytes + 1, '\n'), DecodeError::out_of_range);  // the name's first byte
+  EXPECT_EQ(patched(0, kSetModel), DecodeError::none);  // the control
+  std::array<uint8_t, kMaxPacketBytes> buffer{};
+  EXPECT_EQ(encode(ModelInfo{0, {}, ""}, &key, buffer), 0u);
+  EXPECT_EQ(encode(ModelInfo{0, {}, "tab\there"}, &key, buffer), 0u);
 }
 
 TEST(NetCodec, TrackingCarriesMicFramesAndRefusesBadOnes) {

@@ -24,6 +24,7 @@
 #include "participant/frame_stats.hpp"
 #include "participant/conversation_seats.hpp"
 #include "participant/studio_seats.hpp"
+#include "showlive/model_identity.hpp"
 #include "participant/xr_poses.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
@@ -409,6 +410,7 @@ void run_participant(const ParticipantOptions& options) {
       auto studio = std::make_unique<StudioSeats>(*options.studio, models.avatars, models.set.world_from_seat_hips, [started] {
         return int64_t(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - started).count());
       });
+      studio->set_own_models(show_model_infos(options.set, options.avatars));
       if (mic)
         studio->set_own_mic(std::make_unique<OwnMic>([&mic](int64_t, std::span<float> hop) { return mic->read(0, hop); }, mic_rate_hz));
       else if (mic_file)

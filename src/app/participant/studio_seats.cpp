@@ -1,5 +1,7 @@
 #include "participant/studio_seats.hpp"
 
+#include "showlive/model_identity.hpp"
+
 #include <cmath>
 #include <utility>
 
@@ -131,6 +133,17 @@ void StudioSeats::pump_rest(std::vector<net::Outgoing>& out) {
     const uint64_t pongs_before = pongs_;
     while (pongs_ == pongs_before && now_us_() - last_ping_us_ < kPongWaitUs) pump_events(1, out);
     flush(out);
+  }
+  if (joined() && !models_said_ && !own_models_.empty() && session_.models_received() >= uint64_t(session_.seat_count()) + 1) {
+    models_said_ = true;
+    std::vector<std::optional<net::ModelInfo>> studio_seats;
+    for (int k = 0; k < session_.seat_count(); ++k) studio_seats.push_back(session_.model_of_seat(k));
+    const std::vector<std::string> differences = model_differences(session_.model_of_set(), studio_seats, own_models_);
+    if (differences.empty()) news_ += "studio: the set and every seat's avatar here are the studio's own files\n";
+    for (const std::string& line : differences) news_ += "studio: " + line + "\n";
+    if (!differences.empty())
+      news_ += "studio: the program and the other participants draw the studio's; give --set and --avatar the same files "
+               "to see what they see\n";
   }
   if (session_.state() != reported_) {
     reported_ = session_.state();

@@ -54,6 +54,9 @@ class StudioSeats : public SeatSource {
   // The performer's mic as the seat's, for the studio (the show file's source = "participant"):
   // measured here, its frames sent with the tracking.
   void set_own_mic(std::unique_ptr<OwnMic> mic) { own_mic_ = std::move(mic); }
+  // The files this participant draws (show_model_infos), to say at joining where they differ from
+  // the studio's.
+  void set_own_models(std::vector<net::ModelInfo> models) { own_models_ = std::move(models); }
   const OwnMic* own_mic() const { return own_mic_.get(); }
 
   // Virtual clock: connects and joins before the show starts; false (and news saying why) when
@@ -104,6 +107,8 @@ class StudioSeats : public SeatSource {
   std::vector<std::optional<glm::dquat>> last_heads_;
   double largest_head_step_deg_ = 0.0;
   std::unique_ptr<OwnMic> own_mic_;
+  std::vector<net::ModelInfo> own_models_;
+  bool models_said_ = false;  // the comparison with the studio's files, said once
 };
 
 }  // namespace mesen::app

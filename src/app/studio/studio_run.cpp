@@ -16,6 +16,7 @@
 #include "mesen/net/enet_transport.hpp"
 #include "mesen/ui/console.hpp"
 #include "showlive/conversation_feed.hpp"
+#include "showlive/model_identity.hpp"
 #include "showlive/tracking_playout.hpp"
 #include "showrender/show_moment.hpp"
 #include "showrender/show_scene.hpp"
@@ -334,6 +335,8 @@ void run_studio(const StudioOptions& options) {
     show_config.blend_weight[size_t(k)] = options.seats[size_t(k)].blend_weight;
   }
   show.session.set_show_config(show_config, show.out);  // nobody has joined: nothing to send yet
+  // Which files the studio draws: each participant compares them with its own as it joins.
+  show.session.set_models(show_model_infos(options.set_path, options.avatar_paths));
   const std::vector<avatar::AvatarPose> seated = seated_poses(show.models, {});
   // Each seat's mic: its own (the show file's), else channel k of the conversation or of --mics.
   std::vector<std::optional<SeatAudio>> own_audio;

@@ -40,6 +40,9 @@ DecodeError decode(std::span<const uint8_t> packet, const SessionKey* key, Messa
 // packets by hand; the codec's own are sealed by encode). False when the packet is no such packet.
 bool seal(std::span<uint8_t> packet, const SessionKey& key);
 
+// ModelInfo's hash of a file's bytes: BLAKE2b-128, unkeyed.
+std::array<uint8_t, kModelHashBytes> content_hash(std::span<const uint8_t> bytes);
+
 // Rejected packets by reason, for the console and the end-of-show summary.
 class RejectCounts {
  public:

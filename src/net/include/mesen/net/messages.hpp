@@ -7,7 +7,8 @@
 // the shared secret, auth.hpp); studio → Welcome (the seat, under the session key) or Refused.
 // Then, at the headset's rate (unreliable sequenced): Tracking up, SeatState down for every other
 // seat; ClockPing/ClockPong for the clock sync. ShowConfig (reliable) after the Welcome and
-// whenever the operator changes it: how every seat's head is posed.
+// whenever the operator changes it: how every seat's head is posed; ModelInfo (reliable) after
+// it: which set and avatar files the studio draws.
 #pragma once
 
 #include <array>
@@ -21,7 +22,7 @@
 
 namespace mesen::net {
 
-inline constexpr uint8_t kProtocolVersion = 3;  // 2: ShowConfig; 3: mic frames in Tracking
+inline constexpr uint8_t kProtocolVersion = 3;  // 2: ShowConfig; 3: mic frames in Tracking, ModelInfo
 // A Tracking message's mic frames: at 90 Hz one or two; a participant drawing slowly sends more.
 inline constexpr int kMaxMicFrames = 20;
 inline constexpr size_t kNonceBytes = 16;
@@ -32,9 +33,9 @@ inline constexpr uint8_t kAnySeat = 0xff;
 using Nonce = std::array<uint8_t, kNonceBytes>;
 
 enum class MessageType : uint8_t {
-  hello = 1, challenge, proof, welcome, refused, tracking, seat_state, clock_ping, clock_pong, show_config,
+  hello = 1, challenge, proof, welcome, refused, tracking, seat_state, clock_ping, clock_pong, show_config, model_info,
 };
-inline constexpr uint8_t kLastMessageType = uint8_t(MessageType::show_config);
+inline constexpr uint8_t kLastMessageType = uint8_t(MessageType::model_info);
 
 struct Hello {
   std::string show, performer;  // each at most kMaxNameBytes, printable ASCII
@@ -114,7 +115,19 @@ struct ShowConfig {
   std::array<double, kMaxSeats> blend_weight{};  // 0…1, in hundredths on the wire
 };
 
-using Message = std::variant<Hello, Challenge, Proof, Welcome, Refused, Tracking, SeatState, ClockPing, ClockPong, ShowConfig>;
+// Which file a seat's avatar (or the set) is at the studio: its name and a hash of its bytes, so
+// that a participant can tell whether it draws the same one (files do not cross the network).
+// Reliable, after the Welcome: one for the set and one per seat.
+inline constexpr uint8_t kSetModel = 0xfe;  // ModelInfo::seat of the set
+inline constexpr size_t kModelHashBytes = 16;
+struct ModelInfo {
+  uint8_t seat = kSetModel;  // a seat, or kSetModel
+  std::array<uint8_t, kModelHashBytes> hash{};  // BLAKE2b-128 of the file's bytes (content_hash)
+  std::string name;  // the file's name without its folders: at most kMaxNameBytes, printable ASCII
+};
+
+using Message =
+    std::variant<Hello, Challenge, Proof, Welcome, Refused, Tracking, SeatState, ClockPing, ClockPong, ShowConfig, ModelInfo>;
 MessageType type_of(const Message& m);
 const char* message_name(MessageType type);
 // After the handshake every message carries a MAC under the session key.

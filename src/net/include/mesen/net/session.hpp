@@ -64,6 +64,8 @@ class StudioSession {
   // one when it changes (seat_count is the show's, whatever is given).
   void set_show_config(const ShowConfig& config, std::vector<Outgoing>& out);
   const ShowConfig& show_config() const { return show_config_; }
+  // Which set and avatar files the studio draws: sent to each participant as it joins.
+  void set_models(std::vector<ModelInfo> models) { models_ = std::move(models); }
   // Peers whose seat a new connection of the same performer took over since the last call: the
   // transport should drop them.
   std::vector<uint32_t> take_replaced() { return std::exchange(replaced_, {}); }
@@ -94,6 +96,7 @@ class StudioSession {
   uint64_t refused_ = 0;
   std::vector<uint32_t> replaced_;
   ShowConfig show_config_;
+  std::vector<ModelInfo> models_;
 };
 
 class ParticipantSession {
@@ -118,6 +121,10 @@ class ParticipantSession {
   // The studio's newest ShowConfig (none until one arrives), and how many have come.
   const std::optional<ShowConfig>& show_config() const { return show_config_; }
   uint64_t show_configs_received() const { return show_configs_; }
+  // Which file the studio draws for a seat, and for the set (none until its ModelInfo arrives).
+  const std::optional<ModelInfo>& model_of_seat(int seat) const { return seat_models_[size_t(seat)]; }
+  const std::optional<ModelInfo>& model_of_set() const { return set_model_; }
+  uint64_t models_received() const { return models_received_; }
   const RejectCounts& rejects() const { return rejects_; }
 
  private:
@@ -132,6 +139,9 @@ class ParticipantSession {
   std::array<std::optional<SeatState>, kMaxSeats> states_{};
   std::optional<ShowConfig> show_config_;
   uint64_t show_configs_ = 0;
+  std::array<std::optional<ModelInfo>, kMaxSeats> seat_models_{};
+  std::optional<ModelInfo> set_model_;
+  uint64_t models_received_ = 0;
   RejectCounts rejects_;
 };
 
