@@ -1,13 +1,19 @@
 // The session protocol's per-frame messages: encode and decode time (issue 13: under 2 µs a
 // message), and their size on the wire with what that is at 90 Hz (budget: 48 kbit/s per seat
-// each way, before ENet's and UDP's headers). Run build/bench/net_bench.
+// each way, before ENet's and UDP's headers); and one tracking message's way through ENet on
+// loopback (p50, p99). Run build/bench/net_bench.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <memory>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "mesen/net/codec.hpp"
+#include "mesen/net/enet_transport.hpp"
 
 namespace {
 
@@ -88,6 +94,74 @@ BENCHMARK_CAPTURE(BM_Encode, tracking_with_mic, tracking_with_mic);
 BENCHMARK_CAPTURE(BM_Decode, tracking_with_mic, tracking_with_mic);
 BENCHMARK_CAPTURE(BM_Encode, seat_state, seat_state);
 BENCHMARK_CAPTURE(BM_Decode, seat_state, seat_state);
+
+// One tracking message from a joined participant to the studio over ENet on loopback: encoded,
+// sent, flushed, polled for and decoded by the studio's session (issue 13: the latency the
+// network path adds, beyond the interpolation buffer, ≤ 2 ms p99). Both ends in this thread.
+void BM_LoopbackTracking(benchmark::State& state) {
+  const SharedSecret secret = SharedSecret::from_passphrase("loopback bench secret, long enough to be one");
+  const std::unique_ptr<Transport> studio_transport = Transport::listen("127.0.0.1", 0, 4);
+  StudioConfig config;
+  config.show = "bench";
+  config.secret = secret;
+  StudioSession studio(config);
+  const std::unique_ptr<Transport> performer_transport = Transport::connect("127.0.0.1", studio_transport->port());
+  ParticipantSession performer("bench", "alice", kAnySeat, secret);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  Transport::Event e;
+  std::vector<Outgoing> out;
+  bool started = false;
+  const auto pump_studio = [&] {
+    bool tracking = false;
+    while (studio_transport->poll(e, 0)) {
+      if (e.kind != Transport::Event::Kind::received) continue;
+      studio.receive(e.peer, e.packet, std::chrono::duration<double>(Clock::now() - start).count(), out);
+      tracking = tracking || (e.packet.size() > 1 && e.packet[1] == uint8_t(MessageType::tracking));
+    }
+    for (const Outgoing& o : out) studio_transport->send(o);
+    out.clear();
+    studio_transport->flush();
+    return tracking;
+  };
+  while (performer.state() != ParticipantSession::State::joined && Clock::now() - start < std::chrono::seconds(5)) {
+    pump_studio();
+    while (performer_transport->poll(e, 1)) {
+      if (e.kind == Transport::Event::Kind::connected && !started) {
+        performer.start(out);
+        started = true;
+      }
+      if (e.kind == Transport::Event::Kind::received) performer.receive(e.packet, 0, out);
+    }
+    for (const Outgoing& o : out) performer_transport->send(o);
+    out.clear();
+    performer_transport->flush();
+  }
+  if (performer.state() != ParticipantSession::State::joined) {
+    state.SkipWithError("the participant did not join the studio on loopback");
+    return;
+  }
+  std::vector<double> one_way_us;
+  one_way_us.reserve(100000);
+  Tracking t = tracking();
+  for (auto _ : state) {
+    const Clock::time_point sent = Clock::now();
+    ++t.time_ticks;
+    performer.send(t, Channel::unreliable, out);
+    for (const Outgoing& o : out) performer_transport->send(o);
+    out.clear();
+    performer_transport->flush();
+    while (!pump_studio() && Clock::now() - sent < std::chrono::seconds(1)) {
+    }
+    one_way_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
+  }
+  std::sort(one_way_us.begin(), one_way_us.end());
+  state.counters["p50_us"] = one_way_us[one_way_us.size() / 2];
+  state.counters["p99_us"] = one_way_us[one_way_us.size() * 99 / 100];
+  state.counters["max_us"] = one_way_us.back();
+}
+
+BENCHMARK(BM_LoopbackTracking)->Iterations(5000);
 
 }  // namespace
 
