@@ -292,11 +292,17 @@ gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 3
 mesen_cli_test(participant_needs_solo EXIT2 ${MESEN} participant MATCH "or --solo to run alone")
 mesen_cli_test(participant_bad_head EXIT2 ${MESEN} participant --solo --head sideways MATCH "--head 'sideways': expected model, hmd or blend")
 mesen_cli_test(participant_bad_seat EXIT2 ${MESEN} participant --solo --seat c MATCH "--seat 'c': expected a letter from a to b \\(--seats 2\\)")
-mesen_cli_test(participant_mic_channel_alone EXIT2 ${MESEN} participant --solo --mic-channel 1 MATCH "--mic-channel cannot take effect without --mic")
+mesen_cli_test(participant_mic_channel_alone EXIT2 ${MESEN} participant --solo --mic-channel 1 MATCH "--mic-channel cannot take effect without --mic or --mic-file")
 mesen_cli_test(participant_live_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic mesen_cli_mic
                MATCH "mic: seat a from 'mesen_cli_mic' at 48000 Hz.*frames: 19 drawn of 20")
 mesen_cli_test(participant_missing_mic OK ${MESEN} participant --solo --frames 20 --resolution-scale 0.1 --mic no_such_mic
                MATCH "mic: seat a silent \\(no device\\): .*no_such_mic.*frames: 19 drawn of 20")
+mesen_cli_test(participant_two_mics EXIT2 ${MESEN} participant --solo --mic mesen_cli_mic --mic-file x.flac
+               MATCH "--mic and --mic-file: one mic or the other")
+mesen_cli_test(participant_mic_file_missing EXIT2 ${MESEN} participant --solo --mic-file /no/such.flac
+               MATCH "audio file '/no/such.flac': cannot read it")
+mesen_cli_test(participant_mic_file_channel EXIT2 ${MESEN} participant --solo --mic-file ${PROJECT_SOURCE_DIR}/assets/conversation/two_mics.flac
+               --mic-channel 2 MATCH "2 channels. --mic-channel 2 is past them \\(from 0\\)")
 # The show file: a mistake named by file, line and column, before anything starts.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_show.toml "name = \"x\"\nrate_hz = 1\n")
 mesen_cli_test(studio_bad_show_file EXIT2 ${MESEN} studio --seconds 1 --show-file ${CMAKE_CURRENT_BINARY_DIR}/bad_show.toml

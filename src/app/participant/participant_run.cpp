@@ -396,7 +396,11 @@ void run_participant(const ParticipantOptions& options) {
       throw cli::UsageError(fmt::format("--mic {}: {}", options.mic->describe(), e.what()));
     }
   } else if (!options.mic_file.empty()) {
-    mic_file = speech::channel_of(read_conversation(options.mic_file, options.mic_channel + 1), options.mic_channel);
+    const speech::AudioClip file = read_conversation(options.mic_file, 1);
+    if (options.mic_channel >= file.channels)
+      throw cli::UsageError(fmt::format("--mic-file '{}': {} channel{}; --mic-channel {} is past them (from 0)", options.mic_file,
+                                        file.channels, file.channels == 1 ? "" : "s", options.mic_channel));
+    mic_file = speech::channel_of(file, options.mic_channel);
   }
   // A file's hop for a frame of the show's time (silence past its end): it plays on the show's clock.
   const auto file_hop = [&mic_file](int64_t frame, std::span<float> hop) {
