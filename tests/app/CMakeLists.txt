@@ -284,7 +284,8 @@ add_executable(participant_client_tests participant_view_test.cpp participant_fa
 target_link_libraries(participant_client_tests PRIVATE GTest::gtest_main mesen_showrender mesen_demo fmt::fmt PNG::PNG mesen_warnings)
 target_compile_definitions(participant_client_tests PRIVATE "MESEN_EXE=\"$<TARGET_FILE:mesen>\""
                                                             "MESEN_SIMXR_MANIFEST=\"${MESEN_SIMXR_MANIFEST}\""
-                                                            "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+                                                            "MESEN_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\""
+                                                            "MESEN_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 add_dependencies(participant_client_tests mesen mesen_simxr)
 gtest_discover_tests(participant_client_tests PROPERTIES LABELS client TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 

@@ -43,6 +43,29 @@ TEST(StudioShow, AParticipantJoinsTheStudioAndTheirTrackingArrives) {
   EXPECT_GT(std::stoi(m[2]), 10);  // about one a frame once joined
 }
 
+// A performer's live mic joined to a studio that takes it as the seat's (--participant-mics): an
+// ALSA device fed from a file (no hardware) at the participant, its frames measured there and
+// received by the studio's speech pipeline on the real clock.
+TEST(StudioShow, AParticipantsLiveMicReachesTheStudio) {
+  Studio studio({"--participant-mics"});
+  ASSERT_GT(studio.port, 0) << studio.output;
+  std::map<std::string, std::string> env = headset("studio_live_mic");
+  env["ALSA_CONFIG_PATH"] = "/usr/share/alsa/alsa.conf:" MESEN_TEST_DATA_DIR "/capture.asoundrc";
+  const ParticipantRun run = run_mesen({"participant", "--studio", "127.0.0.1:" + std::to_string(studio.port), "--performer",
+                                        "alice", "--mic", "mesen_cli_mic"},
+                                       env);
+  studio.stop();
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  std::smatch sent, received;
+  ASSERT_TRUE(std::regex_search(run.output, sent, std::regex("the mic: ([0-9]+) frames sent"))) << run.output;
+  ASSERT_TRUE(std::regex_search(studio.output, received, std::regex("seat a's mic \\(its participant's\\): ([0-9]+) frames received")))
+      << studio.output;
+  std::printf("the participant sent %s mic frames, the studio received %s\n", sent[1].str().c_str(), received[1].str().c_str());
+  EXPECT_GT(std::stoi(sent[1]), 50);  // 60 frames at 30 Hz: about 2 s of mic
+  EXPECT_GT(std::stoi(received[1]), 50);
+  EXPECT_NE(studio.output.find("seat a's mic is its participant's"), std::string::npos) << studio.output;
+}
+
 // A show of three seats and a participant made for two: it joins, and says its seats and the
 // show's differ (and how to see them all).
 TEST(StudioShow, AParticipantForTwoSeatsInAShowOfThreeSaysSo) {
