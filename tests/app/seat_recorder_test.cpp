@@ -77,3 +77,21 @@ TEST(ShareVariance, ShortSegmentsUseTheBernoulliBoundLongOnesTheRenewalRate) {
   const double c = (A * A * var_L + L * L * var_A) / ((L + A) * (L + A) * (L + A));
   EXPECT_NEAR(share_variance_estimate_s2(preset, SpeechState::Listening, 1000.0), c * 1000.0, 1e-9);
 }
+
+// The model's share follows the preset of each moment: two seconds of listening under paper,
+// two under another preset after the operator's change, weigh each preset's R by its own time.
+TEST(SeatRecorder, TheModelsShareFollowsAPresetChangedLive) {
+  const auto paper = mesen::gaze::preset_paper();
+  auto other = paper;
+  other.table[static_cast<int>(SpeechState::Listening)].share_R = 0.3;
+  const double r_paper = paper.gaze_for(SpeechState::Listening).share_R, r_other = 0.3;
+  ASSERT_NE(r_paper, r_other);
+  SeatRecorder r(paper, 0.01);
+  feed(r, SpeechState::Listening, true, 200);
+  r.set_preset(other);
+  feed(r, SpeechState::Listening, true, 200);
+  r.finish();
+  const auto& listening = r.stats()[static_cast<int>(SpeechState::Listening)];
+  EXPECT_NEAR(listening.expected_at_partner_s, 2.0 * r_paper + 2.0 * r_other, 1e-9);
+  EXPECT_NEAR(listening.time_s, 4.0, 1e-9);
+}

@@ -17,6 +17,7 @@ double StateStats::share_tolerance() const {
 void StateStats::add(const StateStats& o) {
   time_s += o.time_s;
   at_partner_s += o.at_partner_s;
+  expected_at_partner_s += o.expected_at_partner_s;
   segments += o.segments;
   share_variance_s2 += o.share_variance_s2;
   looks += o.looks;
@@ -114,6 +115,7 @@ void SeatRecorder::add(SpeechState state, const gaze::GazeOutput& out) {
   StateStats& s = stats_[static_cast<int>(state)];
   s.time_s += dt_s_;
   if (at) s.at_partner_s += dt_s_;
+  s.expected_at_partner_s += dt_s_ * preset_->gaze_for(state).share_R;
   if (out.shift_started) {
     ++s.shifts;
     s.shift_amplitude_deg += out.shift_amplitude_deg;
@@ -126,6 +128,13 @@ void SeatRecorder::add(SpeechState state, const gaze::GazeOutput& out) {
   }
   ++frame_;
   have_previous_ = true;
+}
+
+void SeatRecorder::set_preset(const gaze::GazePreset& preset) {
+  // The stretch so far belongs to the preset it was made under.
+  if (have_previous_) close_segment();
+  segment_start_ = frame_;
+  preset_ = &preset;
 }
 
 void SeatRecorder::finish() {

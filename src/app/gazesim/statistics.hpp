@@ -14,6 +14,7 @@ namespace mesen::app {
 struct StateStats {
   double time_s = 0.0;
   double at_partner_s = 0.0;
+  double expected_at_partner_s = 0.0;  // the model's share of time_s, by the preset of each moment
   int segments = 0;                 // separate stretches of time in this state
   double share_variance_s2 = 0.0;   // estimate of Var(time at partner), summed over segments
   int looks = 0;                    // complete looks (begun and ended by the process)
@@ -62,6 +63,8 @@ class SeatRecorder {
  public:
   SeatRecorder(const gaze::GazePreset& preset, double dt_s);
   void add(gaze::SpeechState state, const gaze::GazeOutput& out);
+  // The seat's preset from the next frame on (the operator's live change); it must outlive this.
+  void set_preset(const gaze::GazePreset& preset);
   // Closes the episode and segment in progress.
   void finish();
   const std::array<StateStats, gaze::kSpeechStateCount>& stats() const { return stats_; }

@@ -44,7 +44,7 @@ uint32_t ticks_of(double t_s) { return uint32_t(std::llround(std::max(0.0, t_s) 
 struct StudioShow {
   const StudioOptions& options;
   ShowModels models;
-  std::vector<gaze::GazePreset> presets;  // each seat's, as the show began (the summary's model)
+  std::vector<gaze::GazePreset> presets;  // each seat's now (the console may change it; the recorders point at these)
   std::unique_ptr<ConversationFeed> feed;
   net::StudioSession session;
   std::unique_ptr<net::Transport> transport;
@@ -244,6 +244,8 @@ void StudioShow::tick(double t_s) {
       const std::optional<gaze::GazePreset> preset = gaze::preset_by_name(name);
       if (seat < 0 || seat >= seat_count() || !preset || !feed->started()) continue;
       feed->set_preset(seat, *preset);
+      presets[size_t(seat)] = *preset;
+      recorders[size_t(seat)].set_preset(presets[size_t(seat)]);
       fmt::print("t={:.2f} s: console: seat {}: gaze preset {} from its next episode\n", t_s, seat_letter(seat), name);
     }
     for (const Program::HeadModeEdit& edit : program->take_head_mode_edits()) {
@@ -300,7 +302,7 @@ void StudioShow::summary() {
       if (st.time_s <= 0.0) continue;
       total_s += st.time_s;
       at_s += st.at_partner_s;
-      expected_s += st.time_s * presets[size_t(k)].gaze_for(gaze::SpeechState(s)).share_R;
+      expected_s += st.expected_at_partner_s;  // by the preset of each moment (the operator may change it)
       variance_s2 += st.share_variance_s2;
       states_text += fmt::format("{}{} {:.1f} s", states_text.empty() ? "" : ", ", gaze::speech_state_name(gaze::SpeechState(s)),
                                  st.time_s);
