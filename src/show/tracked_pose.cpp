@@ -18,15 +18,6 @@ double angle_between(const glm::dquat& a, const glm::dquat& b) {
   return 2.0 * std::acos(d);
 }
 
-// Shorter-arc slerp.
-glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double t) {
-  if (glm::dot(a, b) < 0.0) b = -b;
-  return glm::slerp(a, b, t);
-}
-
-gaze::Pose blend(const gaze::Pose& a, const gaze::Pose& b, double t) {
-  return {a.position_m + (b.position_m - a.position_m) * t, slerp_short(a.orientation, b.orientation, t)};
-}
 
 // Smooth start and end: the ease's weight at u ∈ [0, 1].
 double smoothstep(double u) {
@@ -39,7 +30,7 @@ gaze::Pose limit_step(const gaze::Pose& previous, const gaze::Pose& target, cons
   const double angle = angle_between(previous.orientation, target.orientation);
   const double max_angle = e.max_step_deg * kRadPerDeg;
   gaze::Pose out = target;
-  if (angle > max_angle) out.orientation = slerp_short(previous.orientation, target.orientation, max_angle / angle);
+  if (angle > max_angle) out.orientation = gaze::slerp_short(previous.orientation, target.orientation, max_angle / angle);
   const glm::dvec3 move = target.position_m - previous.position_m;
   const double distance = glm::length(move);
   if (distance > e.max_step_m) out.position_m = previous.position_m + move * (e.max_step_m / distance);
@@ -62,7 +53,7 @@ void TrackedPose::start(TrackingPhase phase, double now_s) {
 
 gaze::Pose TrackedPose::eased(double now_s, const gaze::Pose& to) const {
   const double u = easing_.ease_s > 0.0 ? (now_s - phase_start_s_ + kTimeSlackS) / easing_.ease_s : 1.0;
-  return limit_step(output_, blend(from_, to, smoothstep(u)), easing_);
+  return limit_step(output_, gaze::blend_pose(from_, to, smoothstep(u)), easing_);
 }
 
 gaze::Pose TrackedPose::update(double now_s, const std::optional<gaze::Pose>& measured, const gaze::Pose& fallback) {

@@ -51,6 +51,12 @@ struct Pose {
   glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // w, x, y, z
 };
 
+// From a toward b along the shorter arc (q and −q are one rotation), normalised.
+glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double t);
+// Between two poses: the position straight on (t > 1 carries it on along the step), the
+// rotation along the shorter arc with t clamped to 0 … 1.
+Pose blend_pose(const Pose& a, const Pose& b, double t);
+
 // What a controller knows of one seat (its own included) this frame.
 struct SeatPoints {
   glm::dvec3 face_world_m{0.0};   // the point between the eyes
