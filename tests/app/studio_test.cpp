@@ -15,11 +15,11 @@
 namespace mesen::app::test {
 namespace {
 
-// A small real-clock headset (frames as fast as lavapipe draws them), 60 frames.
-std::map<std::string, std::string> headset(const std::string& name) {
+// A small real-clock headset (frames as fast as lavapipe draws them, 30 a second at most), 60 frames.
+std::map<std::string, std::string> headset(const std::string& name, int frames = 60) {
   const std::filesystem::path dir = fresh_dir(name);
   std::ofstream(dir / "scenario.toml") << "seat = \"a\"\nclock = \"real\"\n[display]\nrate_hz = 30\neye_width_px = 64\n"
-                                          "eye_height_px = 72\n[session]\nstop_after_frames = 60\n";
+                                          "eye_height_px = 72\n[session]\nstop_after_frames = " << frames << "\n";
   return simulated_headset(dir / "scenario.toml", dir);
 }
 
@@ -64,6 +64,37 @@ TEST(StudioShow, AParticipantsLiveMicReachesTheStudio) {
   EXPECT_GT(std::stoi(sent[1]), 50);  // 60 frames at 30 Hz: about 2 s of mic
   EXPECT_GT(std::stoi(received[1]), 50);
   EXPECT_NE(studio.output.find("seat a's mic is its participant's"), std::string::npos) << studio.output;
+}
+
+// The participants' mics and the show's sources disagree, and the studio says so once: a seat whose
+// mic is its participant's, joined by one that sends none; a participant sending its mic to a
+// show that hears the seat from its own audio.
+TEST(StudioShow, AMicTheShowCannotUseOrDoesNotGetIsSaid) {
+  {
+    Studio studio({"--participant-mics"});
+    ASSERT_GT(studio.port, 0) << studio.output;
+    const ParticipantRun run = run_mesen({"participant", "--studio", "127.0.0.1:" + std::to_string(studio.port), "--performer", "alice"},
+                                         headset("studio_no_mic", 120));
+    studio.stop();
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_NE(studio.output.find("seat a's mic is its participant's, but it has sent none in 2 s: start mesen participant with --mic"),
+              std::string::npos)
+        << studio.output;
+  }
+  {
+    Studio studio({});
+    ASSERT_GT(studio.port, 0) << studio.output;
+    const ParticipantRun run =
+        run_mesen({"participant", "--studio", "127.0.0.1:" + std::to_string(studio.port), "--performer", "alice", "--mic-file",
+                   std::string(MESEN_ASSET_DIR) + "/conversation/two_mics.flac"},
+                  headset("studio_unused_mic"));
+    studio.stop();
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    const std::string said = "seat a's participant sends its mic, but the show hears seat a from its own audio";
+    const size_t first = studio.output.find(said);
+    EXPECT_NE(first, std::string::npos) << studio.output;
+    EXPECT_EQ(studio.output.find(said, first + 1), std::string::npos) << "said once";
+  }
 }
 
 // A show of three seats and a participant made for two: it joins, and says its seats and the

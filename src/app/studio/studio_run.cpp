@@ -8,6 +8,7 @@
 #include <csignal>
 #include <fstream>
 #include <memory>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -33,6 +34,8 @@ extern "C" void on_studio_stop(int) { studio_stop = true; }
 // Real clock: the most the speech pipeline waits for a participant's mic frame. A headset's
 // participant sends every 11 ms; one drawing slowly (a software device) in bursts.
 constexpr double kRemoteMicWaitCapS = 0.25;
+// A seat whose mic is its participant's is said to be silent when none has come this long after it joined.
+constexpr double kMissingMicAfterS = 2.0;
 // Virtual clock: how long a tick waits for a participant's frame before leaving it out of the step.
 constexpr double kStepWaitS = 2.0;
 
@@ -62,6 +65,10 @@ struct StudioShow {
   std::vector<int> capture_seat;                  // seat k's index in mics' seats (−1: from a file)
   std::vector<std::optional<speech::SeatState>> mic_states;  // what was said of each seat's mic
   uint64_t ticks = 0, states_sent = 0, tracking_received = 0;
+  // What was said of the participants' mics: one sent where the show does not take it; a seat
+  // whose mic is its participant's sending none (since when it was joined, to say so once).
+  std::array<bool, net::kMaxSeats> said_unused_mic{}, said_missing_mic{};
+  std::array<std::optional<double>, net::kMaxSeats> joined_at_s{};
   double next_progress_s = 0.0, last_tick_s = 0.0;
   Clock::time_point started_at = Clock::now();
 
@@ -88,6 +95,12 @@ void StudioShow::handle(const net::Transport::Event& event, double at_s) {
         const net::Tracking& t = *session.tracking(*seat);
         playouts[size_t(*seat)].offer(t, at_s);
         feed->offer(*seat, t.first_mic_frame, std::span(t.mic).first(t.mic_frames), at_s);
+        if (t.mic_frames > 0 && !feed->remote(*seat) && !std::exchange(said_unused_mic[size_t(*seat)], true)) {
+          fmt::print("t={:.2f} s: seat {}'s participant sends its mic, but the show hears seat {} from its own audio "
+                     "(audio = {{ source = \"participant\" }} in the show file, or --participant-mics, to take it)\n",
+                     at_s, seat_letter(*seat), seat_letter(*seat));
+          std::fflush(stdout);
+        }
       }
     }
   } else if (event.kind == net::Transport::Event::Kind::disconnected) {
@@ -159,6 +172,15 @@ void StudioShow::tick(double t_s) {
                  peer ? "joined by '" + session.performer_in_seat(int(k)) + "'" : std::string("left (kept for its performer)"));
       std::fflush(stdout);
       seen[k] = peer;
+      joined_at_s[k] = peer ? std::optional<double>(t_s) : std::nullopt;
+    }
+    // A seat whose mic is its participant's, joined a while and no frame of it yet: say why it is silent.
+    if (k < size_t(net::kMaxSeats) && feed->remote(int(k)) && joined_at_s[k] && t_s - *joined_at_s[k] > kMissingMicAfterS &&
+        feed->remote_counts(int(k)).received == 0 && !std::exchange(said_missing_mic[k], true)) {
+      fmt::print("t={:.2f} s: seat {}'s mic is its participant's, but it has sent none in {:g} s: start mesen participant with "
+                 "--mic DEVICE (or --mic-file FILE); the seat is silent until then\n",
+                 t_s, seat_letter(int(k)), kMissingMicAfterS);
+      std::fflush(stdout);
     }
   }
   out.clear();
