@@ -361,6 +361,7 @@ TEST(DemoEndToEnd, AParticipantsOwnMicIsTheSeats) {
   EXPECT_THAT(studio, testing::ContainsRegex("seat a's mic \\(its participant's\\): 39[0-9] frames received, 0 late, 0 filled in"));
   EXPECT_THAT(studio, testing::Not(testing::HasSubstr("seat b's mic (its participant's)")));
   EXPECT_THAT(seat, testing::ContainsRegex("the mic: 39[0-9] frames sent, 0 skipped"));
+  EXPECT_THAT(run.output, testing::ContainsRegex("summary:.*\n  seat a's mic \\(its participant's\\): 39[0-9] frames received"));
 }
 
 // The director dissolves instead of cutting ([director] dissolve_s): the EDL says so (CMX 3600's

@@ -237,8 +237,12 @@ void run_demo(const DemoOptions& o) {
   fmt::print("  {}/studio.log, seat_*.log: what each process said\n", out.string());
   fmt::print("summary:\n");
   std::istringstream studio_lines(studio_log);
-  for (std::string line; std::getline(studio_lines, line);)
+  for (std::string line; std::getline(studio_lines, line);) {
     if (line.rfind("seat ", 0) == 0) fmt::print("  {}\n", line);
+    // The seats whose mics their participants measured: what came of them.
+    if (line.rfind("studio: seat ", 0) == 0 && line.find("'s mic (its participant's): ") != std::string::npos)
+      fmt::print("  {}\n", line.substr(8));
+  }
   uint64_t tracking_sent = 0, states_received = 0, late = 0;
   for (int k = 0; k < o.seats; ++k) {
     const std::string log = read_file(out / fmt::format("seat_{}.log", seat_letter(k)));
