@@ -72,22 +72,24 @@ std::string cuts_edl(const std::vector<Cut>& cuts, double end_s, int fps, std::s
     const long out = frames_of(i + 1 < cuts.size() ? cuts[i + 1].time_s : end_s, fps);
     if (out <= in) continue;  // a cut the next one replaced within the same frame
     const std::string tc_in = timecode_of_frames(in, fps), tc_out = timecode_of_frames(out, fps);
+    // A video cut event, source timecodes equal to the record ones.
+    const auto cut_line = [&](int number, const Shot& shot, const std::string& from, const std::string& to) {
+      std::snprintf(line, sizeof line, "%03d  %-8s V     C        %s %s %s %s\n", number, reel_of(shot).c_str(), from.c_str(),
+                    to.c_str(), from.c_str(), to.c_str());
+      text += line;
+    };
     const long dissolve_frames = i > 0 ? std::min(frames_of(cuts[i].dissolve_s, fps), 999L) : 0;
     if (dissolve_frames > 0) {
       // CMX 3600's dissolve: the outgoing shot for no time at the transition's start, then the
       // incoming one with the transition (D) and its length in frames, under one event number.
-      std::snprintf(line, sizeof line, "%03d  %-8s V     C        %s %s %s %s\n", ++event, reel_of(cuts[i - 1].shot).c_str(),
-                    tc_in.c_str(), tc_in.c_str(), tc_in.c_str(), tc_in.c_str());
-      text += line;
+      cut_line(++event, cuts[i - 1].shot, tc_in, tc_in);
       std::snprintf(line, sizeof line, "%03d  %-8s V     D    %03ld %s %s %s %s\n", event, reel_of(cuts[i].shot).c_str(),
                     dissolve_frames, tc_in.c_str(), tc_out.c_str(), tc_in.c_str(), tc_out.c_str());
       text += line;
       text += "* FROM CLIP NAME: " + shot_name(cuts[i - 1].shot) + "\n";
       text += "* TO CLIP NAME: " + shot_name(cuts[i].shot) + "\n";
     } else {
-      std::snprintf(line, sizeof line, "%03d  %-8s V     C        %s %s %s %s\n", ++event, reel_of(cuts[i].shot).c_str(),
-                    tc_in.c_str(), tc_out.c_str(), tc_in.c_str(), tc_out.c_str());
-      text += line;
+      cut_line(++event, cuts[i].shot, tc_in, tc_out);
       text += "* FROM CLIP NAME: " + shot_name(cuts[i].shot) + "\n";
     }
     text += "* COMMENT: " + cuts[i].reason + "\n\n";

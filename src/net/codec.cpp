@@ -17,7 +17,6 @@ namespace {
 
 // Valid-bits of Tracking and SeatState.
 constexpr uint8_t kHead = 1, kChest = 2, kLeft = 4, kRight = 8, kGaze = 16, kMic = 32;
-constexpr size_t kTrackingFixedBytes = 4 + 1 + 10 + 4 + 10 + 10 + 1 + 4 + 1 + 4;
 
 bool printable(std::string_view s) {
   for (const char c : s)
@@ -63,7 +62,7 @@ size_t fixed_payload(MessageType t) {
     case MessageType::proof: return 32;
     case MessageType::welcome: return 2;
     case MessageType::refused: return 1;
-    case MessageType::tracking: return 0;  // kTrackingFixedBytes, then 1 + 3 bytes a mic frame
+    case MessageType::tracking: return 0;  // 49 bytes, then with mic frames 2 and 3 a frame (read_payload checks)
     case MessageType::seat_state: return 4 + 1 + 1 + 4 + 4 + 10 + 10 + 1 + 4 + 8 + 1 + 5 + 1;
     case MessageType::clock_ping: return 4 + 8;
     case MessageType::clock_pong: return 4 + 8 + 8 + 8;

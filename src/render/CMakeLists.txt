@@ -31,6 +31,7 @@ add_library(mesen_render
   barriers.cpp
   descriptor_writes.cpp
   graphics_pipeline.cpp
+  pipeline_layouts.cpp
   block_space.cpp
   memory.cpp
   device_choice.cpp

@@ -3,6 +3,7 @@
 
 #include "gpu_avatar.hpp"
 #include "graphics_pipeline.hpp"
+#include "pipeline_layouts.hpp"
 
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
@@ -13,19 +14,6 @@
 #include <vector>
 
 namespace mesen::render {
-namespace {
-
-UniqueDescriptorSetLayout make_set_layout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
-                                          const char* what) {
-  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  info.bindingCount = static_cast<uint32_t>(bindings.size());
-  info.pBindings = bindings.data();
-  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  vk_check(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout), what);
-  return UniqueDescriptorSetLayout(device, layout);
-}
-
-}  // namespace
 
 AvatarPipeline::AvatarPipeline(Device& device, int shadow_kernel_radius)
     : device_(device), shadow_kernel_radius_(shadow_kernel_radius) {
@@ -60,22 +48,12 @@ AvatarPipeline::AvatarPipeline(Device& device, int shadow_kernel_radius)
   const VkDescriptorSetLayout sets[3] = {frame_set_layout_.get(), avatar_set_layout_.get(),
                                          material_set_layout_.get()};
   const VkPushConstantRange push{both, 0, sizeof(AvatarDrawConstants)};
-  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layout_info.setLayoutCount = 3;
-  layout_info.pSetLayouts = sets;
-  layout_info.pushConstantRangeCount = 1;
-  layout_info.pPushConstantRanges = &push;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (avatars)");
-  layout_ = UniquePipelineLayout(d, layout);
+  layout_ = make_pipeline_layout(d, sets, {&push, 1}, "vkCreatePipelineLayout (avatars)");
 
   const VkDescriptorSetLayout skin_sets[3] = {frame_set_layout_.get(), avatar_set_layout_.get(),
                                               primitive_set_layout_.get()};
   const VkPushConstantRange skin_push{compute, 0, sizeof(SkinJobConstants)};
-  layout_info.pSetLayouts = skin_sets;
-  layout_info.pPushConstantRanges = &skin_push;
-  vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (skinning)");
-  skin_layout_ = UniquePipelineLayout(d, layout);
+  skin_layout_ = make_pipeline_layout(d, skin_sets, {&skin_push, 1}, "vkCreatePipelineLayout (skinning)");
   VkComputePipelineCreateInfo skin_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   skin_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   skin_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;

@@ -4,6 +4,7 @@
 #include "barriers.hpp"
 #include "descriptor_writes.hpp"
 #include "graphics_pipeline.hpp"
+#include "pipeline_layouts.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "shader_code.hpp"
@@ -32,20 +33,10 @@ DissolvePass::DissolvePass(Device& device) : device_(device) {
   vk_check(vkCreateSampler(d, &sampler_info, nullptr, &sampler), "vkCreateSampler (dissolve)");
   sampler_ = UniqueSampler(d, sampler);
 
-  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 1;
-  set_info.pBindings = &binding;
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  vk_check(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout (dissolve)");
-  set_layout_ = UniqueDescriptorSetLayout(d, set_layout);
-
-  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layout_info.setLayoutCount = 1;
-  layout_info.pSetLayouts = &set_layout;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (dissolve)");
-  layout_ = UniquePipelineLayout(d, layout);
+  set_layout_ = make_set_layout(d, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
+                                "vkCreateDescriptorSetLayout (dissolve)");
+  const VkDescriptorSetLayout set_layout = set_layout_.get();
+  layout_ = make_pipeline_layout(d, {&set_layout, 1}, {}, "vkCreatePipelineLayout (dissolve)");
 
   const UniqueShaderModule vert = make_shader_module(d, dissolve_vert_spirv(), "vkCreateShaderModule (dissolve.vert)");
   const UniqueShaderModule frag = make_shader_module(d, dissolve_frag_spirv(), "vkCreateShaderModule (dissolve.frag)");

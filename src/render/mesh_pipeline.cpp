@@ -2,6 +2,7 @@
 #include "mesh_pipeline.hpp"
 
 #include "graphics_pipeline.hpp"
+#include "pipeline_layouts.hpp"
 
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/vk_check.hpp"
@@ -15,27 +16,15 @@ MeshPipeline::MeshPipeline(Device& device, int shadow_kernel_radius)
   vertex_ = make_shader_module(d, mesh_vert_spirv(), "vkCreateShaderModule (mesh.vert)");
   fragment_ = make_shader_module(d, lit_frag_spirv(), "vkCreateShaderModule (lit.frag)");
 
-  const VkDescriptorSetLayoutBinding bindings[3] = {
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-       nullptr},
-      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 3;
-  set_info.pBindings = bindings;
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  vk_check(vkCreateDescriptorSetLayout(d, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout (light)");
-  set_layout_ = UniqueDescriptorSetLayout(d, set_layout);
-
-  VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(DrawConstants)};
-  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layout_info.setLayoutCount = 1;
-  layout_info.pSetLayouts = &set_layout;
-  layout_info.pushConstantRangeCount = 1;
-  layout_info.pPushConstantRanges = &push;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  vk_check(vkCreatePipelineLayout(d, &layout_info, nullptr, &layout), "vkCreatePipelineLayout (meshes)");
-  layout_ = UniquePipelineLayout(d, layout);
+  set_layout_ = make_set_layout(
+      d,
+      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+       {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+       {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
+      "vkCreateDescriptorSetLayout (light)");
+  const VkDescriptorSetLayout set_layout = set_layout_.get();
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(DrawConstants)};
+  layout_ = make_pipeline_layout(d, {&set_layout, 1}, {&push, 1}, "vkCreatePipelineLayout (meshes)");
 }
 
 VkPipeline MeshPipeline::pipeline(VkSampleCountFlagBits samples, uint32_t view_mask) {

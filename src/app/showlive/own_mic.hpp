@@ -23,7 +23,7 @@ class OwnMic {
   OwnMic(Read read, int rate_hz);
 
   // The frames due by the studio's time now_s (each frame's end at or before it), measured and put
-  // into t: at most net::kMaxMicFrames, the newest (older ones are skipped, and counted).
+  // into t; a mic more than 20 frames behind skips to now (those skipped are counted).
   void collect(double studio_now_s, net::Tracking& t);
   uint64_t frames_sent() const { return sent_; }
   uint64_t frames_skipped() const { return skipped_; }
@@ -33,7 +33,6 @@ class OwnMic {
   speech::MicAnalyser analyser_;
   std::vector<float> hop_;
   std::optional<int64_t> next_;  // the next frame to measure; none before the first collect
-  std::vector<speech::MicFrame> measured_;  // this collect's, oldest first (reserved: no allocation)
   uint64_t sent_ = 0, skipped_ = 0;
 };
 

@@ -221,17 +221,18 @@ void Program::change_from(const broadcast::Shot& before, double time_s, double d
         *device_, render::TargetDesc{width_px_, height_px_, render::quality_settings(renderer_->quality()).samples});
 }
 
+glm::vec3 Program::aim_of(const broadcast::CameraRig& rig, broadcast::HeadFollow& follow, bool cut, double dt_s) {
+  if (rig.fixed_orientation) return glm::vec3(0.0f);
+  const glm::vec3 head = head_of(size_t(rig.follows_seat));
+  if (cut || !follow.started()) follow.reset(head);  // a cut: the new shot starts framed
+  return follow.follow(head, dt_s);
+}
+
 render::View Program::view_now(double time_s) {
   const broadcast::CameraRig& rig = rig_of(shot_);
-  glm::vec3 aim(0.0f);
-  if (!rig.fixed_orientation) {
-    const glm::vec3 head = head_of(size_t(rig.follows_seat));
-    if (framed_ != shot_) {  // a cut: the new shot starts framed
-      follow_.reset(head);
-      framed_ = shot_;
-    }
-    aim = follow_.follow(head, std::max(0.0, time_s - last_draw_s_));
-  }
+  const bool cut = !rig.fixed_orientation && framed_ != shot_;
+  if (cut) framed_ = shot_;
+  const glm::vec3 aim = aim_of(rig, follow_, cut, std::max(0.0, time_s - last_draw_s_));
   last_draw_s_ = time_s;
   return view_of(rig, aim);
 }
@@ -298,16 +299,9 @@ void Program::draw(double time_s, const std::vector<net::SeatState>& states, std
   if (dissolving_) {
     // The outgoing shot beside the program, laid over it by what is left of the dissolve.
     const broadcast::CameraRig& rig = rig_of(dissolving_->from);
-    glm::vec3 aim(0.0f);
-    if (!rig.fixed_orientation) {
-      const glm::vec3 head = head_of(size_t(rig.follows_seat));
-      if (!dissolving_->follow.started()) dissolving_->follow.reset(head);
-      aim = dissolving_->follow.follow(head, dt_s);
-    }
-    views_.push_back(render::ViewTarget{view_of(rig, aim), outgoing_.get()});
+    views_.push_back(render::ViewTarget{view_of(rig, aim_of(rig, dissolving_->follow, false, dt_s)), outgoing_.get()});
     const double done = (time_s - dissolving_->start_s) / dissolving_->length_s;
     dissolves_.push_back(render::Dissolve{outgoing_.get(), target_.get(), float(std::clamp(1.0 - done, 0.0, 1.0))});
-    ++dissolves_drawn_;
   }
   if (with_previews)
     for (size_t k = 0; k < rigs_.size(); ++k)

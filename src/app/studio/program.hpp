@@ -139,6 +139,9 @@ class Program {
   void failed(const std::string& what);
   glm::vec3 head_of(size_t seat);
   render::View view_now(double time_s);
+  // Where a rig aims: at its seat's head through `follow` (reset on it at a cut or when new),
+  // nowhere for a fixed rig.
+  glm::vec3 aim_of(const broadcast::CameraRig& rig, broadcast::HeadFollow& follow, bool cut, double dt_s);
   const broadcast::CameraRig& rig_of(const broadcast::Shot& shot) const;
   // The program goes from `before` to shot_ at time_s: a cut (dissolve_s 0), or a dissolve.
   void change_from(const broadcast::Shot& before, double time_s, double dissolve_s);
@@ -173,7 +176,6 @@ class Program {
   std::optional<Dissolving> dissolving_;
   std::unique_ptr<render::OffscreenTarget> outgoing_;  // made at the first dissolve
   std::vector<render::Dissolve> dissolves_;            // this frame's (none, or one)
-  uint64_t dissolves_drawn_ = 0;                       // frames drawn mid-dissolve
   std::vector<uint8_t> flash_;                         // the sync flash's white frame (made once)
   double last_time_s_ = 0.0, last_draw_s_ = 0.0;
   std::vector<broadcast::Cut> fixed_cuts_;  // a fixed camera's one shot
