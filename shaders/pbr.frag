@@ -24,26 +24,22 @@ layout(location = 5) in vec4 tangent_world;
 
 layout(location = 0) out vec4 color;
 
-// The surface being shaded, for surface_response.
-vec3 surface_n, surface_v, surface_base;
-float surface_metallic, surface_roughness;
+// The surface being shaded, for surface_response, and what of its response is the same for
+// every light: computed once in main (llvmpipe does not hoist them out of the light loop).
+vec3 surface_n, surface_v, surface_f0, surface_diffuse;
+float surface_shininess, surface_lobe_scale;
 
 // What one light of this colour arriving from l reflects toward v (times N·L).
 vec3 surface_response(vec3 l, vec3 arriving, float visibility) {
-  const vec3 n = surface_n, v = surface_v, base = surface_base;
+  const vec3 n = surface_n, v = surface_v;
   const float n_dot_l = max(dot(n, l), 0.0);
   if (n_dot_l <= 0.0) return vec3(0.0);
   const vec3 h = normalize(l + v);
-  const vec3 f0 = mix(vec3(0.04), base, surface_metallic);
-  const vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - max(dot(h, v), 0.0), 5.0);
-  // Blinn-Phong exponent for a GGX-like roughness (α = roughness²): 2/α² − 2, with the lobe's
-  // normalisation (s + 8)/8π. A light's colour is what a white Lambert surface facing it shows
-  // (π × irradiance, as lit.frag), so the π cancels.
-  const float alpha = surface_roughness * surface_roughness;
-  const float shininess = max(2.0 / (alpha * alpha) - 2.0, 1.0);
-  const float specular = (shininess + 8.0) / 8.0 * pow(max(dot(n, h), 0.0), shininess);
-  const vec3 diffuse = (1.0 - fresnel) * (1.0 - surface_metallic) * base;
-  return (diffuse + fresnel * specular) * n_dot_l * (arriving * visibility);
+  const float grazing = 1.0 - max(dot(h, v), 0.0);
+  const float grazing2 = grazing * grazing;
+  const vec3 fresnel = surface_f0 + (1.0 - surface_f0) * (grazing2 * grazing2 * grazing);  // Schlick: (1 − H·V)⁵
+  const float specular = surface_lobe_scale * pow(max(dot(n, h), 0.0), surface_shininess);
+  return ((1.0 - fresnel) * surface_diffuse + fresnel * specular) * n_dot_l * (arriving * visibility);
 }
 
 void main() {
@@ -61,16 +57,23 @@ void main() {
   }
   const vec4 mr = MATERIAL_TEXTURE(has_metallic_roughness_texture, metallic_roughness_texture,
                                    slot_uv(m, SLOT_METALLIC_ROUGHNESS, uv0, uv1));
-  surface_metallic = clamp(m.surface.x * mr.b, 0.0, 1.0);
-  surface_roughness = clamp(m.surface.y * mr.g, 0.04, 1.0);
-  surface_base = base.rgb;
+  const float metallic = clamp(m.surface.x * mr.b, 0.0, 1.0);
+  const float roughness = clamp(m.surface.y * mr.g, 0.04, 1.0);
+  const vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+  surface_f0 = f0;
+  surface_diffuse = (1.0 - metallic) * base.rgb;
+  // Blinn-Phong exponent for a GGX-like roughness (α = roughness²): 2/α² − 2, with the lobe's
+  // normalisation (s + 8)/8π. A light's colour is what a white Lambert surface facing it shows
+  // (π × irradiance, as lit.frag), so the π cancels.
+  const float alpha = roughness * roughness;
+  surface_shininess = max(2.0 / (alpha * alpha) - 2.0, 1.0);
+  surface_lobe_scale = (surface_shininess + 8.0) / 8.0;
   surface_n = has_normal_texture ? shading_normal(m, normal_texture, normalize(normal_world), tangent_world,
                                                   gl_FrontFacing ? 1.0 : -1.0, uv0, uv1)
                                  : normalize(normal_world) * (gl_FrontFacing ? 1.0 : -1.0);
   surface_v = normalize(views.camera_position_world[gl_ViewIndex].xyz - position_world);
   vec3 arriving_total;
   const vec3 direct = sum_lights(position_world, draw_lights(), caster_visibility(position_world, surface_n), arriving_total);
-  const vec3 f0 = mix(vec3(0.04), base.rgb, surface_metallic);
-  const vec3 ambient = mix(base.rgb, f0, surface_metallic) * light.ambient.rgb;
+  const vec3 ambient = mix(base.rgb, f0, metallic) * light.ambient.rgb;
   color = vec4(direct + ambient + emissive, alpha_out);
 }
