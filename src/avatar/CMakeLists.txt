@@ -30,6 +30,7 @@ add_library(mesen_avatar
   first_person.cpp
   influences.cpp
   tangents.cpp
+  simplify.cpp
   summary.cpp
 )
 target_include_directories(mesen_avatar PUBLIC include)

@@ -14,6 +14,7 @@ mesen_test(avatar_unit_tests unit
   two_bone_ik_test.cpp
   tangents_test.cpp
   first_person_test.cpp
+  simplify_test.cpp
 )
 target_link_libraries(avatar_unit_tests PRIVATE mesen_avatar mesen_avatar_test_files)
 target_compile_definitions(avatar_unit_tests PRIVATE MESEN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
