@@ -57,6 +57,7 @@ add_library(mesen_render
   render_passes.cpp
   renderer.cpp
   light_cull.cpp
+  detail_level.cpp
   quality.cpp
   pass_timer.cpp
   frame_readback.cpp

@@ -233,7 +233,8 @@ namespace {
 
 // One primitive of one avatar: its avatar and material sets, its push constants, its vertex
 // streams (one buffer, an offset per stream) and its indices.
-void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const AvatarDraw& d, VkBuffer skinned) {
+void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const AvatarDraw& d, VkBuffer skinned,
+                    const DetailChoice& detail) {
   const GpuPrimitive& prim = *d.primitive;
   const VkDescriptorSet sets[2] = {d.avatar->avatar_set, d.avatar->material_sets[prim.material]};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 2, sets, 0, nullptr);
@@ -247,8 +248,10 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
   const VkDeviceSize offsets[4] = {VkDeviceSize(d.skinned_base) * sizeof(SkinnedVertex), prim.offsets[2],
                                    prim.offsets[3], prim.offsets[6]};
   vkCmdBindVertexBuffers(commands, 0, 4, buffers, offsets);
-  vkCmdBindIndexBuffer(commands, prim.buffer.get(), prim.indices_offset, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(commands, prim.index_count, 1, 0, 0, 0);
+  const bool coarse = draws_coarse(prim, d.bounds_world, detail);
+  vkCmdBindIndexBuffer(commands, prim.buffer.get(), coarse ? prim.coarse_indices_offset : prim.indices_offset,
+                       VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(commands, coarse ? prim.coarse_index_count : prim.index_count, 1, 0, 0, 0);
 }
 
 }  // namespace
@@ -259,10 +262,7 @@ bool in_view(const WorldBounds& bounds_world, std::span<const glm::mat4> clip_fr
     // Per plane (x ≥ −w, x ≤ w, y ≥ −w, y ≤ w, z ≥ 0, z ≤ w): a corner on its inner side.
     uint32_t inside_some = 0;
     for (int c = 0; c < 8; ++c) {
-      const glm::vec3 corner{(c & 1) ? bounds_world.max_m.x : bounds_world.min_m.x,
-                             (c & 2) ? bounds_world.max_m.y : bounds_world.min_m.y,
-                             (c & 4) ? bounds_world.max_m.z : bounds_world.min_m.z};
-      const glm::vec4 h = clip * glm::vec4(corner, 1.0f);
+      const glm::vec4 h = clip * glm::vec4(bounds_world.corner(c), 1.0f);
       inside_some |= (h.x >= -h.w ? 1u : 0u) | (h.x <= h.w ? 2u : 0u) | (h.y >= -h.w ? 4u : 0u) |
                      (h.y <= h.w ? 8u : 0u) | (h.z >= 0.0f ? 16u : 0u) | (h.z <= h.w ? 32u : 0u);
     }
@@ -315,7 +315,7 @@ AvatarDrawPhases split_into_phases(const std::vector<AvatarDraw>& draws) {
 
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask, std::span<const uint32_t> order) {
+                         uint32_t view_mask, std::span<const uint32_t> order, const DetailChoice& detail) {
   if (order.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
@@ -332,13 +332,13 @@ void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, con
                                : d.double_sided                    ? VK_CULL_MODE_NONE
                                                                    : VK_CULL_MODE_BACK_BIT);
     vkCmdSetDepthWriteEnable(commands, d.depth_write ? VK_TRUE : VK_FALSE);
-    draw_primitive(commands, layout, d, frame.skinned.get());
+    draw_primitive(commands, layout, d, frame.skinned.get(), detail);
   }
 }
 
 void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask, std::span<const uint32_t> order) {
+                         uint32_t view_mask, std::span<const uint32_t> order, const DetailChoice& detail) {
   if (order.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
@@ -347,7 +347,7 @@ void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, con
   for (const uint32_t i : order) {
     const AvatarDraw& d = draws[i];
     vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-    draw_primitive(commands, layout, d, frame.skinned.get());
+    draw_primitive(commands, layout, d, frame.skinned.get(), detail);
   }
 }
 
@@ -396,7 +396,8 @@ void record_skinning(VkCommandBuffer commands, const AvatarPipeline& pipeline, c
 }
 
 void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                                const std::vector<AvatarDraw>& draws, uint32_t views_offset, Casters which) {
+                                const std::vector<AvatarDraw>& draws, uint32_t views_offset, Casters which,
+                                const DetailChoice& detail) {
   if (draws.empty()) return;
   const VkPipelineLayout layout = pipeline.layout();
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &frame.set, 1, &views_offset);
@@ -412,7 +413,7 @@ void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeli
     }
     // One-sided surfaces cast with their back faces (their lit fronts never shadow themselves).
     vkCmdSetCullMode(commands, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_FRONT_BIT);
-    draw_primitive(commands, layout, d, frame.skinned.get());
+    draw_primitive(commands, layout, d, frame.skinned.get(), detail);
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "avatar_pipeline.hpp"
+#include "detail_level.hpp"
 #include "gpu_avatar.hpp"
 #include "light_cull.hpp"
 #include "mesen/avatar/pose.hpp"
@@ -132,20 +133,21 @@ bool in_view(const WorldBounds& bounds_world, std::span<const glm::mat4> clip_fr
 // Records the depth pre-pass of `order`'s draws into the pass's target (depth only).
 void record_avatar_depth(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask, std::span<const uint32_t> order);
+                         uint32_t view_mask, std::span<const uint32_t> order, const DetailChoice& detail);
 
 // Records draws for one pass inside its target's rendering (viewport and scissor set),
 // reading its views at views_offset (ViewSlots::write): those `order` names (indices into
-// draws), in that order.
+// draws), in that order, each at the level `detail` picks.
 void record_avatar_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
                          std::span<const AvatarDraw> draws, uint32_t views_offset, const TargetDesc& target,
-                         uint32_t view_mask, std::span<const uint32_t> order);
+                         uint32_t view_mask, std::span<const uint32_t> order, const DetailChoice& detail);
 // Records the shadow casters among the draws (opaque and masked surfaces, not outlines) inside
 // the shadow map's rendering, reading the light's view at views_offset: all of them, or only the
 // fixed ones (the static map), or only the moving ones (over the static map).
 enum class Casters { all, fixed, moving };
 void record_avatar_shadow_draws(VkCommandBuffer commands, AvatarPipeline& pipeline, const AvatarFrameBuffers& frame,
-                                const std::vector<AvatarDraw>& draws, uint32_t views_offset, Casters which);
+                                const std::vector<AvatarDraw>& draws, uint32_t views_offset, Casters which,
+                                const DetailChoice& detail);
 
 // What the static shadow map was drawn from: the fixed casters and their places, and the
 // light's projection. Equal keys, equal maps.

@@ -6,6 +6,7 @@
 
 #include "gpu_avatar_materials.hpp"
 #include "mesen/avatar/pose.hpp"
+#include "mesen/avatar/simplify.hpp"
 #include "mesen/avatar/tangents.hpp"
 #include "mesen/render/vk_check.hpp"
 #include "upload.hpp"
@@ -28,7 +29,8 @@ std::vector<T> or_fill(const std::vector<T>& values, size_t n, const T& fill) {
   return values.size() == n ? values : std::vector<T>(n, fill);
 }
 
-GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, int normal_uv_set, const std::string& what) {
+GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, int normal_uv_set, bool coarse_level,
+                              const std::string& what) {
   GpuPrimitive g;
   const size_t n = prim.positions_m.size();
   g.vertex_count = static_cast<uint32_t>(n);
@@ -67,6 +69,16 @@ GpuPrimitive upload_primitive(Device& device, const avatar::Primitive& prim, int
   g.indices_offset = bytes.size();
   append(bytes, indices);
   g.index_count = static_cast<uint32_t>(indices.size());
+  if (coarse_level) {
+    avatar::SimplifyLimits limits;
+    limits.max_error_m = coarse_level_error_m;
+    const std::vector<uint32_t> coarse = avatar::simplified_indices(prim, limits);
+    if (coarse.size() * 10 <= indices.size() * 9) {
+      g.coarse_indices_offset = bytes.size();
+      append(bytes, coarse);
+      g.coarse_index_count = static_cast<uint32_t>(coarse.size());
+    }
+  }
   g.buffer = upload_buffer(
       device, bytes,
       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, what);
@@ -86,7 +98,7 @@ void append_deltas(std::vector<glm::vec4>& out, const avatar::Primitive& prim) {
 }  // namespace
 
 std::unique_ptr<GpuAvatar> upload_avatar(Device& device, const AvatarPipeline& pipeline,
-                                         const avatar::AvatarModel& model) {
+                                         const avatar::AvatarModel& model, bool coarse_levels) {
   auto g = std::make_unique<GpuAvatar>();
   const std::string name = "avatar '" + model.source + "'";
   std::vector<glm::vec4> deltas;
@@ -96,7 +108,7 @@ std::unique_ptr<GpuAvatar> upload_avatar(Device& device, const AvatarPipeline& p
       const avatar::Primitive& prim = model.meshes[m].primitives[p];
       const bool has_material = prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size();
       const int normal_uv_set = has_material ? model.materials[static_cast<size_t>(prim.material)].normal_texture.uv_set : 0;
-      GpuPrimitive gp = upload_primitive(device, prim, normal_uv_set,
+      GpuPrimitive gp = upload_primitive(device, prim, normal_uv_set, coarse_levels,
                                          name + " mesh " + std::to_string(m) + " primitive " + std::to_string(p));
       gp.morph_base = static_cast<uint32_t>(deltas.size());
       append_deltas(deltas, prim);

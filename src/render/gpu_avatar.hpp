@@ -27,6 +27,10 @@ struct GpuPrimitive {
   VkDeviceSize indices_offset = 0;
   uint32_t vertex_count = 0;
   uint32_t index_count = 0;  // 0: not drawn (not triangles)
+  // The coarser level (avatar/simplify.hpp) over the same vertices, after the indices in the
+  // same buffer; 0 indices: none (not asked for, or nothing to gain).
+  VkDeviceSize coarse_indices_offset = 0;
+  uint32_t coarse_index_count = 0;
   uint32_t morph_base = 0;   // first vec4 of its deltas in GpuAvatar::morph_deltas
   uint32_t material = 0;     // into the avatar's materials; materials.size() is glTF's default
   WorldBounds bounds_mesh;   // round its bind-pose positions, in its mesh's frame
@@ -60,8 +64,13 @@ struct GpuAvatar {
   std::vector<uint32_t> material_features;
 };
 
+// How far the coarser levels' surfaces may lie from the avatar's (simplify.hpp's limit).
+constexpr float coarse_level_error_m = 0.003f;
+
 // Setup: throws (VulkanError, std::invalid_argument) naming the avatar and what is wrong.
+// coarse_levels: also a coarser level of each primitive where one saves a tenth of its
+// triangles or more (some milliseconds per avatar).
 std::unique_ptr<GpuAvatar> upload_avatar(Device& device, const AvatarPipeline& pipeline,
-                                         const avatar::AvatarModel& model);
+                                         const avatar::AvatarModel& model, bool coarse_levels);
 
 }  // namespace mesen::render

@@ -4,8 +4,8 @@
 namespace mesen::render {
 
 QualitySettings quality_settings(Quality quality) {
-  if (quality == Quality::fast) return {VK_SAMPLE_COUNT_1_BIT, 1024, 0};
-  return {VK_SAMPLE_COUNT_4_BIT, 2048, 1};
+  if (quality == Quality::fast) return {VK_SAMPLE_COUNT_1_BIT, 1024, 0, 2.0f};
+  return {VK_SAMPLE_COUNT_4_BIT, 2048, 1, 0.0f};
 }
 
 const char* quality_name(Quality quality) { return quality == Quality::fast ? "fast" : "full"; }

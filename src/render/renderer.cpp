@@ -252,7 +252,8 @@ void Renderer::set_scene(const Scene& scene) {
 }
 
 uint32_t Renderer::add_avatar(const avatar::AvatarModel& model) {
-  impl_->avatars.push_back(upload_avatar(device_, impl_->avatar_pipeline, model));
+  impl_->avatars.push_back(
+      upload_avatar(device_, impl_->avatar_pipeline, model, quality_settings(quality_).coarse_error_px > 0.0f));
   return static_cast<uint32_t>(impl_->avatars.size() - 1);
 }
 
@@ -361,8 +362,10 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
     }
     record_skinning(f.commands, impl_->avatar_pipeline, f.avatar, f.skin_jobs);
     mark(f, RenderPass::skinning);
+    const DetailChoice shadow_detail{{&shadow.clip_from_world, 1}, glm::vec2(float(map_px)),
+                                     quality_settings(quality_).coarse_error_px};
     record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f,
-                  static_shadow_key(f.avatar_draws, shadow.clip_from_world));
+                  static_shadow_key(f.avatar_draws, shadow.clip_from_world), shadow_detail);
     mark(f, RenderPass::shadow);
     record(f.commands, passes, views_offsets, f);
     if (!dissolves.empty()) impl_->dissolve->record(f.commands, dissolves);
@@ -421,7 +424,7 @@ VkResult Renderer::finish() {
 }
 
 void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame,
-                             uint64_t static_key) {
+                             uint64_t static_key, const DetailChoice& detail) {
   // Cleared every frame even without shadows: the shaders' set binds the map in its read layout.
   const ShadowMap& map = impl_->shadow_map;
   if (!draw_casters) {
@@ -435,7 +438,7 @@ void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32
     if (static_map_key_ != static_key) {
       map.begin_static_rendering(commands);
       record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset,
-                                 Casters::fixed);
+                                 Casters::fixed, detail);
       map.end_static_rendering(commands);
       static_map_key_ = static_key;
       ++static_shadow_draws_;
@@ -449,7 +452,8 @@ void Renderer::record_shadow(VkCommandBuffer commands, bool draw_casters, uint32
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipeline.layout(), 0, 1, &frame.light_set,
                           1, &views_offset);
   for (const MeshInstance& instance : impl_->scene->instances) record_mesh(commands, instance);
-  record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset, which);
+  record_avatar_shadow_draws(commands, impl_->avatar_pipeline, frame.avatar, frame.avatar_draws, views_offset, which,
+                             detail);
   map.end_rendering(commands);
 }
 
@@ -500,19 +504,22 @@ void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews>
       const View& view = passes[p].views[v];
       clip_from_world[v] = clip_from_view(view.fov, view.near_m, view.far_m) * view_from_world(view.world_from_view);
     }
+    const DetailChoice detail{{clip_from_world.data(), passes[p].view_count},
+                              glm::vec2(float(desc.width_px), float(desc.height_px)),
+                              quality_settings(quality_).coarse_error_px};
     DrawOrder& order = impl_->draw_order;
     order_draws(phases, passes[p].views[0].world_from_view.position_m, {clip_from_world.data(), passes[p].view_count},
                 order);
     record_avatar_depth(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
-                        view_mask, order.prepass);
+                        view_mask, order.prepass, detail);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.opaque, views_offsets[p], desc,
-                        view_mask, order.colour);
+                        view_mask, order.colour, detail);
     mark(frame, RenderPass::colour, queries);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.outlines, views_offsets[p], desc,
-                        view_mask, order.outlines);
+                        view_mask, order.outlines, detail);
     mark(frame, RenderPass::outline, queries);
     record_avatar_draws(commands, impl_->avatar_pipeline, frame.avatar, phases.blended, views_offsets[p], desc,
-                        view_mask, order.blended);
+                        view_mask, order.blended, detail);
     mark(frame, RenderPass::blend, queries);
     if (layer < 0)
       target.end_rendering(commands);

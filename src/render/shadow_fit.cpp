@@ -42,11 +42,7 @@ void WorldBounds::add(const WorldBounds& other) {
 
 void WorldBounds::add_transformed(const glm::mat4& world_from_object, const WorldBounds& b) {
   if (b.empty()) return;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 corner((i & 1) ? b.max_m.x : b.min_m.x, (i & 2) ? b.max_m.y : b.min_m.y,
-                           (i & 4) ? b.max_m.z : b.min_m.z);
-    add(glm::vec3(world_from_object * glm::vec4(corner, 1.0f)));
-  }
+  for (int i = 0; i < 8; ++i) add(glm::vec3(world_from_object * glm::vec4(b.corner(i), 1.0f)));
 }
 
 ShadowProjection fit_shadow(const glm::vec3& light_travel_world, const WorldBounds& bounds, uint32_t map_size_px) {

@@ -22,6 +22,10 @@ struct WorldBounds {
   void add(const WorldBounds& other);
   // The eight corners of object_bounds carried by world_from_object.
   void add_transformed(const glm::mat4& world_from_object, const WorldBounds& object_bounds);
+  // Corner c (0 … 7): bit 0 picks max x, bit 1 max y, bit 2 max z.
+  glm::vec3 corner(int c) const {
+    return {(c & 1) ? max_m.x : min_m.x, (c & 2) ? max_m.y : min_m.y, (c & 4) ? max_m.z : min_m.z};
+  }
 };
 
 struct ShadowProjection {

@@ -1,5 +1,5 @@
 # The renderer's tests. render_unit_tests: the CPU-only parts (sub-allocation offsets, device
-# choice, deletion queue, projection, light uniforms, light culling, mip chain), fast, label unit. render_gpu_tests: rendering on lavapipe
+# choice, deletion queue, projection, light uniforms, light culling, mip chain, level of detail), fast, label unit. render_gpu_tests: rendering on lavapipe
 # under the Khronos validation layer, compared with golden images (README: regenerating
 # goldens), label render. They are not `unit`, so ./dev's ASan run (-L unit) leaves them out: they
 # pass under ASan (build-debug, ~8 s), but LeakSanitizer then reports ~800 bytes of lavapipe's own
@@ -15,6 +15,7 @@ mesen_test(render_unit_tests unit
   mip_chain_test.cpp
   light_cull_test.cpp
   view_culling_test.cpp
+  detail_level_test.cpp
 )
 target_link_libraries(render_unit_tests PRIVATE mesen_render)
 # shadow_fit.hpp is the library's own (not public): the test reaches into src/render for it.

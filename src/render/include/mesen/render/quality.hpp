@@ -19,6 +19,9 @@ struct QualitySettings {
   VkSampleCountFlagBits samples;  // for the targets the views draw into
   uint32_t shadow_map_px;
   int shadow_kernel_radius;  // light.glsl: 1 = 3×3 taps, 0 = one
+  // An avatar is drawn from its coarser level (GpuPrimitive::coarse_*) in a view or shadow map
+  // where that level's error comes to at most this many pixels; 0: never.
+  float coarse_error_px;
 };
 
 QualitySettings quality_settings(Quality quality);

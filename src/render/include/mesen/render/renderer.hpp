@@ -29,6 +29,7 @@ struct ViewTarget {
 };
 
 struct RenderPassViews;
+struct DetailChoice;
 
 // How a stereo target is drawn: one multiview pass (viewMask 0b11, gl_ViewIndex picks the eye),
 // or one pass per layer. automatic is multiview except on Mesa's lavapipe, whose multiview
@@ -114,7 +115,7 @@ class Renderer {
   struct Frame;
   struct GpuScene;
   void record_shadow(VkCommandBuffer commands, bool draw_casters, uint32_t views_offset, const Frame& frame,
-                     uint64_t static_key);
+                     uint64_t static_key, const DetailChoice& detail);
   void record_mesh(VkCommandBuffer commands, const MeshInstance& instance);
   void record(VkCommandBuffer commands, std::span<const RenderPassViews> passes,
               std::span<const uint32_t> views_offsets, const Frame& frame);
