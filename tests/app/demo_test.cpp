@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -399,22 +400,29 @@ TEST(DemoEndToEnd, TheDirectorsDissolvesBlendTheShots) {
   EXPECT_GE(checked, 1);
 }
 
-// A/V sync through the whole show: a click on seat a's mic at 3 s of show, and the sync flash (a
-// white frame) at 3 s: in the recorded file the click is heard within one frame of the flash.
+// A/V sync through the whole show: a click on seat a's mic 2 s before the end, and the sync
+// flash (a white frame) at the same show time: in the recorded file the click is heard within
+// one frame of the flash. The show lasts 5 s here; MESEN_AV_SYNC_SHOW_S=600 makes it the ten
+// minutes the issue asks for (about 20 minutes on two cores; README, measured figures).
 TEST(DemoEndToEnd, AClickOnAMicIsHeardWithinAFrameOfTheFlashAtItsTime) {
   const std::filesystem::path out = fresh_dir("demo_av_sync");
+  const char* asked = std::getenv("MESEN_AV_SYNC_SHOW_S");
+  const int show_s = asked ? std::max(5, std::atoi(asked)) : 5;
+  const int click_at_s = show_s - 2;
   speech::AudioClip clip;
   clip.channels = 2;
   clip.sample_rate_hz = 48000;
-  clip.samples.assign(size_t(5 * 48000 * 2), 0.0f);
+  clip.samples.assign(size_t(show_s) * 48000 * 2, 0.0f);
   for (size_t i = 0; i < clip.frames(); ++i)  // a quiet room, so the detector has a floor
     for (int k = 0; k < 2; ++k) clip.at(i, k) = 1e-4f * float(int((i * 7919 + size_t(k) * 104729) % 201) - 100) / 100.0f;
-  for (size_t i = 3 * 48000; i < 3 * 48000 + 480; ++i) clip.at(i, 0) = i % 2 == 0 ? 0.8f : -0.8f;  // 10 ms
+  for (size_t i = size_t(click_at_s) * 48000; i < size_t(click_at_s) * 48000 + 480; ++i)
+    clip.at(i, 0) = i % 2 == 0 ? 0.8f : -0.8f;  // 10 ms
   speech::write_audio_file((out / "click.wav").string(), clip, speech::AudioFormat::Wav16);
   std::ofstream(out / "show.toml") << "[audio]\nfile = \"click.wav\"\n";
-  const ParticipantRun run = run_mesen({"demo", "--seconds", "5", "--frames-every", "100", "--sync-flash-at", "3",
-                                        "--show-file", (out / "show.toml").string(), "--out", out.string()},
-                                       {});
+  const ParticipantRun run =
+      run_mesen({"demo", "--seconds", std::to_string(show_s), "--frames-every", "3600", "--sync-flash-at",
+                 std::to_string(click_at_s), "--show-file", (out / "show.toml").string(), "--out", out.string()},
+                {});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const broadcast::testing::Probed video = broadcast::testing::probe_mp4((out / "show.mp4").string());
   std::optional<size_t> flash;
@@ -423,13 +431,14 @@ TEST(DemoEndToEnd, AClickOnAMicIsHeardWithinAFrameOfTheFlashAtItsTime) {
     if (std::all_of(rgb.begin(), rgb.end(), [](uint8_t v) { return v > 240; })) flash = n;
   }
   ASSERT_TRUE(flash.has_value()) << "no white frame in the recording";
-  EXPECT_EQ(*flash, 90u) << "the flash is the frame of 3 s at 30 fps";
+  EXPECT_EQ(*flash, size_t(click_at_s) * 30u) << "the flash is the frame of its show time at 30 fps";
   std::optional<size_t> click;
   for (size_t i = size_t(video.audio_rate_hz); i < video.audio.size() && !click; ++i)
     if (std::abs(video.audio[i]) > 0.2f) click = i;
   ASSERT_TRUE(click.has_value()) << "no click in the recording's sound";
   const double flash_s = video.frames[*flash].time_s, click_s = video.audio_time_s(*click);
-  std::printf("the flash at %.4f s of the file, the click at %.4f s: %+.1f ms apart\n", flash_s, click_s, (click_s - flash_s) * 1e3);
+  std::printf("%d s show: the flash at %.4f s of the file, the click at %.4f s: %+.1f ms apart\n", show_s, flash_s,
+              click_s, (click_s - flash_s) * 1e3);
   EXPECT_LE(std::abs(click_s - flash_s), 1.0 / 30.0);
 }
 
