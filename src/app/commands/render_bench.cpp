@@ -205,8 +205,11 @@ void run(const Args& args) {
     renderer.set_scene(scene);
     if (!args.json) {
       const render::QualitySettings q = render::quality_settings(quality);
-      fmt::print("\nquality {}: {}x MSAA, {}² shadow map, {} shadow taps; stereo {}\n", render::quality_name(quality),
-                 int(q.samples), q.shadow_map_px, q.shadow_kernel_radius ? "3x3" : "1",
+      const std::string coarse =
+          q.coarse_error_px > 0.0f ? fmt::format("coarser avatars where their error is {} px or less", q.coarse_error_px)
+                                   : std::string("full avatars");
+      fmt::print("\nquality {}: {}x MSAA, {}² shadow map, {} shadow taps, {}; stereo {}\n", render::quality_name(quality),
+                 int(q.samples), q.shadow_map_px, q.shadow_kernel_radius ? "3x3" : "1", coarse,
                  renderer.stereo_mode() == render::StereoMode::multiview ? "by multiview" : "layer by layer");
       std::string header = fmt::format("{:<36} {:<5} {:>7} {:>9} {:>7} {:>8}", "view", "qual", "fps", "ms/frame",
                                        "CPU ms", "GPU ms");
