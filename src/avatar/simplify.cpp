@@ -66,11 +66,12 @@ float weight_difference(const FourInfluences& f, std::uint32_t a, std::uint32_t 
     for (int j = 0; j < k; ++j) seen |= f.joints[a][j] == joint;
     if (!seen) difference += std::abs(weight_of(a, joint) - weight_of(b, joint));
   }
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4; ++k) {  // b's joints that a does not name at all
     const std::uint16_t joint = f.joints[b][k];
-    bool seen = false;
-    for (int j = 0; j < k; ++j) seen |= f.joints[b][j] == joint;
-    if (!seen && weight_of(a, joint) == 0.0f) difference += weight_of(b, joint);
+    bool counted = false;
+    for (int j = 0; j < k; ++j) counted |= f.joints[b][j] == joint;
+    for (int j = 0; j < 4; ++j) counted |= f.joints[a][j] == joint;
+    if (!counted) difference += weight_of(b, joint);
   }
   return difference;
 }
@@ -165,6 +166,19 @@ class Simplifier {
         if (w != v && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
   }
 
+  // Whether an edge from a to b stays within the error when a joint between them bends: linear
+  // blend skinning bends an edge whose ends' weights differ by Δw (L1) and lie L apart; its
+  // middle leaves the ends' line by at most Δw L sin(θ/2) / 4 for joints turned θ apart, and
+  // 0.45 Δw L keeps that under the error with room for the triangle between edges.
+  bool bends_straight(std::uint32_t a, std::uint32_t b) const {
+    if (!limits_.follow_skin_weights) return true;
+    const float difference = weight_difference(influences_, a, b);
+    if (difference == 0.0f) return true;
+    if (difference > limits_.max_weight_difference) return false;
+    const double length_m = glm::length(position(a) - position(b));
+    return 0.45 * double(difference) * length_m <= double(limits_.max_error_m);
+  }
+
   double collapse_cost(std::uint32_t from, std::uint32_t onto) const {
     Quadric q = quadrics_[from];
     q.add(quadrics_[onto]);
@@ -178,7 +192,7 @@ class Simplifier {
     const double max_cost = double(limits_.max_error_m) * double(limits_.max_error_m);
     choices_.clear();
     for (const std::uint32_t v : around_u_) {
-      if (weight_difference(influences_, u, v) > limits_.max_weight_difference) continue;
+      if (!bends_straight(u, v)) continue;
       const double cost = collapse_cost(u, v);
       if (cost <= max_cost) choices_.emplace_back(cost, v);
     }
@@ -198,10 +212,10 @@ class Simplifier {
     int shared = 0;
     for (const std::uint32_t w : around_u_) shared += std::find(around_v_.begin(), around_v_.end(), w) != around_v_.end();
     if (shared != 2) return false;
-    // Every edge the collapse makes joins vertices of nearly the same weights, so no chain of
-    // collapses can stretch a triangle across a joint.
+    // Every edge the collapse makes bends as a straight one would, so no chain of collapses can
+    // stretch a triangle across a joint.
     for (const std::uint32_t w : around_u_)
-      if (w != v && weight_difference(influences_, v, w) > limits_.max_weight_difference) return false;
+      if (w != v && !bends_straight(v, w)) return false;
     const glm::dvec3 pu = position(u), pv = position(v);
     double best_inside = -1e30;
     std::array<std::uint32_t, 3> best_tri{};

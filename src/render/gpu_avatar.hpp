@@ -64,7 +64,8 @@ struct GpuAvatar {
   std::vector<uint32_t> material_features;
 };
 
-// How far the coarser levels' surfaces may lie from the avatar's (simplify.hpp's limit).
+// How far the coarser levels' surfaces may lie from the avatar's in the bind pose (simplify.hpp's
+// limit; a bent joint can add as much again: 5.0 mm at most on the bundled avatars seated).
 constexpr float coarse_level_error_m = 0.003f;
 
 // Setup: throws (VulkanError, std::invalid_argument) naming the avatar and what is wrong.

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "mesen/avatar/load.hpp"
+#include "mesen/avatar/pose.hpp"
 
 namespace mesen::avatar {
 namespace {
@@ -169,7 +170,7 @@ TEST(Simplify, ABentKneeKeepsItsShapeBecauseOfTheWeightsLimit) {
   const float bent_error_m = farthest_from(bent(p), coarse, 7);  // bent 90° at the knee
   // Without the limit the straight tube simplifies over the knee, and bent it loses its corner.
   SimplifyLimits no_weight_limit = limits;
-  no_weight_limit.max_weight_difference = 2.0f;
+  no_weight_limit.follow_skin_weights = false;
   const std::vector<std::uint32_t> unaware = simplified_indices(p, no_weight_limit);
   const float unaware_bent_error_m = farthest_from(bent(p), unaware, 7);
   std::printf("tube: %zu triangles, %zu coarse: %.1f mm off straight, %.1f mm bent; without the weights' limit %zu, "
@@ -177,8 +178,8 @@ TEST(Simplify, ABentKneeKeepsItsShapeBecauseOfTheWeightsLimit) {
               p.indices.size() / 3, coarse.size() / 3, 1000.0f * straight_error_m, 1000.0f * bent_error_m,
               unaware.size() / 3, 1000.0f * unaware_bent_error_m);
   EXPECT_LT(straight_error_m, limits.max_error_m);
-  EXPECT_LT(bent_error_m, limits.max_error_m);
-  EXPECT_GT(unaware_bent_error_m, 3.0f * limits.max_error_m);
+  EXPECT_LT(bent_error_m, 2.0f * limits.max_error_m);  // the bind pose's error, and the bend's
+  EXPECT_GT(unaware_bent_error_m, 3.0f * bent_error_m);
 }
 
 TEST(Simplify, MorphedPrimitivesAndOtherModesAreLeftAsTheyAre) {
@@ -193,22 +194,59 @@ TEST(Simplify, MorphedPrimitivesAndOtherModesAreLeftAsTheyAre) {
   EXPECT_EQ(simplified_indices(unindexed), (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
-TEST(Simplify, TheBundledAvatarsShrinkWithinTheError) {
+// Each skinned primitive's vertices seated (thighs forward, shins down, upper arms down and
+// forearms forward), by linear blend skinning as the renderer does.
+std::vector<std::vector<glm::vec3>> seated_positions(const AvatarModel& model, const Mesh& mesh, int skin) {
+  AvatarPose pose;
+  for (const HumanoidBone b : {HumanoidBone::leftUpperLeg, HumanoidBone::rightUpperLeg})
+    pose.set_rotation(b, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+  for (const HumanoidBone b : {HumanoidBone::leftLowerLeg, HumanoidBone::rightLowerLeg})
+    pose.set_rotation(b, glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));
+  pose.set_rotation(HumanoidBone::leftUpperArm, glm::angleAxis(glm::radians(75.0f), glm::vec3(0, 0, 1)));
+  pose.set_rotation(HumanoidBone::rightUpperArm, glm::angleAxis(glm::radians(-75.0f), glm::vec3(0, 0, 1)));
+  for (const HumanoidBone b : {HumanoidBone::leftLowerArm, HumanoidBone::rightLowerArm})
+    pose.set_rotation(b, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+  const EvaluatedPose evaluated = evaluate_pose(model, pose);
+  std::vector<std::vector<glm::vec3>> out;
+  for (const Primitive& prim : mesh.primitives) {
+    const FourInfluences f = four_strongest_influences(prim);
+    std::vector<glm::vec3>& posed = out.emplace_back();
+    for (std::size_t v = 0; v < prim.positions_m.size(); ++v) {
+      glm::vec4 p(0.0f);
+      for (int k = 0; k < 4 && !f.joints.empty(); ++k)
+        p += f.weights[v][k] * (evaluated.model_from_bind[std::size_t(skin)][f.joints[v][k]] * glm::vec4(prim.positions_m[v], 1.0f));
+      posed.push_back(f.joints.empty() ? prim.positions_m[v] : glm::vec3(p));
+    }
+  }
+  return out;
+}
+
+TEST(Simplify, TheBundledAvatarsShrinkWithinTheErrorStandingAndSeated) {
   for (const char* file : {"host.vrm", "guest.vrm"}) {
     const AvatarModel model = load_avatar(std::string(MESEN_ASSETS_DIR) + "/avatars/" + file);
     std::size_t before = 0, after = 0;
-    float farthest_m = 0.0f;
-    for (const Mesh& mesh : model.meshes)
-      for (const Primitive& prim : mesh.primitives) {
+    float standing_m = 0.0f, seated_m = 0.0f;
+    for (const Node& node : model.nodes) {
+      if (node.mesh < 0) continue;
+      const Mesh& mesh = model.meshes[std::size_t(node.mesh)];
+      const std::vector<std::vector<glm::vec3>> seated = node.skin >= 0 ? seated_positions(model, mesh, node.skin)
+                                                                         : std::vector<std::vector<glm::vec3>>{};
+      for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+        const Primitive& prim = mesh.primitives[p];
         const std::vector<std::uint32_t> coarse = simplified_indices(prim);
         before += prim.indices.size() / 3;
         after += coarse.size() / 3;
-        if (prim.indices.size() > 30000) farthest_m = std::max(farthest_m, farthest_from(prim.positions_m, coarse, 97));
+        if (prim.indices.size() < 3000 || coarse.size() == prim.indices.size()) continue;
+        standing_m = std::max(standing_m, farthest_from(prim.positions_m, coarse, 31));
+        if (!seated.empty()) seated_m = std::max(seated_m, farthest_from(seated[p], coarse, 31));
       }
-    std::printf("%s: %zu triangles, %zu coarse (%.0f%%), the largest primitives' farthest vertex %.1f mm off\n", file,
-                before, after, 100.0 * double(after) / double(before), 1000.0 * farthest_m);
-    EXPECT_LT(after, before * 6 / 10) << file;
-    EXPECT_LT(farthest_m, SimplifyLimits{}.max_error_m) << file;
+    }
+    std::printf("%s: %zu triangles, %zu coarse (%.0f%%); farthest vertex off the coarse surface %.1f mm standing, "
+                "%.1f mm seated\n",
+                file, before, after, 100.0 * double(after) / double(before), 1000.0 * standing_m, 1000.0 * seated_m);
+    EXPECT_LT(after, before / 2) << file;
+    EXPECT_LT(standing_m, SimplifyLimits{}.max_error_m) << file;
+    EXPECT_LT(seated_m, 2.0f * SimplifyLimits{}.max_error_m) << file;
   }
 }
 

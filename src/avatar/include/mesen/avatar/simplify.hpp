@@ -22,14 +22,17 @@
 namespace mesen::avatar {
 
 struct SimplifyLimits {
-  // The largest distance the coarse surface may move from the original, in the mesh frame's
-  // metres: the root of the sum of squares of the distances from a vertex's place to the planes
-  // of the original triangles it gathered (so at least the largest of them).
-  float max_error_m = 0.004f;
-  // The largest L1 distance between the skin weights (0 … 2) of two vertices the coarse surface
-  // joins by an edge: on a test tube whose weights change over 20 cm, 0.125 keeps the coarse
-  // surface bent 90° within 1 mm of the bent original, 0.25 lets it cut the corner by 11 mm.
-  float max_weight_difference = 0.125f;
+  // The largest distance the coarse surface may move from the original in the bind pose, in the
+  // mesh frame's metres: the root of the sum of squares of the distances from a vertex's place to
+  // the planes of the original triangles it gathered (so at least the largest of them). A pose
+  // can add as much again where joints bend (below).
+  float max_error_m = 0.003f;
+  // Edges only where a bend keeps them straight: between two vertices whose skin weights differ
+  // (L1, 0 … 2) by at most max_weight_difference, and short enough that a joint bending between
+  // them up to 130° moves the edge's middle at most max_error_m off its ends' line. False: by
+  // positions alone (what a skinned mesh must not be simplified by; the tests compare).
+  bool follow_skin_weights = true;
+  float max_weight_difference = 0.25f;
   // The largest change of TEXCOORD_0 (UV units) and of the normal (cosine of the angle) at a
   // removed vertex's place.
   float max_uv_error = 1.0f / 512.0f;
