@@ -249,6 +249,7 @@ void draw_primitive(VkCommandBuffer commands, VkPipelineLayout layout, const Ava
                                    prim.offsets[3], prim.offsets[6]};
   vkCmdBindVertexBuffers(commands, 0, 4, buffers, offsets);
   const bool coarse = draws_coarse(prim, d.bounds_world, detail);
+  if (coarse && detail.coarse_draws) ++*detail.coarse_draws;
   vkCmdBindIndexBuffer(commands, prim.buffer.get(), coarse ? prim.coarse_indices_offset : prim.indices_offset,
                        VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(commands, coarse ? prim.coarse_index_count : prim.index_count, 1, 0, 0, 0);

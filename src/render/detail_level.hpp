@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <span>
 
 #include "gpu_avatar.hpp"
@@ -18,6 +19,7 @@ struct DetailChoice {
   std::span<const glm::mat4> clip_from_world;  // the pass's views (or the shadow map's light)
   glm::vec2 target_px{0.0f};
   float max_error_px = 0.0f;  // 0: always the full level
+  uint64_t* coarse_draws = nullptr;  // counts the draws at the coarse level, where given
 };
 
 // The most pixels a metre spans anywhere in the box (at its corner nearest the eye), seen through

@@ -363,7 +363,7 @@ VkResult Renderer::render(std::span<const ViewTarget> views, std::span<FrameRead
     record_skinning(f.commands, impl_->avatar_pipeline, f.avatar, f.skin_jobs);
     mark(f, RenderPass::skinning);
     const DetailChoice shadow_detail{{&shadow.clip_from_world, 1}, glm::vec2(float(map_px)),
-                                     quality_settings(quality_).coarse_error_px};
+                                     quality_settings(quality_).coarse_error_px, &coarse_draws_};
     record_shadow(f.commands, caster.kind != ShadowCaster::Kind::none, shadow_offset, f,
                   static_shadow_key(f.avatar_draws, shadow.clip_from_world), shadow_detail);
     mark(f, RenderPass::shadow);
@@ -506,7 +506,7 @@ void Renderer::record(VkCommandBuffer commands, std::span<const RenderPassViews>
     }
     const DetailChoice detail{{clip_from_world.data(), passes[p].view_count},
                               glm::vec2(float(desc.width_px), float(desc.height_px)),
-                              quality_settings(quality_).coarse_error_px};
+                              quality_settings(quality_).coarse_error_px, &coarse_draws_};
     DrawOrder& order = impl_->draw_order;
     order_draws(phases, passes[p].views[0].world_from_view.position_m, {clip_from_world.data(), passes[p].view_count},
                 order);

@@ -32,6 +32,10 @@ target_link_libraries(quality_psnr_tests PRIVATE mesen_showrender)
 mesen_test(static_shadow_tests render static_shadow_test.cpp)
 target_link_libraries(static_shadow_tests PRIVATE mesen_showrender)
 
+# The avatars' coarser levels: drawn at fast where small, never at full (label render).
+mesen_test(coarse_level_tests render coarse_level_test.cpp)
+target_link_libraries(coarse_level_tests PRIVATE mesen_showrender)
+
 # One prepared world drawn from three cameras against three frames of one (label render).
 mesen_test(many_views_tests render many_views_test.cpp)
 target_link_libraries(many_views_tests PRIVATE mesen_showrender)

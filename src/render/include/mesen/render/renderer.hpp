@@ -101,6 +101,9 @@ class Renderer {
   }
   // How many times the static map has been drawn.
   uint64_t static_shadow_draws() const { return static_shadow_draws_; }
+  // How many draws of an avatar's primitive were of its coarser level (quality fast, where it is
+  // small on screen: detail_level.hpp), in every pass and view since the renderer was made.
+  uint64_t coarse_draws() const { return coarse_draws_; }
   const std::string& last_error() const { return last_error_; }
   // From the next render on; stereo_mode() says what automatic chose on this device.
   void set_stereo_mode(StereoMode mode);
@@ -139,6 +142,7 @@ class Renderer {
   bool static_shadow_cache_ = true;
   std::optional<uint64_t> static_map_key_;  // what the kept map was drawn from; none: not drawn
   uint64_t static_shadow_draws_ = 0;
+  uint64_t coarse_draws_ = 0;
   uint64_t frames_submitted_ = 0;
   uint64_t frames_completed_ = 0;
 };
