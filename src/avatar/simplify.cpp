@@ -15,21 +15,19 @@
 namespace mesen::avatar {
 namespace {
 
-// Σ area · (n·p + d)² over the planes of the triangles a vertex stood in, as a symmetric 4×4
-// matrix's ten entries, and Σ area.
+// Σ (n·p + d)² over the planes of the original triangles a vertex gathered, one each (not
+// weighted by area, so its root is at least the largest of the distances), as a symmetric 4×4
+// matrix's ten entries.
 struct Quadric {
   std::array<double, 10> q{};
-  double area = 0.0;
 
-  void add_plane(glm::dvec3 n, double d, double w) {
+  void add_plane(glm::dvec3 n, double d) {
     const std::array<double, 10> terms{n.x * n.x, n.x * n.y, n.x * n.z, n.x * d, n.y * n.y,
                                        n.y * n.z, n.y * d,   n.z * n.z, n.z * d, d * d};
-    for (std::size_t i = 0; i < q.size(); ++i) q[i] += w * terms[i];
-    area += w;
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] += terms[i];
   }
   void add(const Quadric& other) {
     for (std::size_t i = 0; i < q.size(); ++i) q[i] += other.q[i];
-    area += other.area;
   }
   // The sum of squared distances from p to those planes.
   double squared_distances(glm::dvec3 p) const {
@@ -127,7 +125,7 @@ class Simplifier {
     std::unordered_map<PositionKey, std::uint32_t, PositionKeyHash> first_at;
     std::vector<std::uint32_t> welded(prim_.positions_m.size());
     for (std::uint32_t v = 0; v < welded.size(); ++v) {
-      const glm::vec3& p = prim_.positions_m[v];
+      const glm::vec3 p = prim_.positions_m[v] + glm::vec3(0.0f);  // −0 and +0 alike
       const PositionKey key{std::bit_cast<std::uint32_t>(p.x), std::bit_cast<std::uint32_t>(p.y), std::bit_cast<std::uint32_t>(p.z)};
       const auto [it, fresh] = first_at.try_emplace(key, v);
       welded[v] = it->second;
@@ -154,7 +152,7 @@ class Simplifier {
       const double twice_area = glm::length(cross);
       if (!(twice_area > 0.0)) continue;
       const glm::dvec3 n = cross / twice_area;
-      for (const std::uint32_t v : t) quadrics_[v].add_plane(n, -glm::dot(n, a), 1.0);
+      for (const std::uint32_t v : t) quadrics_[v].add_plane(n, -glm::dot(n, a));
     }
   }
 
