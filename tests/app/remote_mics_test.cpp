@@ -139,10 +139,7 @@ struct Remote {
 TEST(RemoteMics, OnTheVirtualClockTheShowDecidesAsWithTheMicsAtTheStudio) {
   const Flags want = at_the_studio();
   Remote remote(0.0);
-  ConversationFeed& feed = remote.feed;
-  Participants& participants = remote.participants;
-  const net::SessionKey& key = remote.key;
-  const Flags& got = remote.got;
+  auto& [feed, got, participants, key] = remote;
   for (int tick = 0; tick <= int(kShowS * kRateHz); ++tick) {
     const double t_s = tick / kRateHz;
     for (int k = 0; k < 2; ++k) offer_packet(feed, k, participants.packet(k, t_s, key), key, t_s);
@@ -166,10 +163,7 @@ TEST(RemoteMics, OnTheVirtualClockTheShowDecidesAsWithTheMicsAtTheStudio) {
 TEST(RemoteMics, ThroughLossAndJitterTheSpeechStillFollowsAndTheWaitStaysShort) {
   const Flags want = at_the_studio();
   Remote remote(0.25);
-  ConversationFeed& feed = remote.feed;
-  Participants& participants = remote.participants;
-  const net::SessionKey& key = remote.key;
-  const Flags& got = remote.got;
+  auto& [feed, got, participants, key] = remote;
   net::Impairment network({.loss = 0.1, .duplicate = 0.0, .delay_ms = 0.0, .jitter_ms = 50.0, .seed = 5});
   double largest_wait_s = 0.0, largest_lag_s = 0.0;
   std::vector<uint8_t> packet;

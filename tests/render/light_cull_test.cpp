@@ -1,5 +1,6 @@
 // Light culling (light_cull.hpp) against KHR_lights_punctual's own falloff: a light left out of a
 // draw's list must bring nothing anywhere in the draw's box.
+#include "cube_bounds.hpp"
 #include "light_cull.hpp"
 
 #include <gtest/gtest.h>
@@ -12,12 +13,7 @@
 namespace mesen::render {
 namespace {
 
-WorldBounds box(const glm::vec3& centre_m, float half_side_m) {
-  WorldBounds b;
-  b.add(centre_m - glm::vec3(half_side_m));
-  b.add(centre_m + glm::vec3(half_side_m));
-  return b;
-}
+using test::cube;
 
 PunctualLight spot_down(const glm::vec3& position_m, float outer_deg) {
   PunctualLight l;
@@ -40,24 +36,24 @@ bool lights_point(const PunctualLight& l, const glm::vec3& p_m) {
 
 TEST(LightCull, ASpotReachesTheFloorUnderItAndNotFarToTheSide) {
   const PunctualLight spot = spot_down({0.0f, 3.0f, 0.0f}, 30.0f);
-  EXPECT_TRUE(light_reaches(spot, box({0.0f, 0.0f, 0.0f}, 0.5f)));
+  EXPECT_TRUE(light_reaches(spot, cube({0.0f, 0.0f, 0.0f}, 0.5f)));
   // 5 m to the side of 3 m down is 59° off the beam; the box spans under 10° from the spot.
-  EXPECT_FALSE(light_reaches(spot, box({5.0f, 0.0f, 0.0f}, 0.5f)));
+  EXPECT_FALSE(light_reaches(spot, cube({5.0f, 0.0f, 0.0f}, 0.5f)));
   // Behind the spot (above it).
-  EXPECT_FALSE(light_reaches(spot, box({0.0f, 6.0f, 0.0f}, 0.5f)));
+  EXPECT_FALSE(light_reaches(spot, cube({0.0f, 6.0f, 0.0f}, 0.5f)));
 }
 
 TEST(LightCull, ABoxThatHoldsTheLightIsReached) {
-  EXPECT_TRUE(light_reaches(spot_down({0.0f, 0.0f, 0.0f}, 10.0f), box({0.0f, 0.0f, 0.0f}, 0.2f)));
+  EXPECT_TRUE(light_reaches(spot_down({0.0f, 0.0f, 0.0f}, 10.0f), cube({0.0f, 0.0f, 0.0f}, 0.2f)));
 }
 
 TEST(LightCull, RangeEndsTheLight) {
   PunctualLight point;
   point.range_m = 2.0f;
-  EXPECT_FALSE(light_reaches(point, box({4.0f, 0.0f, 0.0f}, 0.5f)));  // nearest corner 3.5 m away
-  EXPECT_TRUE(light_reaches(point, box({2.2f, 0.0f, 0.0f}, 0.5f)));
+  EXPECT_FALSE(light_reaches(point, cube({4.0f, 0.0f, 0.0f}, 0.5f)));  // nearest corner 3.5 m away
+  EXPECT_TRUE(light_reaches(point, cube({2.2f, 0.0f, 0.0f}, 0.5f)));
   point.range_m = 0.0f;  // unlimited
-  EXPECT_TRUE(light_reaches(point, box({400.0f, 0.0f, 0.0f}, 0.5f)));
+  EXPECT_TRUE(light_reaches(point, cube({400.0f, 0.0f, 0.0f}, 0.5f)));
 }
 
 TEST(LightCull, AnEmptyBoxGetsEveryLight) {
@@ -68,7 +64,7 @@ TEST(LightCull, ListsTheReachingLightsInOrderFourBitsEach) {
   const std::vector<PunctualLight> lights = {spot_down({9.0f, 3.0f, 0.0f}, 20.0f), spot_down({0.0f, 3.0f, 0.0f}, 20.0f),
                                              PunctualLight{}, spot_down({-9.0f, 3.0f, 0.0f}, 20.0f),
                                              spot_down({0.2f, 3.0f, 0.0f}, 20.0f)};
-  const DrawLights got = lights_reaching(lights, box({0.0f, 0.0f, 0.0f}, 0.5f));
+  const DrawLights got = lights_reaching(lights, cube({0.0f, 0.0f, 0.0f}, 0.5f));
   ASSERT_EQ(got.count, 3u);
   EXPECT_EQ(got.packed, 1u | (2u << 4) | (4u << 8));
   const DrawLights all = every_light(8);
@@ -88,7 +84,7 @@ TEST(LightCull, ACulledLightLightsNoPointOfTheBox) {
     l.range_m = trial % 3 == 0 ? 0.0f : 1.0f + half(rng) * 4.0f;
     const glm::vec3 centre{coordinate(rng), coordinate(rng), coordinate(rng)};
     const float h = half(rng);
-    if (light_reaches(l, box(centre, h))) continue;
+    if (light_reaches(l, cube(centre, h))) continue;
     ++culled;
     for (int i = 0; i <= 4; ++i)
       for (int j = 0; j <= 4; ++j)

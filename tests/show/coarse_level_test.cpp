@@ -1,6 +1,7 @@
 // The avatars' coarser levels in the show (Renderer::coarse_draws, detail_level.hpp): quality
 // fast draws them where they are small on screen, in the views and the shadow map; a larger
 // picture of the same shot draws fewer of them; quality full never does.
+#include "bundled_show_models.hpp"
 #include "lavapipe_device.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/renderer.hpp"
@@ -13,11 +14,6 @@ namespace {
 
 class CoarseLevel : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { models = new ShowModels(load_show_models(bundled_set_path(), bundled_avatar_paths())); }
-  static void TearDownTestSuite() {
-    delete models;
-    models = nullptr;
-  }
   void TearDown() override { EXPECT_TRUE(device->validation_messages().empty()); }
 
   // The coarse draws of one frame of the two-shot at this size.
@@ -35,10 +31,9 @@ class CoarseLevel : public ::testing::Test {
     return renderer.coarse_draws();
   }
 
-  static ShowModels* models;
+  const ShowModels* models = &show::test::bundled_show_models();
   std::unique_ptr<render::Device> device = show::test::lavapipe_device("coarse_level_test");
 };
-ShowModels* CoarseLevel::models = nullptr;
 
 TEST_F(CoarseLevel, FastDrawsThemWhereTheAvatarsAreSmallAndFullNever) {
   // Each avatar has about twenty primitives; at 1280×720 both avatars' coarse levels are drawn in

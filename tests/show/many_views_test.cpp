@@ -1,6 +1,7 @@
 // One prepared world, many views (issue 10): the show posed, skinned and shadowed once and drawn
 // from three cameras in one frame equals three frames drawing one camera each, byte for byte, at
 // both quality levels.
+#include "bundled_show_models.hpp"
 #include "lavapipe_device.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/renderer.hpp"
@@ -16,14 +17,8 @@ namespace {
 
 class ManyViews : public ::testing::TestWithParam<render::Quality> {
  protected:
-  static void SetUpTestSuite() { models = new ShowModels(load_show_models(bundled_set_path(), bundled_avatar_paths())); }
-  static void TearDownTestSuite() {
-    delete models;
-    models = nullptr;
-  }
-  static ShowModels* models;
+  const ShowModels* models = &show::test::bundled_show_models();
 };
-ShowModels* ManyViews::models = nullptr;
 
 TEST_P(ManyViews, ThreeCamerasInOneFrameEqualThreeFramesOfOne) {
   const auto device = show::test::lavapipe_device("many_views_test");

@@ -5,6 +5,7 @@
 // conversation (it speaks, its head and eyes averted as a speaker's); the cameras at both quality
 // levels. What they show is checked by pixels in
 // show_render_test.cpp; these catch any unintended change of the picture.
+#include "bundled_show_models.hpp"
 #include "golden_image.hpp"
 #include "mesen/render/device.hpp"
 #include "mesen/render/offscreen_target.hpp"
@@ -23,11 +24,6 @@ namespace {
 
 class ShowGolden : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { models = new ShowModels(load_show_models(bundled_set_path(), bundled_avatar_paths())); }
-  static void TearDownTestSuite() {
-    delete models;
-    models = nullptr;
-  }
   void SetUp() override {
     device = show::test::lavapipe_device("show_golden_tests");
     renderer = std::make_unique<render::Renderer>(*device);
@@ -40,19 +36,18 @@ class ShowGolden : public ::testing::Test {
     EXPECT_TRUE(device->validation_messages().empty()) << "validation messages:" << all;
   }
   // A bone of avatar k, seated, in the world.
-  static glm::vec3 bone_world(size_t k, avatar::HumanoidBone bone) {
+  glm::vec3 bone_world(size_t k, avatar::HumanoidBone bone) const {
     const avatar::AvatarModel& model = models->avatars[k];
     const avatar::AvatarPose pose = seated_poses(*models, {})[k];
     const avatar::EvaluatedPose evaluated = avatar::evaluate_pose(model, pose);
     return glm::vec3(pose.world_from_model * evaluated.model_from_node[size_t(model.humanoid.node(bone))][3]);
   }
 
-  static ShowModels* models;  // loaded once: the files are large and the same for every case
+  const ShowModels* models = &show::test::bundled_show_models();
   std::unique_ptr<render::Device> device;
   std::unique_ptr<render::Renderer> renderer;
   render::Scene scene;
 };
-ShowModels* ShowGolden::models = nullptr;
 
 class ShowCameraGolden : public ShowGolden, public ::testing::WithParamInterface<const char*> {};
 

@@ -1,6 +1,7 @@
 // The set's shadow kept between frames (Renderer::set_static_shadow_cache): a frame drawn over
 // the kept map equals one whose casters are all drawn afresh, byte for byte, and the kept map is
 // drawn again only when a fixed caster moves.
+#include "bundled_show_models.hpp"
 #include "lavapipe_device.hpp"
 #include "mesen/render/offscreen_target.hpp"
 #include "mesen/render/renderer.hpp"
@@ -13,11 +14,6 @@ namespace {
 
 class StaticShadow : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { models = new ShowModels(load_show_models(bundled_set_path(), bundled_avatar_paths())); }
-  static void TearDownTestSuite() {
-    delete models;
-    models = nullptr;
-  }
   void TearDown() override { EXPECT_TRUE(device->validation_messages().empty()); }
 
   // Three frames of the two-shot, the avatars' poses handed over each time as in a show.
@@ -33,10 +29,9 @@ class StaticShadow : public ::testing::Test {
     return render::read_rgba8(*device, target);
   }
 
-  static ShowModels* models;
+  const ShowModels* models = &show::test::bundled_show_models();
   std::unique_ptr<render::Device> device = show::test::lavapipe_device("static_shadow_test");
 };
-ShowModels* StaticShadow::models = nullptr;
 
 TEST_F(StaticShadow, TheKeptMapGivesTheSamePictureAsCastingEverythingAfresh) {
   render::Renderer kept(*device, render::Quality::fast);
